@@ -1,0 +1,35 @@
+cmake_minimum_required(VERSION 3.25)
+# C is enabled because VTK::mpi's link interface needs MPI's C component.
+project(sailtank VERSION 0.1.0 LANGUAGES C CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(SAILTANK_BUILD_UI "Build the Qt6/VTK desktop application and the renderer" ON)
+option(SAILTANK_BUILD_TESTS "Build the test suite" ON)
+option(SAILTANK_BUILD_BENCH "Build the benchmarks in bench/" ON)
+
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(nlohmann_json 3.10 REQUIRED)
+find_package(OpenMP REQUIRED COMPONENTS CXX)
+find_package(Threads REQUIRED)
+
+add_compile_options(-Wall -Wextra -Wpedantic)
+
+add_subdirectory(solver)
+add_subdirectory(app)
+if(SAILTANK_BUILD_UI)
+  add_subdirectory(ui)
+endif()
+if(SAILTANK_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(SAILTANK_BUILD_BENCH)
+  add_subdirectory(bench)
+endif()

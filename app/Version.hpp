@@ -1,0 +1,6 @@
+#pragma once
+#include <string>
+
+namespace sailtank {
+std::string versionString();
+}

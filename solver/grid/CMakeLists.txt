@@ -1,0 +1,1 @@
+target_sources(sailtank_solver PRIVATE StructuredGrid.cpp)

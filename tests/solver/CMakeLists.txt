@@ -1,0 +1,6 @@
+add_subdirectory(core)
+add_subdirectory(geometry)
+add_subdirectory(grid)
+add_subdirectory(flow)
+add_subdirectory(motion)
+add_subdirectory(tank)

@@ -1,0 +1,1 @@
+sailtank_add_test(test_structured_grid SOURCES test_structured_grid.cpp LIBS sailtank_solver LABELS solver)
