@@ -1,1 +1,2 @@
 # sources of solver/flow
+add_subdirectory(turbulence)

@@ -1,1 +1,2 @@
 # tests of solver/flow
+add_subdirectory(turbulence)
