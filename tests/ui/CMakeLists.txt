@@ -1,1 +1,5 @@
-# tests of ui/
+# tests of ui/. The scene and renderer tests run with no display (each clears DISPLAY itself).
+sailtank_add_test(test_ui_scene
+  SOURCES test_tank_scene.cpp test_result_directory.cpp ImageRegression.cpp
+  LIBS sailtank_headless
+  LABELS ui)

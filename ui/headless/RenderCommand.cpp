@@ -1,0 +1,137 @@
+#include "ui/headless/RenderCommand.hpp"
+
+#include <charconv>
+#include <filesystem>
+#include <iostream>
+#include <optional>
+#include <stdexcept>
+#include <string>
+
+#include <vtkImageData.h>
+
+#include "ui/headless/OffscreenRender.hpp"
+#include "ui/scene/ImageFiles.hpp"
+#include "ui/scene/ResultDirectory.hpp"
+#include "ui/scene/TankScene.hpp"
+
+namespace sailtank {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+constexpr const char* kUsage =
+    "usage: render (SESSION.json | RESULT_DIR) --out FILE.png [--width W] [--height H]\n"
+    "              [--view bow|stern|side|plan|underwater] [--field cp|h|speed] [--step N]\n"
+    "              [--range MIN MAX]\n";
+
+struct UsageError : std::runtime_error {
+    using std::runtime_error::runtime_error;
+};
+
+struct RenderOptions {
+    fs::path input;
+    fs::path out;
+    int width = 1280;
+    int height = 800;
+    CameraView view = CameraView::Bow;
+    SceneField field = SceneField::PressureCoefficient;
+    std::optional<int> step;
+    std::optional<ColourRange> range;
+};
+
+template <typename T>
+T parseNumber(const std::string& option, const std::string& text) {
+    T value{};
+    const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), value);
+    if (ec != std::errc() || end != text.data() + text.size())
+        throw UsageError(option + " '" + text + "': expected a number");
+    return value;
+}
+
+RenderOptions parseRenderOptions(int argc, char** argv) {
+    RenderOptions o;
+    auto value = [&](int& i, const std::string& option) -> std::string {
+        if (i + 1 >= argc) throw UsageError(option + ": a value is missing");
+        return argv[++i];
+    };
+    for (int i = 1; i < argc; ++i) {
+        const std::string arg = argv[i];
+        if (arg == "--out") {
+            o.out = value(i, arg);
+        } else if (arg == "--width") {
+            o.width = parseNumber<int>(arg, value(i, arg));
+        } else if (arg == "--height") {
+            o.height = parseNumber<int>(arg, value(i, arg));
+        } else if (arg == "--view") {
+            const std::string name = value(i, arg);
+            const auto view = cameraViewFromName(name);
+            if (!view)
+                throw UsageError("--view '" + name +
+                                 "': expected bow, stern, side, plan or underwater");
+            o.view = *view;
+        } else if (arg == "--field") {
+            const std::string name = value(i, arg);
+            const auto field = sceneFieldFromName(name);
+            if (!field) throw UsageError("--field '" + name + "': expected cp, h or speed");
+            o.field = *field;
+        } else if (arg == "--step") {
+            o.step = parseNumber<int>(arg, value(i, arg));
+        } else if (arg == "--range") {
+            const double lo = parseNumber<double>(arg, value(i, arg));
+            const double hi = parseNumber<double>(arg, value(i, arg));
+            if (!(hi > lo)) throw UsageError("--range: expected MIN < MAX");
+            o.range = ColourRange{lo, hi};
+        } else if (!arg.empty() && arg[0] == '-') {
+            throw UsageError("unknown option '" + arg + "'");
+        } else if (o.input.empty()) {
+            o.input = arg;
+        } else {
+            throw UsageError("more than one input given ('" + o.input.string() + "', '" + arg +
+                             "')");
+        }
+    }
+    if (o.input.empty()) throw UsageError("a SESSION file or RESULT_DIR is missing");
+    if (o.out.empty()) throw UsageError("--out FILE.png is missing");
+    if (o.width < 16 || o.height < 16 || o.width > 8192 || o.height > 8192)
+        throw UsageError("--width/--height: expected 16 to 8192 pixels");
+    return o;
+}
+
+TankSceneData loadScene(const RenderOptions& o) {
+    if (fs::is_directory(o.input)) return readResultDirectory(o.input, o.step);
+    throw std::runtime_error(o.input.string() + ": not a result directory");
+}
+
+}  // namespace
+
+int runRenderCommand(int argc, char** argv) {
+    RenderOptions options;
+    try {
+        options = parseRenderOptions(argc, argv);
+    } catch (const UsageError& e) {
+        std::cerr << "render: " << e.what() << "\n" << kUsage;
+        return 2;
+    }
+    try {
+        const TankSceneData data = loadScene(options);
+        TankScene scene;
+        scene.setData(data);
+        scene.setColouredField(options.field);
+        scene.setColourRange(options.field, options.range);
+        scene.setView(options.view);
+        auto image = renderOffscreen(scene, options.width, options.height);
+        writePng(*image, options.out);
+        const ColourRange range = scene.colourRange(options.field);
+        std::cout << "wrote " << options.out.string() << " (" << options.width << "x"
+                  << options.height << ", view " << cameraViewName(options.view) << ", "
+                  << sceneFieldTitle(options.field) << " from " << range.min << " to "
+                  << range.max << ")\n";
+        return 0;
+    } catch (const std::exception& e) {
+        std::cerr << "render: " << e.what() << "\n";
+        return 1;
+    }
+}
+
+}  // namespace sailtank
