@@ -1,1 +1,1 @@
-# sources of solver/tank
+target_sources(sailtank_solver PRIVATE MichellWaveResistance.cpp)
