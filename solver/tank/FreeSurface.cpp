@@ -1,0 +1,75 @@
+#include "solver/tank/FreeSurface.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+namespace sailtank {
+
+FreeSurfaceSheet::FreeSurfaceSheet(int na_, int nb_) : na(na_), nb(nb_) {
+    if (na < 1 || nb < 1) throw std::invalid_argument("FreeSurfaceSheet: sizes must be >= 1");
+    const std::size_t n = std::size_t(na + 1) * (nb + 1);
+    x.assign(n, 0.0);
+    y.assign(n, 0.0);
+    h.assign(n, 0.0);
+}
+
+namespace {
+
+// d/ds of field f along one index at node n, second order: central inside, one-sided at ends.
+double derivative(const std::vector<double>& f, int s, int count, std::size_t n, std::size_t stride) {
+    if (s == 0) return -1.5 * f[n] + 2.0 * f[n + stride] - 0.5 * f[n + 2 * stride];
+    if (s == count) return 1.5 * f[n] - 2.0 * f[n - stride] + 0.5 * f[n - 2 * stride];
+    return 0.5 * (f[n + stride] - f[n - stride]);
+}
+
+}  // namespace
+
+std::vector<Eigen::Vector2d> heightGradient(const FreeSurfaceSheet& s) {
+    if (s.na < 2 || s.nb < 2) throw std::invalid_argument("heightGradient: sheet needs >= 3 nodes a side");
+    std::vector<Eigen::Vector2d> grad(s.nodeCount(), Eigen::Vector2d::Zero());
+    const std::size_t sa = 1, sb = std::size_t(s.na + 1);
+#pragma omp parallel for schedule(static)
+    for (int b = 0; b <= s.nb; ++b)
+        for (int a = 0; a <= s.na; ++a) {
+            const std::size_t n = s.index(a, b);
+            Eigen::Matrix2d jac;  // d(x, y) / d(a, b)
+            jac << derivative(s.x, a, s.na, n, sa), derivative(s.x, b, s.nb, n, sb),
+                derivative(s.y, a, s.na, n, sa), derivative(s.y, b, s.nb, n, sb);
+            const double det = jac.determinant();
+            const double scale = jac.cwiseAbs().maxCoeff();
+            if (std::abs(det) <= 1e-14 * scale * scale) continue;
+            const Eigen::RowVector2d dhdab(derivative(s.h, a, s.na, n, sa), derivative(s.h, b, s.nb, n, sb));
+            // dh/d(x,y) = dh/d(a,b) * [d(x,y)/d(a,b)]^-1
+            grad[n] = (dhdab * jac.inverse()).transpose();
+        }
+    return grad;
+}
+
+std::vector<double> kinematicRate(const FreeSurfaceSheet& s, const std::vector<Vec3>& u,
+                                  const std::vector<Vec3>& v) {
+    if (u.size() != s.nodeCount() || v.size() != s.nodeCount())
+        throw std::invalid_argument("kinematicRate: velocity arrays do not match the sheet");
+    const auto grad = heightGradient(s);
+    std::vector<double> rate(s.nodeCount());
+    for (std::size_t n = 0; n < rate.size(); ++n)
+        rate[n] = u[n].z() - (u[n].x() - v[n].x()) * grad[n].x() - (u[n].y() - v[n].y()) * grad[n].y();
+    return rate;
+}
+
+double WaveDampingZone::coefficient(double x, double y) const {
+    if (strength <= 0.0 || outerRadius <= innerRadius) return 0.0;
+    const double r = (Eigen::Vector2d(x, y) - centre).norm();
+    if (r <= innerRadius) return 0.0;
+    const double s = std::min(1.0, (r - innerRadius) / (outerRadius - innerRadius));
+    return strength * s * s;
+}
+
+void advanceFreeSurface(FreeSurfaceSheet& s, const std::vector<Vec3>& u, const std::vector<Vec3>& v,
+                        const WaveDampingZone& damping, double dt) {
+    const auto rate = kinematicRate(s, u, v);
+    for (std::size_t n = 0; n < rate.size(); ++n)
+        s.h[n] += dt * (rate[n] - damping.coefficient(s.x[n], s.y[n]) * s.h[n]);
+}
+
+}  // namespace sailtank

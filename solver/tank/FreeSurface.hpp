@@ -1,0 +1,50 @@
+#pragma once
+// The fitted free surface z = h(x, y, t) on a structured sheet of grid nodes (the girthwise end
+// faces of the O-O grid), with the kinematic condition in its moving-grid form (paper Eq. 9):
+//   dh/dt|node = u3 - (u1 - v1) dh/dx - (u2 - v2) dh/dy,
+// u the fluid velocity and v the node velocity, and a damping zone near the outer boundary that
+// lets waves leave without reflecting.
+#include <cstddef>
+#include <vector>
+
+#include "solver/core/Attitude.hpp"
+
+namespace sailtank {
+
+// Nodes (a, b), 0 <= a <= na, 0 <= b <= nb, stored a-fastest; x, y horizontal, h the height.
+struct FreeSurfaceSheet {
+    int na = 0, nb = 0;
+    std::vector<double> x, y, h;
+
+    FreeSurfaceSheet() = default;
+    FreeSurfaceSheet(int na_, int nb_);
+    std::size_t index(int a, int b) const { return std::size_t(a) + std::size_t(na + 1) * b; }
+    std::size_t nodeCount() const { return x.size(); }
+};
+
+// Horizontal gradient (dh/dx, dh/dy) at every node by the chain rule through the sheet's
+// (a, b) -> (x, y) map: second-order central differences inside, one-sided at the edges.
+// A degenerate node (zero Jacobian, e.g. on a pole line) gets a zero gradient.
+std::vector<Eigen::Vector2d> heightGradient(const FreeSurfaceSheet& sheet);
+
+// Eq. 9: the rate of change of h following each node.
+std::vector<double> kinematicRate(const FreeSurfaceSheet& sheet, const std::vector<Vec3>& fluidVelocity,
+                                  const std::vector<Vec3>& nodeVelocity);
+
+// Relaxation of h towards the undisturbed level in an annulus r0 < r < r1 about `centre`:
+// dh/dt += -mu(r) h, mu = strength * ((r - r0) / (r1 - r0))^2 (zero inside r0).
+struct WaveDampingZone {
+    Eigen::Vector2d centre{0.0, 0.0};
+    double innerRadius = 0.0;
+    double outerRadius = 0.0;
+    double strength = 0.0;  // 1 / time unit
+
+    double coefficient(double x, double y) const;
+};
+
+// One explicit Euler step of Eq. 9 with damping (the paper's first-order time discretisation).
+void advanceFreeSurface(FreeSurfaceSheet& sheet, const std::vector<Vec3>& fluidVelocity,
+                        const std::vector<Vec3>& nodeVelocity, const WaveDampingZone& damping,
+                        double dt);
+
+}  // namespace sailtank

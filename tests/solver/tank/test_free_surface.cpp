@@ -1,0 +1,89 @@
+// Kinematic free-surface condition (Eq. 9) on a curvilinear, moving sheet of nodes: a manufactured
+// height field h(x, y, t) with an arbitrary fluid and node velocity. The discrete rate must converge
+// to the exact dh/dt following the node at second order in the sheet spacing.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+
+#include "solver/tank/FreeSurface.hpp"
+
+using namespace sailtank;
+
+namespace {
+
+constexpr double A = 0.01, k = 2.0 * kPi, l = kPi, omega = 3.0;
+double h(double x, double y, double t) { return A * std::sin(k * x - omega * t) * std::cos(l * y); }
+double hx(double x, double y, double t) { return A * k * std::cos(k * x - omega * t) * std::cos(l * y); }
+double hy(double x, double y, double t) { return -A * l * std::sin(k * x - omega * t) * std::sin(l * y); }
+double ht(double x, double y, double t) { return -A * omega * std::cos(k * x - omega * t) * std::cos(l * y); }
+
+// A polar-like sheet (a: angle, b: radius), distorted, like the O-O grid's free-surface faces.
+FreeSurfaceSheet sheet(int n, double t) {
+    FreeSurfaceSheet s(2 * n, n);
+    for (int b = 0; b <= s.nb; ++b)
+        for (int a = 0; a <= s.na; ++a) {
+            const double angle = kPi * a / s.na, radius = 0.3 + 0.7 * b / s.nb;
+            const double wobble = 0.05 * std::sin(3.0 * angle) * radius;
+            const std::size_t i = s.index(a, b);
+            s.x[i] = (radius + wobble) * std::cos(angle);
+            s.y[i] = (radius - wobble) * std::sin(angle) + 0.1;
+            s.h[i] = h(s.x[i], s.y[i], t);
+        }
+    return s;
+}
+
+}  // namespace
+
+TEST(FreeSurface, KinematicRateConvergesAtSecondOrder) {
+    const double t = 0.37;
+    std::printf("%6s %14s %8s\n", "N", "max error", "order");
+    double previous = 0.0;
+    double order = 0.0;
+    for (int n : {8, 16, 32, 64}) {
+        FreeSurfaceSheet s = sheet(n, t);
+        std::vector<Vec3> u(s.nodeCount()), v(s.nodeCount());
+        std::vector<double> exact(s.nodeCount());
+        for (std::size_t i = 0; i < s.nodeCount(); ++i) {
+            const double x = s.x[i], y = s.y[i];
+            const Vec3 fluid(0.3 * std::cos(y), -0.2 + 0.1 * x, 0.0);
+            v[i] = Vec3(0.5 * y, 0.2 * x, 0.0);
+            // Choose u3 so that h is an exact solution of Eq. 9 in the ground frame:
+            // h_t + u1 h_x + u2 h_y = u3.
+            u[i] = fluid;
+            u[i].z() = ht(x, y, t) + fluid.x() * hx(x, y, t) + fluid.y() * hy(x, y, t);
+            // The node-following rate is then h_t + v . grad h.
+            exact[i] = ht(x, y, t) + v[i].x() * hx(x, y, t) + v[i].y() * hy(x, y, t);
+        }
+        const auto rate = kinematicRate(s, u, v);
+        double err = 0.0;
+        for (std::size_t i = 0; i < rate.size(); ++i) err = std::max(err, std::abs(rate[i] - exact[i]));
+        if (previous > 0.0) order = std::log2(previous / err);
+        std::printf("%6d %14.6e %8.3f\n", n, err, previous > 0.0 ? order : 0.0);
+        previous = err;
+    }
+    EXPECT_GT(order, 1.8);
+}
+
+TEST(FreeSurface, DampingZoneDecaysHeightAtItsRate) {
+    FreeSurfaceSheet s = sheet(8, 0.0);
+    for (auto& z : s.h) z = 0.01;  // flat raised surface: the kinematic rate vanishes with u = v = 0
+    WaveDampingZone zone;
+    zone.innerRadius = 0.5;
+    zone.outerRadius = 1.0;
+    zone.strength = 2.0;
+    const std::vector<Vec3> zero(s.nodeCount(), Vec3::Zero());
+    const double dt = 1e-3;
+    for (int step = 0; step < 100; ++step) advanceFreeSurface(s, zero, zero, zone, dt);
+    double worst = 0.0;
+    for (std::size_t i = 0; i < s.nodeCount(); ++i) {
+        const double mu = zone.coefficient(s.x[i], s.y[i]);
+        const double expected = 0.01 * std::pow(1.0 - mu * dt, 100);
+        worst = std::max(worst, std::abs(s.h[i] - expected));
+        if (std::hypot(s.x[i], s.y[i]) < zone.innerRadius) {
+            EXPECT_DOUBLE_EQ(s.h[i], 0.01);  // untouched inside the zone's inner radius
+        }
+    }
+    std::printf("damping: worst deviation from (1 - mu dt)^n decay %.3e\n", worst);
+    EXPECT_LT(worst, 1e-15);
+}
