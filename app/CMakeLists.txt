@@ -1,9 +1,19 @@
-# Application core (session model, run controller) and the headless CLI. No widgets.
+# Application core (session model, run controller) and the headless CLI. No widgets; VTK only for
+# writing files (IOXML), never for rendering.
+find_package(VTK 9.1 REQUIRED COMPONENTS CommonCore CommonDataModel IOXML)
+
 add_library(sailtank_app STATIC)
 target_include_directories(sailtank_app PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
-target_link_libraries(sailtank_app PUBLIC sailtank_solver nlohmann_json::nlohmann_json)
+target_link_libraries(sailtank_app PUBLIC sailtank_solver nlohmann_json::nlohmann_json
+                      PRIVATE VTK::CommonCore VTK::CommonDataModel VTK::IOXML)
 target_compile_definitions(sailtank_app PUBLIC SAILTANK_VERSION="${PROJECT_VERSION}")
-target_sources(sailtank_app PRIVATE Version.cpp)
+# Where relative hull file names are looked up last (after the session's folder and $SAILTANK_HULLS_DIR).
+target_compile_definitions(sailtank_app PRIVATE SAILTANK_HULLS_DIR="${PROJECT_SOURCE_DIR}/hulls")
+target_sources(sailtank_app PRIVATE
+  Version.cpp
+  Session.cpp
+  SessionJson.cpp
+  SessionFile.cpp)
 
 add_executable(sailtank-cli cli_main.cpp)
 target_link_libraries(sailtank-cli PRIVATE sailtank_app)
