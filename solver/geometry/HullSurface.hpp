@@ -29,9 +29,10 @@ public:
     // From sections (any count >= 3, ordered by X). The deck closes each section between sheers.
     static HullSurface fromSections(const std::vector<SectionPoints>& sections, std::string name);
     // Analytic Wigley hull y = (B/2)(1 - (2x/L)^2)(1 - (z/T)^2), -L/2 <= x <= L/2, -T <= z <= 0,
-    // wall-sided above z = 0 up to the freeboard; origin at midship on the design waterline.
-    static HullSurface wigley(double length, double beam, double draft, double freeboard,
-                              int sections = 81, int pointsPerSection = 61);
+    // wall-sided above z = 0 up to the freeboard, flat deck; origin at midship on the design
+    // waterline. r(Xs, theta) is evaluated exactly (closed-form ray/section intersection), with a
+    // straight axis midway between keel and deck; the end sections are the stem and stern lines.
+    static HullSurface wigley(double length, double beam, double draft, double freeboard);
 
     const std::string& name() const;
 
@@ -47,6 +48,8 @@ public:
     double starboardSheerTheta(double xs) const;
     // Whether hull-fixed point X is inside the closed hull.
     bool contains(const Vec3& X) const;
+    // Whether r is the exact analytic surface (wigley) rather than interpolated tables.
+    bool isAnalytic() const;
 
     struct Data;  // the interpolation tables, defined in HullSurface.cpp
 

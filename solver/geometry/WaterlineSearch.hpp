@@ -48,6 +48,13 @@ public:
     double heightAboveSurface(const Vec3& x) const { return x.z() - h_(x.x(), x.y()); }
 
 private:
+    struct SectionWaterline;
+    SectionWaterline sectionWaterline(double xs) const;
+    // Fig. 9 from a section with a waterline towards the bow (+1) or the stern (-1).
+    HullPoint endPoint(double xsStart, int direction) const;
+    void checkOnShell(const HullPoint& p) const;
+    double height(double xs, double theta) const;
+
     PlacedHull hull_;
     FreeSurfaceHeight h_;
     WaterlineOptions options_;

@@ -1,0 +1,258 @@
+// Waterline search (paper Figs. 8 and 9) on the hull surface of Eq. 22.
+#include "solver/geometry/WaterlineSearch.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+#include <stdexcept>
+
+namespace sailtank {
+
+namespace {
+
+constexpr double kTwoPi = 2.0 * kPi;
+constexpr int kGirthSamples = 192;  // sampling round a section to bracket its crossings
+constexpr int kMaxEndIterations = 200;
+
+// An angle in [0, 2 pi).
+double positiveAngle(double a) {
+    double t = std::fmod(a, kTwoPi);
+    return t < 0.0 ? t + kTwoPi : t;
+}
+
+double wrapTheta(double theta) { return kThetaDeckStart + positiveAngle(theta - kThetaDeckStart); }
+
+std::string at(double xs) {
+    std::ostringstream s;
+    s << "at X = " << xs << " m";
+    return s.str();
+}
+
+}  // namespace
+
+// The waterline of one section: its wet arc between the port and starboard crossings.
+struct WaterlineSearch::SectionWaterline {
+    bool anyWet = false, anyDry = false;
+    double thetaWet = 0.0;               // an angle on the wet arc
+    double portTheta = 0.0, stbdTheta = 0.0;  // unwrapped: portTheta <= thetaWet <= stbdTheta
+    HullPoint port, stbd;
+    bool hasCrossings() const { return anyWet && anyDry; }
+};
+
+WaterlineSearch::WaterlineSearch(const PlacedHull& hull, FreeSurfaceHeight h,
+                                 WaterlineOptions options)
+    : hull_(hull), h_(std::move(h)), options_(options) {
+    if (!hull_.hull) throw std::runtime_error("WaterlineSearch: no hull given");
+    if (!h_) throw std::runtime_error("WaterlineSearch: no free-surface height function given");
+    if (options_.stations < 3) {
+        std::ostringstream m;
+        m << "WaterlineSearch: stations = " << options_.stations << ", at least 3 expected";
+        throw std::runtime_error(m.str());
+    }
+    if (!(options_.tolerance > 0.0)) throw std::runtime_error("WaterlineSearch: tolerance must be > 0");
+}
+
+double WaterlineSearch::height(double xs, double theta) const {
+    return heightAboveSurface(hull_.point(xs, theta));
+}
+
+HullPoint WaterlineSearch::bisect(double xsDry, double thetaDry, double xsWet,
+                                  double thetaWet) const {
+    // Fig. 8: halve the parameter interval, keeping one end dry and one wet.
+    Vec3 xDry = hull_.point(xsDry, thetaDry), xWet = hull_.point(xsWet, thetaWet);
+    for (int it = 0; it < 200 && (xDry - xWet).norm() > options_.tolerance; ++it) {
+        const double xm = 0.5 * (xsDry + xsWet), tm = 0.5 * (thetaDry + thetaWet);
+        if (xm == xsDry && tm == thetaDry) break;  // parameters at round-off
+        const Vec3 p = hull_.point(xm, tm);
+        if (heightAboveSurface(p) < 0.0) {
+            xsWet = xm, thetaWet = tm, xWet = p;
+        } else {
+            xsDry = xm, thetaDry = tm, xDry = p;
+        }
+    }
+    HullPoint r;
+    r.xs = 0.5 * (xsDry + xsWet);
+    r.theta = wrapTheta(0.5 * (thetaDry + thetaWet));
+    r.x = hull_.point(r.xs, r.theta);
+    return r;
+}
+
+WaterlineSearch::SectionWaterline WaterlineSearch::sectionWaterline(double xs) const {
+    const HullSurface& hull = *hull_.hull;
+    // Uniform angles plus the ones where narrow dry or wet arcs sit: deck centre, sheers, keel.
+    std::vector<double> theta;
+    theta.reserve(kGirthSamples + 4);
+    for (int k = 0; k < kGirthSamples; ++k) theta.push_back(kThetaDeckStart + k * kTwoPi / kGirthSamples);
+    theta.push_back(wrapTheta(hull.portSheerTheta(xs)));
+    theta.push_back(wrapTheta(hull.starboardSheerTheta(xs)));
+    theta.push_back(kPi / 2.0);
+    std::sort(theta.begin(), theta.end());
+    const int n = static_cast<int>(theta.size());
+    std::vector<double> g(n);
+    int wettest = 0;
+    SectionWaterline s;
+    for (int k = 0; k < n; ++k) {
+        g[k] = height(xs, theta[k]);
+        if (g[k] < g[wettest]) wettest = k;
+        s.anyDry = s.anyDry || g[k] >= 0.0;
+    }
+    s.thetaWet = theta[wettest];
+    if (g[wettest] >= 0.0) {
+        // A wet arc narrower than the sampling: golden-section search round the lowest sample.
+        double a = theta[(wettest + n - 1) % n], b = theta[(wettest + 1) % n];
+        if (wettest == 0) a -= kTwoPi;
+        if (wettest == n - 1) b += kTwoPi;
+        constexpr double kGolden = 0.6180339887498949;
+        double c = b - kGolden * (b - a), d = a + kGolden * (b - a);
+        double gc = height(xs, c), gd = height(xs, d);
+        for (int it = 0; it < 60 && std::min(gc, gd) >= 0.0; ++it) {
+            if (gc < gd) {
+                b = d, d = c, gd = gc, c = b - kGolden * (b - a), gc = height(xs, c);
+            } else {
+                a = c, c = d, gc = gd, d = a + kGolden * (b - a), gd = height(xs, d);
+            }
+        }
+        if (std::min(gc, gd) >= 0.0) return s;  // the section is dry
+        s.thetaWet = gc < gd ? c : d;
+    }
+    s.anyWet = true;
+    if (!s.anyDry) return s;
+    // Walk from the wet angle both ways round to the first dry sample, then bisect (Fig. 8).
+    // Samples are visited in the unwrapped angle so that the bracket never jumps the seam.
+    auto walk = [&](int dir) {
+        int k = wettest;
+        double prev = s.thetaWet, offset = 0.0;
+        for (int step = 0; step <= n; ++step) {
+            int next = k + dir;
+            if (next < 0) next += n, offset -= kTwoPi;
+            if (next >= n) next -= n, offset += kTwoPi;
+            const double tn = theta[next] + offset;
+            if ((dir < 0 && tn >= prev) || (dir > 0 && tn <= prev)) {  // the refined wet angle
+                k = next;                                              // lies beyond this sample
+                continue;
+            }
+            if (g[next] >= 0.0) return bisect(xs, tn, xs, prev);
+            prev = tn;
+            k = next;
+        }
+        return HullPoint{};  // not reached: a dry sample exists
+    };
+    s.port = walk(-1);
+    s.stbd = walk(+1);
+    // The crossings in angles unwrapped about the wet angle, for the caller's arc arithmetic.
+    s.portTheta = s.thetaWet - positiveAngle(s.thetaWet - s.port.theta);
+    s.stbdTheta = s.thetaWet + positiveAngle(s.stbd.theta - s.thetaWet);
+    return s;
+}
+
+std::optional<HullPoint> WaterlineSearch::sectionCrossing(double xs, bool port) const {
+    const SectionWaterline s = sectionWaterline(xs);
+    if (!s.hasCrossings()) return std::nullopt;
+    return port ? s.port : s.stbd;
+}
+
+HullPoint WaterlineSearch::endPoint(double xsStart, int direction) const {
+    // Fig. 9: section waterline points L, R; their midpoint M on the hull; the waterline on the
+    // line from M towards the end (constant theta); move the section there; repeat until the
+    // section stops moving.
+    const HullSurface& hull = *hull_.hull;
+    const double span = hull.xsMax() - hull.xsMin();
+    // The end section itself may be degenerate (stem line); its waterline is taken this close to it.
+    const double xsLast = (direction > 0 ? hull.xsMax() : hull.xsMin()) -
+                          direction * std::max(options_.tolerance, 1e-12 * span);
+    double xs = xsStart;
+    std::optional<HullPoint> lineCrossing;
+    for (int it = 0; it < kMaxEndIterations; ++it) {
+        const SectionWaterline s = sectionWaterline(xs);
+        if (s.anyWet && !s.anyDry)
+            throw std::runtime_error("waterline search: deck edge immersed " + at(xs) +
+                                     " (the whole section is under the free surface)");
+        if (!s.anyWet) {
+            // Stepped exactly onto the tip: the last line crossing is the end point.
+            if (lineCrossing) return *lineCrossing;
+            throw std::runtime_error("waterline search: section " + at(xs) + " is dry");
+        }
+        double thetaM = 0.5 * (s.portTheta + s.stbdTheta);
+        if (height(xs, thetaM) >= 0.0) thetaM = s.thetaWet;
+        double xsNext = xsLast;
+        lineCrossing.reset();
+        if (height(xsLast, thetaM) >= 0.0) {
+            lineCrossing = bisect(xsLast, thetaM, xs, thetaM);
+            xsNext = lineCrossing->xs;
+        }
+        if (std::abs(xsNext - xs) <= 10.0 * options_.tolerance) {
+            // L, R and the end point have met: on the line, or on the end section.
+            const HullPoint end = lineCrossing ? *lineCrossing : s.port;
+            checkOnShell(end);
+            return end;
+        }
+        xs = xsNext;
+    }
+    throw std::runtime_error("waterline search: the " +
+                             std::string(direction > 0 ? "fore" : "aft") +
+                             " end point did not converge in " + std::to_string(kMaxEndIterations) +
+                             " iterations");
+}
+
+void WaterlineSearch::checkOnShell(const HullPoint& p) const {
+    // The shell is theta in [port sheer, starboard sheer]; a crossing outside lies on the deck.
+    const HullSurface& hull = *hull_.hull;
+    const double slack = 1e-9;
+    if (p.theta < hull.portSheerTheta(p.xs) - slack)
+        throw std::runtime_error("waterline search: deck edge immersed on the port side " + at(p.xs));
+    if (p.theta > hull.starboardSheerTheta(p.xs) + slack)
+        throw std::runtime_error("waterline search: deck edge immersed on the starboard side " +
+                                 at(p.xs));
+}
+
+Waterlines WaterlineSearch::search() const {
+    const HullSurface& hull = *hull_.hull;
+    const double span = hull.xsMax() - hull.xsMin();
+    // A start section with a waterline: the one whose wet arc is deepest.
+    constexpr int kStartStations = 64;
+    bool anyWet = false, anyDry = false, anyAllWet = false;
+    double startXs = 0.0, deepest = 0.0;
+    bool haveStart = false;
+    for (int i = 1; i < kStartStations; ++i) {
+        const double xs = hull.xsMin() + span * i / kStartStations;
+        const SectionWaterline s = sectionWaterline(xs);
+        anyWet = anyWet || s.anyWet;
+        anyDry = anyDry || s.anyDry;
+        anyAllWet = anyAllWet || (s.anyWet && !s.anyDry);
+        if (s.hasCrossings()) {
+            const double depth = height(xs, s.thetaWet);
+            if (!haveStart || depth < deepest) startXs = xs, deepest = depth, haveStart = true;
+        }
+    }
+    if (!anyWet) throw std::runtime_error("waterline search: the hull is out of the water");
+    if (!anyDry) throw std::runtime_error("waterline search: the hull is fully submerged");
+    if (anyAllWet || !haveStart)
+        throw std::runtime_error("waterline search: deck edge immersed (sections entirely under water)");
+
+    Waterlines w;
+    w.fore = endPoint(startXs, +1);
+    w.aft = endPoint(startXs, -1);
+    const int n = options_.stations;
+    w.port.resize(n);
+    w.starboard.resize(n);
+    w.port.front() = w.starboard.front() = w.fore;
+    w.port.back() = w.starboard.back() = w.aft;
+    // Cosine spacing: stations crowd towards FP and AP where the waterline turns round the ends.
+    for (int i = 1; i + 1 < n; ++i) {
+        const double u = 0.5 * (1.0 - std::cos(kPi * i / (n - 1)));
+        const double xs = w.fore.xs + (w.aft.xs - w.fore.xs) * u;
+        const SectionWaterline s = sectionWaterline(xs);
+        if (s.anyWet && !s.anyDry)
+            throw std::runtime_error("waterline search: deck edge immersed " + at(xs));
+        if (!s.anyWet)
+            throw std::runtime_error("waterline search: the wetted surface is split, section " +
+                                     at(xs) + " between FP and AP is dry");
+        w.port[i] = s.port;
+        w.starboard[i] = s.stbd;
+        checkOnShell(s.port);
+        checkOnShell(s.stbd);
+    }
+    return w;
+}
+
+}  // namespace sailtank

@@ -1,0 +1,172 @@
+// WaterlineSearch (paper Figs. 8, 9): the waterline points and FP/AP found on a heeled, trimmed
+// Wigley in waves lie on both the analytic hull surface and the free surface; FP of a hull with
+// overhangs is the tip of the wetted surface; the failures name their reason.
+#include <gtest/gtest.h>
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+
+#include "WigleyReference.hpp"
+#include "solver/geometry/WaterlineSearch.hpp"
+
+using namespace sailtank;
+using sailtank::testing::WigleyReference;
+
+namespace {
+
+// A wave pattern of amplitude 0.01 L, oblique to the hull.
+double wavy(double x, double y) {
+    const double k = 2.0 * kPi / 0.5;
+    return 0.01 * std::sin(k * x + 0.4) * std::cos(0.5 * k * y + 0.2);
+}
+double flat(double, double) { return 0.0; }
+
+struct Errors {
+    double surface = 0.0, freeSurface = 0.0;
+};
+
+Errors measure(const Waterlines& w, const PlacedHull& placed, const FreeSurfaceHeight& h,
+               const WigleyReference& ref) {
+    Errors e;
+    auto check = [&](const HullPoint& p) {
+        e.freeSurface = std::max(e.freeSurface, std::abs(p.x.z() - h(p.x.x(), p.x.y())));
+        e.surface = std::max(e.surface, ref.residual(placed.attitude.toHull(p.x)));
+    };
+    for (const auto& p : w.port) check(p);
+    for (const auto& p : w.starboard) check(p);
+    check(w.fore);
+    check(w.aft);
+    return e;
+}
+
+}  // namespace
+
+TEST(WaterlineSearch, WigleyHeeledInWavesLiesOnBothSurfaces) {
+    const WigleyReference ref;
+    const HullSurface hull = HullSurface::wigley(ref.L, ref.B, ref.T, ref.F);
+    struct Case {
+        double heel_deg, trim_deg;
+        bool waves;
+    };
+    const Case cases[] = {{20, 0, true}, {0, 0, true},  {35, 0, true},
+                          {0, 3, true},  {0, -3, true}, {20, 2, false}, {-25, -2, true}};
+    std::printf("%6s %6s %6s %14s %14s %10s %10s %9s\n", "heel", "trim", "waves",
+                "hull dist [L]", "|z-h| [L]", "FP Xs", "AP Xs", "time [ms]");
+    for (const Case& c : cases) {
+        PlacedHull placed{&hull, Attitude::fromHeelTrimSinkage(degToRad(c.heel_deg),
+                                                               degToRad(c.trim_deg), 0.0)};
+        const FreeSurfaceHeight h = c.waves ? FreeSurfaceHeight(wavy) : FreeSurfaceHeight(flat);
+        const auto t0 = std::chrono::steady_clock::now();
+        const Waterlines w = WaterlineSearch(placed, h).search();
+        const double ms =
+            std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+        const Errors e = measure(w, placed, h, ref);
+        std::printf("%6.1f %6.1f %6d %14.3e %14.3e %10.6f %10.6f %9.1f\n", c.heel_deg, c.trim_deg,
+                    c.waves, e.surface, e.freeSurface, w.fore.xs, w.aft.xs, ms);
+        EXPECT_LT(e.surface, 1e-6 * ref.L);
+        EXPECT_LT(e.freeSurface, 1e-6 * ref.L);
+        // The Wigley's waterline ends on its stem and stern lines.
+        EXPECT_NEAR(w.fore.xs, hull.xsMax(), 1e-6 * ref.L);
+        EXPECT_NEAR(w.aft.xs, hull.xsMin(), 1e-6 * ref.L);
+        ASSERT_EQ(static_cast<int>(w.port.size()), WaterlineOptions{}.stations);
+        for (size_t i = 1; i + 1 < w.port.size(); ++i) {
+            // Port and starboard on their own sides, ordered from FP to AP.
+            EXPECT_GT(placed.attitude.toHull(w.port[i].x).y(), 0.0);
+            EXPECT_LT(placed.attitude.toHull(w.starboard[i].x).y(), 0.0);
+            EXPECT_LT(w.port[i].xs, w.port[i - 1].xs);
+        }
+    }
+}
+
+TEST(WaterlineSearch, UprightInCalmWaterFollowsTheDesignWaterline) {
+    const WigleyReference ref;
+    const HullSurface hull = HullSurface::wigley(ref.L, ref.B, ref.T, ref.F);
+    const PlacedHull placed{&hull, Attitude{}};
+    const Waterlines w = WaterlineSearch(placed, flat).search();
+    double worst = 0.0;
+    for (size_t i = 0; i < w.port.size(); ++i) {
+        worst = std::max(worst, std::abs(w.port[i].x.y() - ref.halfBeam(w.port[i].x.x())));
+        worst = std::max(worst, std::abs(w.starboard[i].x.y() + ref.halfBeam(w.port[i].x.x())));
+    }
+    std::printf("upright: worst |y - B/2 (1 - (2x/L)^2)| = %.3e m, FP (%.9f, %.2e, %.2e)\n", worst,
+                w.fore.x.x(), w.fore.x.y(), w.fore.x.z());
+    EXPECT_LT(worst, 1e-9);
+    EXPECT_LT((w.fore.x - Vec3(0.5, 0.0, 0.0)).norm(), 1e-9);
+    EXPECT_LT((w.aft.x - Vec3(-0.5, 0.0, 0.0)).norm(), 1e-9);
+}
+
+TEST(WaterlineSearch, TabulatedWigleyInWaves) {
+    const WigleyReference ref;
+    const HullSurface hull = HullSurface::fromSections(ref.sections(81, 96), "sampled Wigley");
+    const PlacedHull placed{&hull, Attitude::fromHeelTrimSinkage(degToRad(20.0), 0.0, 0.0)};
+    const Waterlines w = WaterlineSearch(placed, wavy).search();
+    const Errors e = measure(w, placed, wavy, ref);
+    std::printf("tabulated Wigley, heel 20: distance to the analytic hull %.3e L (table error), "
+                "|z - h| %.3e L\n", e.surface, e.freeSurface);
+    EXPECT_LT(e.freeSurface, 1e-6 * ref.L);
+    EXPECT_LT(e.surface, 3e-4 * ref.L);
+}
+
+// A canoe body with overhangs: the keel profile rises out of the water before the hull ends, so
+// FP and AP lie inside [xsMin, xsMax] where the section's wet arc shrinks to a point.
+TEST(WaterlineSearch, OverhangingEndsConvergeToTheTipOfTheWetArc) {
+    std::vector<SectionPoints> sections;
+    for (int i = 0; i <= 60; ++i) {
+        const double x = -0.65 + 1.3 * i / 60.0, q = x / 0.65;
+        const double zs = 0.12 + 0.02 * q * q, zk = -0.07 + 0.12 * q * q;
+        const double b = 0.12 * std::sqrt(1.0 - std::pow(x / 0.68, 2));
+        SectionPoints s;
+        for (int k = 0; k <= 48; ++k) {
+            const double u = kPi * k / 48.0;  // port sheer, keel, starboard sheer: a half ellipse
+            s.points.emplace_back(x, b * std::cos(u), zs - (zs - zk) * std::sin(u));
+        }
+        sections.push_back(std::move(s));
+    }
+    const HullSurface hull = HullSurface::fromSections(sections, "canoe body");
+    std::printf("%6s %12s %12s %12s %12s\n", "heel", "FP Xs", "AP Xs", "|z-h| [m]", "tip check");
+    for (double heel : {0.0, 20.0, 35.0}) {
+        const PlacedHull placed{&hull, Attitude::fromHeelTrimSinkage(degToRad(heel), 0.0, 0.0)};
+        const WaterlineSearch search(placed, wavy);
+        const Waterlines w = search.search();
+        double dz = 0.0;
+        for (const HullPoint* p : {&w.fore, &w.aft})
+            dz = std::max(dz, std::abs(p->x.z() - wavy(p->x.x(), p->x.y())));
+        for (const auto& p : w.port) dz = std::max(dz, std::abs(p.x.z() - wavy(p.x.x(), p.x.y())));
+        // Just beyond FP and AP the section is dry; just inside it has its two crossings.
+        const bool tips = !search.sectionCrossing(w.fore.xs + 1e-5, true) &&
+                          !search.sectionCrossing(w.aft.xs - 1e-5, true) &&
+                          search.sectionCrossing(w.fore.xs - 1e-3, true) &&
+                          search.sectionCrossing(w.aft.xs + 1e-3, false);
+        std::printf("%6.1f %12.6f %12.6f %12.3e %12s\n", heel, w.fore.xs, w.aft.xs, dz,
+                    tips ? "ok" : "WRONG");
+        EXPECT_LT(dz, 1e-6);
+        EXPECT_TRUE(tips);
+        EXPECT_LT(w.fore.xs, hull.xsMax() - 0.05);
+        EXPECT_GT(w.aft.xs, hull.xsMin() + 0.05);
+        // Port and starboard meet at FP: the crossings next to it close in on it.
+        EXPECT_LT((w.port[1].x - w.starboard[1].x).norm(), 0.02);
+    }
+}
+
+TEST(WaterlineSearch, FailuresNameTheirReason) {
+    const WigleyReference ref;
+    const HullSurface hull = HullSurface::wigley(ref.L, ref.B, ref.T, ref.F);
+    auto reason = [&](const Attitude& a) -> std::string {
+        try {
+            WaterlineSearch(PlacedHull{&hull, a}, flat).search();
+        } catch (const std::runtime_error& e) {
+            std::printf("  %s\n", e.what());
+            return e.what();
+        }
+        return "no error";
+    };
+    EXPECT_NE(reason(Attitude::fromHeelTrimSinkage(0, 0, -0.2)).find("out of the water"),
+              std::string::npos);
+    EXPECT_NE(reason(Attitude::fromHeelTrimSinkage(0, 0, 0.3)).find("fully submerged"),
+              std::string::npos);
+    EXPECT_NE(reason(Attitude::fromHeelTrimSinkage(degToRad(60.0), 0, 0)).find("deck edge immersed"),
+              std::string::npos);
+    EXPECT_NE(reason(Attitude::fromHeelTrimSinkage(0, degToRad(12.0), 0)).find("deck edge immersed"),
+              std::string::npos);
+}
