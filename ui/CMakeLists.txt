@@ -20,11 +20,11 @@ set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS
 configure_file(scene/ColourMapSources.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated/ColourMapSources.hpp @ONLY)
 
 add_library(sailtank_scene STATIC
-  scene/ColourMaps.cpp scene/ImageFiles.cpp scene/ResultDirectory.cpp scene/SurfacePolyData.cpp
-  scene/TankScene.cpp)
+  scene/ColourMaps.cpp scene/ImageFiles.cpp scene/ResultDirectory.cpp scene/SessionScene.cpp
+  scene/SurfacePolyData.cpp scene/TankScene.cpp)
 target_include_directories(sailtank_scene PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..
   PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
-target_link_libraries(sailtank_scene PUBLIC sailtank_solver ${VTK_LIBRARIES}
+target_link_libraries(sailtank_scene PUBLIC sailtank_app ${VTK_LIBRARIES}
   PRIVATE nlohmann_json::nlohmann_json)
 vtk_module_autoinit(TARGETS sailtank_scene MODULES ${VTK_LIBRARIES})
 
@@ -45,10 +45,21 @@ target_link_libraries(sailtank-render PRIVATE sailtank_headless)
 set_target_properties(sailtank-render PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 
 # --- Qt application ----------------------------------------------------------------------------
+# The run controller has no Qt (a candidate for app/): its own library.
+add_library(sailtank_run STATIC run/RunController.cpp)
+target_include_directories(sailtank_run PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
+target_link_libraries(sailtank_run PUBLIC Threads::Threads)
+
 set(CMAKE_AUTOMOC ON)
-add_library(sailtank_ui STATIC MainWindow.cpp MainWindow.hpp)
+add_library(sailtank_ui STATIC
+  MainWindow.cpp MainWindow.hpp
+  widgets/SessionForm.cpp widgets/SessionForm.hpp
+  widgets/TankView.cpp widgets/TankView.hpp
+  widgets/TimeHistoryPlot.cpp widgets/TimeHistoryPlot.hpp)
 target_include_directories(sailtank_ui PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
-target_link_libraries(sailtank_ui PUBLIC sailtank_app sailtank_scene Qt6::Widgets Qt6::OpenGLWidgets)
+target_link_libraries(sailtank_ui PUBLIC sailtank_app sailtank_scene sailtank_run Qt6::Widgets
+  Qt6::OpenGLWidgets)
+vtk_module_autoinit(TARGETS sailtank_ui MODULES ${VTK_LIBRARIES})
 
 add_executable(sailtank gui_main.cpp)
 target_link_libraries(sailtank PRIVATE sailtank_ui)

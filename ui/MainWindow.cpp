@@ -1,15 +1,504 @@
 #include "ui/MainWindow.hpp"
 
+#include <QAction>
+#include <QApplication>
+#include <QCloseEvent>
+#include <QDoubleSpinBox>
+#include <QFileDialog>
+#include <QFileInfo>
+#include <QFormLayout>
+#include <QGroupBox>
+#include <QHBoxLayout>
 #include <QLabel>
+#include <QMenu>
+#include <QMenuBar>
+#include <QMessageBox>
+#include <QProgressBar>
+#include <QPushButton>
+#include <QSettings>
+#include <QSplitter>
+#include <QStatusBar>
+#include <QVBoxLayout>
 
+#include "app/SessionError.hpp"
+#include "app/SessionFile.hpp"
+#include "app/SessionJson.hpp"
 #include "app/Version.hpp"
+#include "solver/core/Scales.hpp"
+#include "ui/scene/SessionScene.hpp"
+#include "ui/widgets/SessionForm.hpp"
+#include "ui/widgets/TankView.hpp"
+#include "ui/widgets/TimeHistoryPlot.hpp"
 
 namespace sailtank {
 
+namespace {
+
+constexpr int kMaxRecentFiles = 8;
+constexpr const char* kRecentFilesKey = "recentFiles";
+
+// The session fields behind the live controls.
+constexpr const char* kGpPointer = "/autopilot/gp";
+constexpr const char* kGdPointer = "/autopilot/gd";
+constexpr const char* kTargetHeadingPointer = "/autopilot/target_heading_deg";
+constexpr const char* kWindAnglePointer = "/wind/true_wind_angle_deg";
+constexpr const char* kWindSpeedKnotsPointer = "/wind/true_wind_speed_kn";
+constexpr const char* kWindSpeedMpsPointer = "/wind/true_wind_speed_mps";
+
+QDoubleSpinBox* liveSpinBox(const QString& name, double lo, double hi, double step, int decimals,
+                            const QString& suffix) {
+    auto* box = new QDoubleSpinBox;
+    box->setObjectName(name);
+    box->setRange(lo, hi);
+    box->setSingleStep(step);
+    box->setDecimals(decimals);
+    box->setSuffix(suffix);
+    box->setKeyboardTracking(false);  // one change per finished entry, not per keystroke
+    return box;
+}
+
+}  // namespace
+
 MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
-    setWindowTitle(QString::fromStdString(versionString()));
-    setCentralWidget(new QLabel(tr("sailtank virtual towing tank"), this));
-    resize(1280, 800);
+    controller_ = std::make_unique<RunController>(RunController::Callbacks{
+        [this](const RunSample& sample) {
+            QMetaObject::invokeMethod(this, [this, sample] { onSample(sample); },
+                                      Qt::QueuedConnection);
+        },
+        [this](RunController::State state, const std::string& message) {
+            const QString text = QString::fromStdString(message);
+            QMetaObject::invokeMethod(this, [this, state, text] { onRunState(state, text); },
+                                      Qt::QueuedConnection);
+        }});
+
+    form_ = new SessionForm;
+    form_->setMinimumWidth(340);
+    view_ = new TankView;
+    plot_ = new TimeHistoryPlot;
+
+    auto* right = new QSplitter(Qt::Vertical);
+    right->addWidget(view_);
+    right->addWidget(plot_);
+    right->setStretchFactor(0, 3);
+    right->setStretchFactor(1, 1);
+
+    auto* left = new QWidget;
+    auto* leftLayout = new QVBoxLayout(left);
+    leftLayout->setContentsMargins(0, 0, 0, 0);
+    leftLayout->addWidget(buildRunPanel());
+    leftLayout->addWidget(buildLivePanel());
+    leftLayout->addWidget(form_, 1);
+
+    auto* split = new QSplitter(Qt::Horizontal);
+    split->addWidget(left);
+    split->addWidget(right);
+    split->setStretchFactor(1, 1);
+    setCentralWidget(split);
+
+    buildMenus();
+    connect(form_, &SessionForm::edited, this, [this](const QString&) {
+        revalidate();
+        setModified(true);
+        updateLiveControls();
+    });
+    newSession();
+    updateRunButtons(RunController::State::Idle);
+    resize(1400, 900);
+}
+
+MainWindow::~MainWindow() { controller_->stop(); }
+
+void MainWindow::setSimulationFactory(SimulationFactory factory) { factory_ = std::move(factory); }
+
+QString MainWindow::sessionFile() const { return QString::fromStdString(file_.string()); }
+
+// ---- menus and panels ------------------------------------------------------------------------
+
+void MainWindow::buildMenus() {
+    QMenu* file = menuBar()->addMenu(tr("&File"));
+    file->addAction(tr("&New"), QKeySequence::New, this, [this] {
+        if (maybeDiscard()) newSession();
+    });
+    file->addAction(tr("&Open..."), QKeySequence::Open, this, &MainWindow::openDialog);
+    recentMenu_ = file->addMenu(tr("Open &Recent"));
+    saveAction_ = file->addAction(tr("&Save"), QKeySequence::Save, this, [this] { save(); });
+    file->addAction(tr("Save &As..."), QKeySequence::SaveAs, this, &MainWindow::saveAsDialog);
+    file->addSeparator();
+    file->addAction(tr("&Quit"), QKeySequence::Quit, this, &QWidget::close);
+    updateRecentMenu();
+
+    QMenu* viewMenu = menuBar()->addMenu(tr("&View"));
+    const std::pair<CameraView, const char*> views[] = {
+        {CameraView::Bow, "Bow"}, {CameraView::Stern, "Stern"}, {CameraView::Side, "Side"},
+        {CameraView::Plan, "Plan"}, {CameraView::Underwater, "Underwater"}};
+    int key = Qt::Key_1;
+    for (const auto& [v, name] : views) {
+        QAction* a = viewMenu->addAction(tr(name), this, [this, v = v] { view_->setView(v); });
+        a->setShortcut(QKeySequence(Qt::CTRL | static_cast<Qt::Key>(key++)));
+    }
+    viewMenu->addSeparator();
+    const std::pair<SceneField, const char*> fields[] = {
+        {SceneField::PressureCoefficient, "Colour by Cp"},
+        {SceneField::WaveHeight, "Colour by wave height"},
+        {SceneField::Speed, "Colour by flow speed"}};
+    for (const auto& [f, name] : fields)
+        viewMenu->addAction(tr(name), this, [this, f = f] {
+            view_->scene().setColouredField(f);
+            view_->refresh();
+        });
+
+    QMenu* plotMenu = menuBar()->addMenu(tr("&Plot"));
+    plotMenu->addAction(tr("Export &PNG..."), this, [this] {
+        const QString f = QFileDialog::getSaveFileName(this, tr("Export plot"), {}, "PNG (*.png)");
+        if (f.isEmpty()) return;
+        try {
+            plot_->exportPng(f);
+        } catch (const std::exception& e) {
+            showError(tr("Export failed"), e.what());
+        }
+    });
+    plotMenu->addAction(tr("Export &CSV..."), this, [this] {
+        const QString f = QFileDialog::getSaveFileName(this, tr("Export time histories"), {},
+                                                       "CSV (*.csv)");
+        if (f.isEmpty()) return;
+        try {
+            plot_->exportCsv(f);
+        } catch (const std::exception& e) {
+            showError(tr("Export failed"), e.what());
+        }
+    });
+}
+
+QWidget* MainWindow::buildRunPanel() {
+    auto* box = new QGroupBox(tr("Run"));
+    auto* layout = new QVBoxLayout(box);
+    auto* buttons = new QHBoxLayout;
+    runButton_ = new QPushButton(tr("Run"));
+    pauseButton_ = new QPushButton(tr("Pause"));
+    resumeButton_ = new QPushButton(tr("Resume"));
+    stopButton_ = new QPushButton(tr("Stop"));
+    stepButton_ = new QPushButton(tr("Step"));
+    for (QPushButton* b : {runButton_, pauseButton_, resumeButton_, stopButton_, stepButton_})
+        buttons->addWidget(b);
+    runButton_->setObjectName("run");
+    pauseButton_->setObjectName("pause");
+    resumeButton_->setObjectName("resume");
+    stopButton_->setObjectName("stop");
+    stepButton_->setObjectName("step");
+    connect(runButton_, &QPushButton::clicked, this, &MainWindow::run);
+    connect(pauseButton_, &QPushButton::clicked, this, [this] { controller_->pause(); });
+    connect(resumeButton_, &QPushButton::clicked, this, [this] { controller_->resume(); });
+    connect(stopButton_, &QPushButton::clicked, this, [this] { controller_->stop(); });
+    connect(stepButton_, &QPushButton::clicked, this, [this] { controller_->step(); });
+    layout->addLayout(buttons);
+    progress_ = new QProgressBar;
+    progress_->setRange(0, 1);
+    progress_->setValue(0);
+    layout->addWidget(progress_);
+    runStatus_ = new QLabel(tr("idle"));
+    runStatus_->setObjectName("runStatus");
+    layout->addWidget(runStatus_);
+    return box;
+}
+
+QWidget* MainWindow::buildLivePanel() {
+    auto* box = new QGroupBox(tr("Live controls"));
+    auto* form = new QFormLayout(box);
+    gp_ = liveSpinBox("liveGp", 0.0, 100.0, 0.1, 3, {});
+    gd_ = liveSpinBox("liveGd", 0.0, 100.0, 0.1, 3, {});
+    targetHeading_ = liveSpinBox("liveTargetHeading", -180.0, 180.0, 1.0, 1, " deg");
+    windSpeed_ = liveSpinBox("liveTrueWindSpeed", 0.0, 100.0, 0.5, 2, " kn");
+    windAngle_ = liveSpinBox("liveTrueWindAngle", 0.0, 180.0, 1.0, 1, " deg");
+    form->addRow(tr("rudder gain Gp [-]"), gp_);
+    form->addRow(tr("rudder gain Gd [-]"), gd_);
+    form->addRow(tr("target heading"), targetHeading_);
+    form->addRow(tr("true wind speed"), windSpeed_);
+    form->addRow(tr("true wind angle"), windAngle_);
+    for (QDoubleSpinBox* b : {gp_, gd_, targetHeading_, windSpeed_, windAngle_})
+        connect(b, &QDoubleSpinBox::valueChanged, this, &MainWindow::liveControlChanged);
+    return box;
+}
+
+// ---- files -----------------------------------------------------------------------------------
+
+void MainWindow::newSession() {
+    file_.clear();
+    session_ = Session{};
+    form_->setDocument(sessionToJson(session_));
+    revalidate();
+    loadDocumentIntoUi();
+    setModified(false);
+}
+
+bool MainWindow::openSession(const QString& file, bool force) {
+    if (!force && !maybeDiscard()) return false;
+    try {
+        LoadedSession loaded = loadSession(file.toStdString());
+        session_ = std::move(loaded.session);
+        file_ = std::filesystem::absolute(file.toStdString());
+        form_->setDocument(sessionToJson(session_));
+        invalidReason_.reset();
+        form_->showError({}, {});
+        loadDocumentIntoUi();
+        setModified(false);
+        addRecentFile(sessionFile());
+        statusBar()->showMessage(
+            loaded.warnings.empty()
+                ? tr("opened %1").arg(file)
+                : QString::fromStdString(loaded.warnings.front()),
+            8000);
+        return true;
+    } catch (const std::exception& e) {
+        showError(tr("Cannot open session"), e.what());
+        return false;
+    }
+}
+
+bool MainWindow::save() {
+    if (file_.empty()) {
+        saveAsDialog();
+        return !modified_;
+    }
+    return saveAs(sessionFile());
+}
+
+bool MainWindow::saveAs(const QString& file) {
+    if (invalidReason_) {
+        showError(tr("Cannot save"), tr("The session is not valid: %1").arg(*invalidReason_));
+        return false;
+    }
+    try {
+        saveSession(session_, file.toStdString());
+    } catch (const std::exception& e) {
+        showError(tr("Cannot save session"), e.what());
+        return false;
+    }
+    file_ = std::filesystem::absolute(file.toStdString());
+    setModified(false);
+    addRecentFile(sessionFile());
+    statusBar()->showMessage(tr("saved %1").arg(file), 5000);
+    return true;
+}
+
+void MainWindow::openDialog() {
+    const QString f = QFileDialog::getOpenFileName(this, tr("Open session"), {},
+                                                   tr("Sessions (*.json);;All files (*)"));
+    if (!f.isEmpty()) openSession(f);
+}
+
+void MainWindow::saveAsDialog() {
+    const QString f = QFileDialog::getSaveFileName(this, tr("Save session"), sessionFile(),
+                                                   tr("Sessions (*.json)"));
+    if (!f.isEmpty()) saveAs(f);
+}
+
+void MainWindow::addRecentFile(const QString& file) {
+    QSettings settings;
+    QStringList files = settings.value(kRecentFilesKey).toStringList();
+    files.removeAll(file);
+    files.prepend(file);
+    while (files.size() > kMaxRecentFiles) files.removeLast();
+    settings.setValue(kRecentFilesKey, files);
+    updateRecentMenu();
+}
+
+void MainWindow::updateRecentMenu() {
+    recentMenu_->clear();
+    const QStringList files = QSettings().value(kRecentFilesKey).toStringList();
+    for (const QString& f : files)
+        recentMenu_->addAction(QFileInfo(f).fileName(), this, [this, f] { openSession(f); })
+            ->setToolTip(f);
+    recentMenu_->setEnabled(!files.isEmpty());
+}
+
+bool MainWindow::maybeDiscard() {
+    if (!modified_) return true;
+    const auto answer = QMessageBox::warning(
+        this, tr("Unsaved changes"), tr("The session has unsaved changes."),
+        QMessageBox::Save | QMessageBox::Discard | QMessageBox::Cancel, QMessageBox::Save);
+    if (answer == QMessageBox::Save) return save();
+    return answer == QMessageBox::Discard;
+}
+
+void MainWindow::closeEvent(QCloseEvent* event) {
+    if (!maybeDiscard()) {
+        event->ignore();
+        return;
+    }
+    controller_->stop();
+    event->accept();
+}
+
+void MainWindow::showError(const QString& title, const QString& message) {
+    // Window-modal but not blocking: the event loop (and a test) goes on while it is shown.
+    auto* box = new QMessageBox(QMessageBox::Critical, title, message, QMessageBox::Ok, this);
+    box->setObjectName("errorDialog");
+    box->setAttribute(Qt::WA_DeleteOnClose);
+    box->open();
+    statusBar()->showMessage(message, 10000);
+    emit errorShown(message);
+}
+
+void MainWindow::setModified(bool modified) {
+    modified_ = modified;
+    const QString name = file_.empty() ? tr("untitled") : QString::fromStdString(file_.filename().string());
+    setWindowTitle(QString("%1%2 - %3").arg(name, modified ? "*" : "",
+                                           QString::fromStdString(versionString())));
+}
+
+// ---- session edits ---------------------------------------------------------------------------
+
+void MainWindow::revalidate() {
+    std::vector<std::string> warnings;
+    try {
+        session_ = sessionFromJson(form_->document(), file_.empty() ? "untitled" : file_, warnings);
+        invalidReason_.reset();
+        form_->showError({}, {});
+        updateScene();
+    } catch (const SessionError& e) {
+        invalidReason_ = QString::fromStdString(e.what());
+        form_->showError(e.location(), QString::fromStdString(e.expected()));
+    } catch (const std::exception& e) {
+        invalidReason_ = QString::fromStdString(e.what());
+        form_->showError({}, *invalidReason_);
+    }
+    saveAction_->setEnabled(!invalidReason_.has_value());
+}
+
+void MainWindow::loadDocumentIntoUi() {
+    updateLiveControls();
+    updateScene();
+    view_->setView(view_->view());
+}
+
+void MainWindow::updateScene() {
+    try {
+        view_->scene().setData(sessionSceneData(session_));
+        view_->scene().setCaption(session_.description);
+    } catch (const std::exception& e) {
+        view_->scene().setData({});
+        view_->scene().setCaption(std::string("no hull: ") + e.what());
+    }
+    view_->refresh();
+}
+
+void MainWindow::updateLiveControls() {
+    const auto& doc = form_->document();
+    auto number = [&](const char* pointer) -> std::optional<double> {
+        const nlohmann::ordered_json::json_pointer p(pointer);
+        if (!doc.contains(p) || !doc[p].is_number()) return std::nullopt;
+        return doc[p].get<double>();
+    };
+    updatingLive_ = true;
+    auto show = [&](QDoubleSpinBox* box, std::optional<double> v) {
+        box->setEnabled(v.has_value());
+        if (v) box->setValue(*v);
+    };
+    show(gp_, number(kGpPointer));
+    show(gd_, number(kGdPointer));
+    show(targetHeading_, number(kTargetHeadingPointer));
+    show(windAngle_, number(kWindAnglePointer));
+    if (auto kn = number(kWindSpeedKnotsPointer)) {
+        windSpeed_->setSuffix(" kn");
+        show(windSpeed_, kn);
+    } else {
+        windSpeed_->setSuffix(" m/s");
+        show(windSpeed_, number(kWindSpeedMpsPointer));
+    }
+    updatingLive_ = false;
+}
+
+void MainWindow::liveControlChanged() {
+    if (updatingLive_) return;
+    form_->setValue(kGpPointer, gp_->value());
+    form_->setValue(kGdPointer, gd_->value());
+    form_->setValue(kTargetHeadingPointer, targetHeading_->value());
+    form_->setValue(kWindAnglePointer, windAngle_->value());
+    const nlohmann::ordered_json::json_pointer kn(kWindSpeedKnotsPointer);
+    form_->setValue(form_->document().contains(kn) ? kWindSpeedKnotsPointer : kWindSpeedMpsPointer,
+                    windSpeed_->value());
+    revalidate();
+    setModified(true);
+    if (applyControls_ && !invalidReason_) {
+        const LiveControls controls = liveControls();
+        auto apply = applyControls_;
+        controller_->post([apply, controls] { apply(controls); });
+    }
+}
+
+LiveControls MainWindow::liveControls() const {
+    LiveControls c;
+    if (session_.autopilot) {
+        c.gp = session_.autopilot->gp;
+        c.gd = session_.autopilot->gd;
+        c.target_heading_deg = session_.autopilot->target_heading_deg;
+    }
+    if (session_.wind) {
+        c.true_wind_speed_mps = session_.wind->true_wind_speed.metresPerSecond(
+            session_.hull.reference_length_m, PhysicalConstants{}.gravity);
+        c.true_wind_angle_deg = session_.wind->true_wind_angle_deg;
+    }
+    return c;
+}
+
+// ---- running ---------------------------------------------------------------------------------
+
+void MainWindow::run() {
+    if (invalidReason_) {
+        showError(tr("Cannot run"), tr("The session is not valid: %1").arg(*invalidReason_));
+        return;
+    }
+    if (!factory_) {
+        showError(tr("Cannot run"), tr("No flow solver is available in this build yet."));
+        return;
+    }
+    SimulationRun simulation;
+    try {
+        simulation = factory_(session_);
+    } catch (const std::exception& e) {
+        showError(tr("Cannot run"), e.what());
+        return;
+    }
+    applyControls_ = simulation.applyControls;
+    plot_->clear();
+    progress_->setRange(0, static_cast<int>(std::max(1L, simulation.totalSteps)));
+    progress_->setValue(0);
+    controller_->start(std::move(simulation.step), simulation.totalSteps);
+    if (applyControls_) {
+        const LiveControls controls = liveControls();
+        auto apply = applyControls_;
+        controller_->post([apply, controls] { apply(controls); });
+    }
+}
+
+void MainWindow::onSample(const RunSample& sample) {
+    progress_->setValue(static_cast<int>(std::min<long>(sample.step, progress_->maximum())));
+    runStatus_->setText(tr("%1: step %2, t = %3 s")
+                            .arg(runStateName(controller_->state()))
+                            .arg(sample.step)
+                            .arg(sample.time_s, 0, 'f', 2));
+    std::vector<std::pair<QString, double>> values;
+    values.reserve(sample.values.size());
+    for (const auto& [name, v] : sample.values) values.emplace_back(QString::fromStdString(name), v);
+    plot_->addSample(sample.time_s, values);
+}
+
+void MainWindow::onRunState(RunController::State state, const QString& message) {
+    updateRunButtons(state);
+    runStatus_->setText(message.isEmpty() ? QString(runStateName(state))
+                                          : QString("%1: %2").arg(runStateName(state), message));
+    if (state == RunController::State::Failed) showError(tr("Run failed"), message);
+    emit runStateChanged(static_cast<int>(state));
+}
+
+void MainWindow::updateRunButtons(RunController::State state) {
+    using S = RunController::State;
+    const bool active = state == S::Running || state == S::Paused;
+    runButton_->setEnabled(!active);
+    pauseButton_->setEnabled(state == S::Running);
+    resumeButton_->setEnabled(state == S::Paused);
+    stepButton_->setEnabled(state == S::Paused);
+    stopButton_->setEnabled(active);
 }
 
 }  // namespace sailtank

@@ -1,12 +1,115 @@
 #pragma once
+// The main window: the session's sections as panels, the 3-D tank view, run controls with
+// progress, live controls (rudder gains, target heading, true wind) and live time-history plots.
+// It reacts to the session model (app/) and a RunController; it computes nothing itself.
 #include <QMainWindow>
 
+#include <filesystem>
+#include <functional>
+#include <memory>
+#include <optional>
+
+#include "app/Session.hpp"
+#include "ui/run/RunController.hpp"
+
+class QAction;
+class QDoubleSpinBox;
+class QLabel;
+class QMenu;
+class QProgressBar;
+class QPushButton;
+
 namespace sailtank {
+
+class SessionForm;
+class TankView;
+class TimeHistoryPlot;
+
+// Makes a run from a session; throws (the message is shown) when it cannot.
+using SimulationFactory = std::function<SimulationRun(const Session&)>;
 
 class MainWindow : public QMainWindow {
     Q_OBJECT
 public:
     explicit MainWindow(QWidget* parent = nullptr);
+    ~MainWindow() override;
+
+    // Without a factory Run reports that no solver is available in this build.
+    void setSimulationFactory(SimulationFactory factory);
+
+    // Loads a session; on failure shows the error (non-modal dialog, errorShown) and keeps the
+    // session that was open. Asks before discarding unsaved changes unless `force`.
+    bool openSession(const QString& file, bool force = false);
+    bool save();
+    bool saveAs(const QString& file);
+
+    bool isModified() const { return modified_; }
+    bool isValid() const { return !invalidReason_.has_value(); }
+    const Session& session() const { return session_; }
+    QString sessionFile() const;
+    SessionForm* sessionForm() const { return form_; }
+    TankView* tankView() const { return view_; }
+    TimeHistoryPlot* plot() const { return plot_; }
+    RunController::State runState() const { return controller_->state(); }
+
+signals:
+    void errorShown(const QString& message);
+    void runStateChanged(int state);  // a RunController::State
+
+protected:
+    void closeEvent(QCloseEvent* event) override;
+
+private:
+    void buildMenus();
+    QWidget* buildRunPanel();
+    QWidget* buildLivePanel();
+    void newSession();
+    void openDialog();
+    void saveAsDialog();
+    void addRecentFile(const QString& file);
+    void updateRecentMenu();
+    bool maybeDiscard();
+    void showError(const QString& title, const QString& message);
+    void setModified(bool modified);
+    void revalidate();  // the form's document through the session reader
+    void loadDocumentIntoUi();
+    void updateScene();
+    void updateLiveControls();
+    void liveControlChanged();
+    LiveControls liveControls() const;
+    void updateRunButtons(RunController::State state);
+
+    void run();
+    void onSample(const RunSample& sample);
+    void onRunState(RunController::State state, const QString& message);
+
+    Session session_;
+    std::filesystem::path file_;
+    bool modified_ = false;
+    std::optional<QString> invalidReason_;
+    SimulationFactory factory_;
+    std::function<void(const LiveControls&)> applyControls_;
+    bool updatingLive_ = false;
+
+    SessionForm* form_ = nullptr;
+    TankView* view_ = nullptr;
+    TimeHistoryPlot* plot_ = nullptr;
+    QMenu* recentMenu_ = nullptr;
+    QAction* saveAction_ = nullptr;
+    QPushButton* runButton_ = nullptr;
+    QPushButton* pauseButton_ = nullptr;
+    QPushButton* resumeButton_ = nullptr;
+    QPushButton* stopButton_ = nullptr;
+    QPushButton* stepButton_ = nullptr;
+    QProgressBar* progress_ = nullptr;
+    QLabel* runStatus_ = nullptr;
+    QDoubleSpinBox* gp_ = nullptr;
+    QDoubleSpinBox* gd_ = nullptr;
+    QDoubleSpinBox* targetHeading_ = nullptr;
+    QDoubleSpinBox* windSpeed_ = nullptr;
+    QDoubleSpinBox* windAngle_ = nullptr;
+    // Last: destroyed first, so no callback reaches a half-destroyed window.
+    std::unique_ptr<RunController> controller_;
 };
 
 }  // namespace sailtank

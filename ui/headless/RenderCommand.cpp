@@ -9,9 +9,11 @@
 
 #include <vtkImageData.h>
 
+#include "app/SessionFile.hpp"
 #include "ui/headless/OffscreenRender.hpp"
 #include "ui/scene/ImageFiles.hpp"
 #include "ui/scene/ResultDirectory.hpp"
+#include "ui/scene/SessionScene.hpp"
 #include "ui/scene/TankScene.hpp"
 
 namespace sailtank {
@@ -34,8 +36,9 @@ struct RenderOptions {
     fs::path out;
     int width = 1280;
     int height = 800;
-    CameraView view = CameraView::Bow;
-    SceneField field = SceneField::PressureCoefficient;
+    // Unset: from the session's view section, else the bow view coloured by Cp.
+    std::optional<CameraView> view;
+    std::optional<SceneField> field;
     std::optional<int> step;
     std::optional<ColourRange> range;
 };
@@ -98,9 +101,20 @@ RenderOptions parseRenderOptions(int argc, char** argv) {
     return o;
 }
 
-TankSceneData loadScene(const RenderOptions& o) {
+// A result directory as it is; a session file: its hull at its attitude on flat water, with
+// the session's view settings wherever the command line leaves them open.
+TankSceneData loadScene(RenderOptions& o) {
     if (fs::is_directory(o.input)) return readResultDirectory(o.input, o.step);
-    throw std::runtime_error(o.input.string() + ": not a result directory");
+    if (!fs::exists(o.input))
+        throw std::runtime_error(o.input.string() + ": no such session file or result directory");
+    if (o.step)
+        throw std::runtime_error(o.input.string() + ": --step needs a result directory");
+    const Session session = loadSession(o.input).session;
+    if (!o.view) o.view = sceneView(session.view.camera);
+    if (!o.field) o.field = sceneField(session.view.field);
+    if (!o.range && session.view.colour_range)
+        o.range = ColourRange{(*session.view.colour_range)[0], (*session.view.colour_range)[1]};
+    return sessionSceneData(session);
 }
 
 }  // namespace
@@ -115,17 +129,19 @@ int runRenderCommand(int argc, char** argv) {
     }
     try {
         const TankSceneData data = loadScene(options);
+        const CameraView view = options.view.value_or(CameraView::Bow);
+        const SceneField field = options.field.value_or(SceneField::PressureCoefficient);
         TankScene scene;
         scene.setData(data);
-        scene.setColouredField(options.field);
-        scene.setColourRange(options.field, options.range);
-        scene.setView(options.view);
+        scene.setColouredField(field);
+        scene.setColourRange(field, options.range);
+        scene.setView(view);
         auto image = renderOffscreen(scene, options.width, options.height);
         writePng(*image, options.out);
-        const ColourRange range = scene.colourRange(options.field);
+        const ColourRange range = scene.colourRange(field);
         std::cout << "wrote " << options.out.string() << " (" << options.width << "x"
-                  << options.height << ", view " << cameraViewName(options.view) << ", "
-                  << sceneFieldTitle(options.field) << " from " << range.min << " to "
+                  << options.height << ", view " << cameraViewName(view) << ", "
+                  << sceneFieldTitle(field) << " from " << range.min << " to "
                   << range.max << ")\n";
         return 0;
     } catch (const std::exception& e) {

@@ -18,7 +18,6 @@
 #include <vtkPolyData.h>
 #include <vtkPolyDataMapper.h>
 #include <vtkPolyDataNormals.h>
-#include <vtkProperty2D.h>
 #include <vtkProperty.h>
 #include <vtkRenderer.h>
 #include <vtkScalarBarActor.h>
@@ -67,7 +66,7 @@ struct ViewInfo {
 constexpr ViewInfo kViews[] = {
     {CameraView::Bow, "bow", {1.0, -0.55, 0.5}, {0.0, 0.0, 1.0}},
     {CameraView::Stern, "stern", {-1.0, -0.55, 0.5}, {0.0, 0.0, 1.0}},
-    {CameraView::Side, "side", {0.0, -1.0, 0.08}, {0.0, 0.0, 1.0}},
+    {CameraView::Side, "side", {0.0, -1.0, 0.0}, {0.0, 0.0, 1.0}},  // water edge-on
     {CameraView::Plan, "plan", {0.0, 0.0, 1.0}, {0.0, 1.0, 0.0}},
     {CameraView::Underwater, "underwater", {0.35, -1.0, -0.6}, {0.0, 0.0, 1.0}},
 };
@@ -208,9 +207,8 @@ struct TankScene::Pipeline {
         colourBar->SetBarRatio(0.25);
         colourBar->SetPosition(0.84, 0.08);
         colourBar->SetWidth(0.15);
-        colourBar->DrawBackgroundOn();  // labels stay legible over the coloured free surface
-        colourBar->GetBackgroundProperty()->SetColor(1.0, 1.0, 1.0);
-        colourBar->GetBackgroundProperty()->SetOpacity(0.75);
+        // No DrawBackground: in VTK 9.1 its translucent frame hides the bar and the labels
+        // unless some other prop (the section's arrows) was drawn before it.
         colourBar->SetHeight(0.80);
         colourBar->UnconstrainedFontSizeOn();
         for (vtkTextProperty* t : {colourBar->GetTitleTextProperty(),

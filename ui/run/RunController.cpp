@@ -1,0 +1,130 @@
+#include "ui/run/RunController.hpp"
+
+#include <exception>
+
+namespace sailtank {
+
+RunController::RunController(Callbacks callbacks) : callbacks_(std::move(callbacks)) {}
+
+RunController::~RunController() { stop(); }
+
+const char* runStateName(RunController::State state) {
+    switch (state) {
+        case RunController::State::Idle: return "idle";
+        case RunController::State::Running: return "running";
+        case RunController::State::Paused: return "paused";
+        case RunController::State::Finished: return "finished";
+        case RunController::State::Stopped: return "stopped";
+        case RunController::State::Failed: return "failed";
+    }
+    return "?";
+}
+
+void RunController::start(RunStepper stepper, long totalSteps, bool paused) {
+    stop();
+    stepper_ = std::move(stepper);
+    totalSteps_ = totalSteps;
+    {
+        std::lock_guard lock(mutex_);
+        stopRequested_ = false;
+        stepRequests_ = 0;
+        changes_.clear();
+    }
+    setState(paused ? State::Paused : State::Running);
+    worker_ = std::thread(&RunController::work, this);
+}
+
+void RunController::pause() {
+    {
+        std::lock_guard lock(mutex_);
+        if (state_ != State::Running) return;
+    }
+    setState(State::Paused);
+}
+
+void RunController::resume() {
+    {
+        std::lock_guard lock(mutex_);
+        if (state_ != State::Paused) return;
+    }
+    setState(State::Running);
+    wake_.notify_all();
+}
+
+void RunController::step() {
+    {
+        std::lock_guard lock(mutex_);
+        if (state_ != State::Paused) return;
+        ++stepRequests_;
+    }
+    wake_.notify_all();
+}
+
+void RunController::stop() {
+    {
+        std::lock_guard lock(mutex_);
+        stopRequested_ = true;
+    }
+    wake_.notify_all();
+    if (worker_.joinable()) worker_.join();
+}
+
+void RunController::post(std::function<void()> change) {
+    {
+        std::lock_guard lock(mutex_);
+        changes_.push_back(std::move(change));
+    }
+    wake_.notify_all();
+}
+
+RunController::State RunController::state() const {
+    std::lock_guard lock(mutex_);
+    return state_;
+}
+
+void RunController::setState(State s, const std::string& message) {
+    {
+        std::lock_guard lock(mutex_);
+        state_ = s;
+    }
+    if (callbacks_.stateChanged) callbacks_.stateChanged(s, message);
+}
+
+void RunController::work() {
+    for (;;) {
+        std::deque<std::function<void()>> changes;
+        {
+            std::unique_lock lock(mutex_);
+            wake_.wait(lock, [&] {
+                return stopRequested_ || state_ == State::Running || stepRequests_ > 0 ||
+                       !changes_.empty();
+            });
+            if (stopRequested_) break;
+            changes.swap(changes_);
+        }
+        for (auto& change : changes) change();
+        {
+            std::lock_guard lock(mutex_);
+            if (state_ == State::Paused) {
+                if (stepRequests_ == 0) continue;  // woken for a change only
+                --stepRequests_;
+            }
+        }
+        RunSample sample;
+        bool more = false;
+        try {
+            more = stepper_(sample);
+        } catch (const std::exception& e) {
+            setState(State::Failed, e.what());
+            return;
+        }
+        if (callbacks_.sample) callbacks_.sample(sample);
+        if (!more) {
+            setState(State::Finished);
+            return;
+        }
+    }
+    setState(State::Stopped);
+}
+
+}  // namespace sailtank

@@ -1,0 +1,90 @@
+#pragma once
+// Runs a simulation on a worker thread, one step at a time, with run / pause / resume / step /
+// stop. No Qt: the desktop reacts through callbacks (called on the worker thread), and a
+// headless driver could use it too (a candidate for app/ once the coupled solver lands).
+#include <condition_variable>
+#include <deque>
+#include <functional>
+#include <mutex>
+#include <string>
+#include <thread>
+#include <utility>
+#include <vector>
+
+namespace sailtank {
+
+// What one step reports for the live time-history plots: quantities with units in their names,
+// e.g. {"heel [deg]", 12.3}.
+struct RunSample {
+    long step = 0;
+    double time_s = 0.0;
+    std::vector<std::pair<std::string, double>> values;
+};
+
+// Advances the run by one step and fills the sample; returns false once the run is complete.
+// Throws to fail the run (the message is shown).
+using RunStepper = std::function<bool(RunSample&)>;
+
+class RunController {
+public:
+    enum class State { Idle, Running, Paused, Finished, Stopped, Failed };
+
+    struct Callbacks {
+        std::function<void(const RunSample&)> sample;                 // after every step
+        std::function<void(State, const std::string&)> stateChanged;  // message when Failed
+    };
+
+    explicit RunController(Callbacks callbacks);
+    ~RunController();  // stops a run and joins its thread
+    RunController(const RunController&) = delete;
+    RunController& operator=(const RunController&) = delete;
+
+    // Starts a new run (a previous, finished one is joined first); totalSteps > 0 for progress.
+    void start(RunStepper stepper, long totalSteps, bool paused = false);
+    void pause();
+    void resume();
+    void step();  // one step while paused
+    void stop();  // returns once the worker has ended
+    // A change (e.g. a new rudder gain) applied on the worker thread between two steps.
+    void post(std::function<void()> change);
+
+    State state() const;
+    long totalSteps() const { return totalSteps_; }
+
+private:
+    void work();
+    void setState(State s, const std::string& message = {});
+
+    Callbacks callbacks_;
+    RunStepper stepper_;
+    long totalSteps_ = 0;
+    mutable std::mutex mutex_;
+    std::condition_variable wake_;
+    State state_ = State::Idle;
+    int stepRequests_ = 0;
+    bool stopRequested_ = false;
+    std::deque<std::function<void()>> changes_;
+    std::thread worker_;
+};
+
+const char* runStateName(RunController::State state);
+
+// The values a user may change while a run goes on: the autopilot gains and target heading of
+// paper Eq. 23 and the true wind. SI, angles in degrees as in the session.
+struct LiveControls {
+    double gp = 0.0;
+    double gd = 0.0;
+    double target_heading_deg = 0.0;
+    double true_wind_speed_mps = 0.0;
+    double true_wind_angle_deg = 0.0;
+};
+
+// A run made from a session by whichever solver drives it: the stepper, how new live controls
+// reach it (called on the worker thread, between steps) and its length for the progress bar.
+struct SimulationRun {
+    RunStepper step;
+    std::function<void(const LiveControls&)> applyControls;
+    long totalSteps = 0;
+};
+
+}  // namespace sailtank

@@ -1,0 +1,26 @@
+#pragma once
+// The scene of a session before any flow is computed: its hull, placed at the session's
+// attitude, on a flat free surface (h = 0).
+#include "app/Session.hpp"
+#include "solver/geometry/HullSurface.hpp"
+#include "ui/scene/SceneData.hpp"
+#include "ui/scene/TankScene.hpp"
+
+namespace sailtank {
+
+// The hull surface as quads over (Xs, theta): `stations` along the axis, `girth` points once
+// round the closed section (shell and deck), in ground coordinates of `placed`.
+SurfaceMesh hullSurfaceMesh(const PlacedHull& placed, int stations = 81, int girth = 96);
+
+// z = 0 over a rectangle round the hull: one length ahead and behind, 0.75 length abeam.
+SurfaceMesh flatFreeSurfaceMesh(double xMin, double xMax, double yMin, double yMax, int nx, int ny);
+
+// The session's view section in scene terms; nullopt where the scene has no equivalent
+// (eddy viscosity is not drawn yet). "perspective" is the three-quarter bow view.
+CameraView sceneView(CameraPreset preset);
+std::optional<SceneField> sceneField(ViewField field);
+
+// Throws (SessionError for a hull file that cannot be read) when the hull cannot be built.
+TankSceneData sessionSceneData(const Session& session);
+
+}  // namespace sailtank
