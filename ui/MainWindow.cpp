@@ -188,7 +188,8 @@ QWidget* MainWindow::buildRunPanel() {
     connect(runButton_, &QPushButton::clicked, this, &MainWindow::run);
     connect(pauseButton_, &QPushButton::clicked, this, [this] { controller_->pause(); });
     connect(resumeButton_, &QPushButton::clicked, this, [this] { controller_->resume(); });
-    connect(stopButton_, &QPushButton::clicked, this, [this] { controller_->stop(); });
+    // Not stop(): the GUI thread must not wait for a long step to end.
+    connect(stopButton_, &QPushButton::clicked, this, [this] { controller_->requestStop(); });
     connect(stepButton_, &QPushButton::clicked, this, [this] { controller_->step(); });
     layout->addLayout(buttons);
     progress_ = new QProgressBar;
@@ -354,7 +355,7 @@ void MainWindow::revalidate() {
         session_ = sessionFromJson(form_->document(), file_.empty() ? "untitled" : file_, warnings);
         invalidReason_.reset();
         form_->showError({}, {});
-        updateScene();
+        if (!sceneHull_ || !(*sceneHull_ == session_.hull)) updateScene();
     } catch (const SessionError& e) {
         invalidReason_ = QString::fromStdString(e.what());
         form_->showError(e.location(), QString::fromStdString(e.expected()));
@@ -368,10 +369,20 @@ void MainWindow::revalidate() {
 void MainWindow::loadDocumentIntoUi() {
     updateLiveControls();
     updateScene();
-    view_->setView(view_->view());
+    // The session's view section: camera, coloured field and a fixed colour range.
+    TankScene& scene = view_->scene();
+    if (const auto field = sceneField(session_.view.field)) {
+        scene.setColouredField(*field);
+        const auto& range = session_.view.colour_range;
+        scene.setColourRange(*field, range && (*range)[1] > (*range)[0]
+                                         ? std::optional(ColourRange{(*range)[0], (*range)[1]})
+                                         : std::nullopt);
+    }
+    view_->setView(sceneView(session_.view.camera));
 }
 
 void MainWindow::updateScene() {
+    sceneHull_ = session_.hull;
     try {
         view_->scene().setData(sessionSceneData(session_));
         view_->scene().setCaption(session_.description);

@@ -87,6 +87,7 @@ private:
     std::filesystem::path file_;
     bool modified_ = false;
     std::optional<QString> invalidReason_;
+    std::optional<HullSpec> sceneHull_;  // the hull the 3-D view shows: rebuilt when it changes
     SimulationFactory factory_;
     std::function<void(const LiveControls&)> applyControls_;
     bool updatingLive_ = false;

@@ -1,9 +1,14 @@
 // sailtank: the desktop application. `sailtank [SESSION.json]`.
 #include <QApplication>
 #include <QCommandLineParser>
+#include <QTimer>
+
+#include <cstdio>
 
 #include "app/Version.hpp"
 #include "ui/MainWindow.hpp"
+#include "ui/widgets/SessionForm.hpp"
+#include "ui/widgets/TankView.hpp"
 
 int main(int argc, char** argv) {
     QApplication app(argc, argv);
@@ -15,11 +20,37 @@ int main(int argc, char** argv) {
     parser.addHelpOption();
     parser.addVersionOption();
     parser.addPositionalArgument("session", "Session file (.json) to open");
+    // For the README pictures (ui/screenshots.sh): the real window, grabbed once it is drawn.
+    const QCommandLineOption screenshot("screenshot", "Save a picture of the window and quit.",
+                                        "FILE.png");
+    const QCommandLineOption view("view", "Camera preset: bow, stern, side, plan, underwater.",
+                                  "NAME");
+    const QCommandLineOption tab("tab", "Session panel to show first (hull, mass, wind, ...).",
+                                 "NAME");
+    parser.addOption(screenshot);
+    parser.addOption(view);
+    parser.addOption(tab);
     parser.process(app);
 
     sailtank::MainWindow window;
     window.show();
     if (!parser.positionalArguments().isEmpty())
         window.openSession(parser.positionalArguments().first(), true);
+    if (parser.isSet(view)) {
+        const auto v = sailtank::cameraViewFromName(parser.value(view).toStdString());
+        if (!v) {
+            std::fprintf(stderr, "sailtank: --view: expected bow, stern, side, plan or underwater\n");
+            return 2;
+        }
+        window.tankView()->setView(*v);
+    }
+    if (parser.isSet(tab)) window.sessionForm()->showTab(parser.value(tab));
+    if (parser.isSet(screenshot)) {
+        const QString file = parser.value(screenshot);
+        QTimer::singleShot(1500, &window, [&window, file] {
+            const bool ok = window.grab().save(file, "PNG");
+            QCoreApplication::exit(ok ? 0 : 1);
+        });
+    }
     return app.exec();
 }

@@ -3,3 +3,18 @@ sailtank_add_test(test_ui_scene
   SOURCES test_tank_scene.cpp test_result_directory.cpp test_session_scene.cpp ImageRegression.cpp
   LIBS sailtank_headless
   LABELS ui)
+
+sailtank_add_test(test_ui_run
+  SOURCES test_run_controller.cpp
+  LIBS sailtank_run
+  LABELS ui)
+
+# The main window under Xvfb (QTest, not gtest: test discovery would need a display).
+add_executable(test_ui_main_window test_main_window.cpp)
+set_target_properties(test_ui_main_window PROPERTIES AUTOMOC ON)
+find_package(Qt6 REQUIRED COMPONENTS Test)
+target_link_libraries(test_ui_main_window PRIVATE sailtank_ui Qt6::Test)
+add_test(NAME ui.MainWindow
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/run_under_xvfb.sh $<TARGET_FILE:test_ui_main_window>)
+set_tests_properties(ui.MainWindow PROPERTIES LABELS ui TIMEOUT 120
+  ENVIRONMENT "QT_QPA_PLATFORM=xcb")

@@ -60,12 +60,16 @@ void RunController::step() {
     wake_.notify_all();
 }
 
-void RunController::stop() {
+void RunController::requestStop() {
     {
         std::lock_guard lock(mutex_);
         stopRequested_ = true;
     }
     wake_.notify_all();
+}
+
+void RunController::stop() {
+    requestStop();
     if (worker_.joinable()) worker_.join();
 }
 

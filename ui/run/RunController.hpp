@@ -44,7 +44,8 @@ public:
     void pause();
     void resume();
     void step();  // one step while paused
-    void stop();  // returns once the worker has ended
+    void requestStop();  // returns at once; the run ends after the step under way
+    void stop();         // returns once the worker has ended
     // A change (e.g. a new rudder gain) applied on the worker thread between two steps.
     void post(std::function<void()> change);
 

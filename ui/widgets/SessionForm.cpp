@@ -47,16 +47,18 @@ QString valueText(const Json& v) {
     return QString::fromStdString(v.dump());
 }
 
-// The text typed into a field as JSON, keeping the kind of the value it replaces.
-Json parseValue(const Json& old, const QString& text) {
+// The text typed into a field as JSON of the kind the field had when the session was loaded
+// (a number field stays a number field while "-" or "1e" is half typed).
+Json parseValue(Json::value_t kind, const QString& text) {
     const std::string s = text.trimmed().toStdString();
-    if (old.is_string()) return s;
-    if (old.is_boolean()) {
+    if (kind == Json::value_t::string) return s;
+    if (kind == Json::value_t::boolean) {
         if (s == "true") return true;
         if (s == "false") return false;
         return s;  // the reader names what is expected
     }
-    if (old.is_number() || old.is_null()) {
+    if (kind == Json::value_t::number_integer || kind == Json::value_t::number_unsigned ||
+        kind == Json::value_t::number_float || kind == Json::value_t::null) {
         long long i = 0;
         auto [e1, c1] = std::from_chars(s.data(), s.data() + s.size(), i);
         if (c1 == std::errc() && e1 == s.data() + s.size()) return i;
@@ -93,6 +95,7 @@ void SessionForm::setDocument(const Json& document) {
         page->deleteLater();
     }
     editors_.clear();
+    kinds_.clear();
     errorPointer_.clear();
     document_ = document;
 
@@ -152,6 +155,7 @@ QWidget* SessionForm::fieldEditor(const Json& value, const std::string& pointer)
     auto* edit = new QLineEdit(valueText(value));
     edit->setObjectName(QString::fromStdString(pointer));
     editors_[pointer] = edit;
+    kinds_[pointer] = value.type();
     // Every keystroke is checked (validation as you type), the reader being the judge.
     connect(edit, &QLineEdit::textEdited, this,
             [this, pointer](const QString& text) { commit(pointer, text); });
@@ -160,13 +164,19 @@ QWidget* SessionForm::fieldEditor(const Json& value, const std::string& pointer)
 
 void SessionForm::commit(const std::string& pointer, const QString& text) {
     const Json::json_pointer p(pointer);
-    document_[p] = parseValue(document_.contains(p) ? document_[p] : Json(), text);
+    const auto kind = kinds_.find(pointer);
+    document_[p] = parseValue(kind == kinds_.end() ? Json::value_t::null : kind->second, text);
     emit edited(QString::fromStdString(pointer));
 }
 
 void SessionForm::setValue(const std::string& pointer, const Json& value) {
     document_[Json::json_pointer(pointer)] = value;
     if (QLineEdit* edit = editor(pointer)) edit->setText(valueText(value));
+}
+
+void SessionForm::showTab(const QString& section) {
+    for (int i = 0; i < count(); ++i)
+        if (tabText(i) == section) setCurrentIndex(i);
 }
 
 QLineEdit* SessionForm::editor(const std::string& pointer) const {

@@ -30,6 +30,7 @@ public:
     // Marks the field at `pointer` (a JSON pointer) as wrong; an empty pointer clears the mark.
     void showError(const std::string& pointer, const QString& message);
     QLineEdit* editor(const std::string& pointer) const;
+    void showTab(const QString& section);  // the tab of a top-level section, by its key
 
     // "length_m" -> "length [m]", "true_wind_angle_deg" -> "true wind angle [deg]".
     static QString fieldLabel(const std::string& key);
@@ -44,6 +45,7 @@ private:
 
     nlohmann::ordered_json document_;
     std::map<std::string, QLineEdit*> editors_;
+    std::map<std::string, nlohmann::ordered_json::value_t> kinds_;
     std::string errorPointer_;
     QLabel* errorLabel_ = nullptr;
 };

@@ -1,0 +1,269 @@
+// The main window under Xvfb (QTest): open, edit, save, reopen; errors as dialogs that do not
+// block; validation as you type; unsaved changes; a run driven through the controller.
+#include <QFile>
+#include <QLineEdit>
+#include <QMessageBox>
+#include <QDoubleSpinBox>
+#include <QPushButton>
+#include <QSettings>
+#include <QSignalSpy>
+#include <QStandardPaths>
+#include <QTemporaryDir>
+#include <QTest>
+#include <QTimer>
+
+#include <atomic>
+#include <cmath>
+#include <memory>
+#include <thread>
+
+#include "TestSessions.hpp"
+#include "app/SessionFile.hpp"
+#include "ui/MainWindow.hpp"
+#include "ui/widgets/SessionForm.hpp"
+#include "ui/widgets/TankView.hpp"
+#include "ui/widgets/TimeHistoryPlot.hpp"
+
+using namespace sailtank;
+
+class MainWindowTest : public QObject {
+    Q_OBJECT
+
+private:
+    QTemporaryDir dir_;
+    QString path(const QString& name) const { return dir_.filePath(name); }
+    QString writeSession(const QString& name) const {
+        saveSession(testsession::heeledWigley(), path(name).toStdString());
+        return path(name);
+    }
+    // Closes the dialog Qt shows next (a blocking QMessageBox) with `button`.
+    static void answerNextMessageBox(QMessageBox::StandardButton button) {
+        QTimer::singleShot(100, [button] {
+            for (QWidget* w : QApplication::topLevelWidgets())
+                if (auto* box = qobject_cast<QMessageBox*>(w); box && box->isVisible())
+                    box->button(button)->click();
+        });
+    }
+
+private slots:
+    void initTestCase() {
+        QStandardPaths::setTestModeEnabled(true);  // QSettings away from the user's own
+        QCoreApplication::setOrganizationName("sailtank-test");
+        QCoreApplication::setApplicationName("sailtank-test");
+        QSettings().clear();
+        QVERIFY(dir_.isValid());
+    }
+
+    void editSaveReopenKeepsTheValues() {
+        const QString file = writeSession("edit.json");
+        MainWindow w;
+        w.show();
+        QVERIFY(w.openSession(file));
+        QVERIFY(!w.isModified());
+        auto* gp = w.findChild<QDoubleSpinBox*>("liveGp");
+        auto* twa = w.findChild<QDoubleSpinBox*>("liveTrueWindAngle");
+        QVERIFY(gp && twa && gp->isEnabled() && twa->isEnabled());
+        QCOMPARE(gp->value(), 3.75);
+        gp->setValue(2.5);
+        twa->setValue(52.0);
+        QVERIFY(w.isModified());
+        QVERIFY(w.windowTitle().contains('*'));
+        QVERIFY(w.isValid());
+        // The panel shows what the live control set.
+        QCOMPARE(w.sessionForm()->editor("/autopilot/gp")->text(), QString("2.5"));
+        QVERIFY(w.saveAs(path("edited.json")));
+        QVERIFY(!w.isModified());
+
+        MainWindow again;
+        QVERIFY(again.openSession(path("edited.json")));
+        QCOMPARE(again.session().autopilot->gp, 2.5);
+        QCOMPARE(again.session().wind->true_wind_angle_deg, 52.0);
+        QCOMPARE(again.findChild<QDoubleSpinBox*>("liveGp")->value(), 2.5);
+        QCOMPARE(again.findChild<QDoubleSpinBox*>("liveTrueWindAngle")->value(), 52.0);
+        // Everything else came back as it was.
+        Session expected = testsession::heeledWigley();
+        expected.autopilot->gp = 2.5;
+        expected.wind->true_wind_angle_deg = 52.0;
+        QVERIFY(again.session() == expected);
+        // And it is in the recent files.
+        QVERIFY(QSettings().value("recentFiles").toStringList().first().endsWith("edited.json"));
+    }
+
+    void typingIntoAPanelIsValidatedAsYouType() {
+        MainWindow w;
+        w.show();
+        QVERIFY(w.openSession(writeSession("typing.json")));
+        QLineEdit* beam = w.sessionForm()->editor("/hull/wigley/beam_m");
+        QVERIFY(beam != nullptr);
+        beam->selectAll();
+        QTest::keyClicks(beam, "-0.3");
+        QVERIFY(!w.isValid());
+        QVERIFY(beam->styleSheet().contains("background"));
+        QVERIFY(beam->toolTip().contains("> 0"));
+        QVERIFY(!w.saveAs(path("typing-bad.json")));  // refused, with a dialog
+        QVERIFY(!QFile::exists(path("typing-bad.json")));
+        // The error dialog is window-modal: close it before typing on.
+        auto* box = w.findChild<QMessageBox*>("errorDialog");
+        QVERIFY(box != nullptr);
+        box->button(QMessageBox::Ok)->click();
+        QTRY_VERIFY(w.findChild<QMessageBox*>("errorDialog") == nullptr);
+        beam->selectAll();
+        QTest::keyClicks(beam, "0.45");
+        QVERIFY2(w.isValid(), qPrintable(beam->text() + " / " + beam->toolTip()));
+        QVERIFY(beam->styleSheet().isEmpty());
+        QCOMPARE(std::get<WigleyHull>(w.session().hull.shape).beam_m, 0.45);
+        QVERIFY(w.isModified());
+    }
+
+    void malformedSessionShowsItsErrorAndTheWindowStaysUsable() {
+        QFile bad(path("bad.json"));
+        QVERIFY(bad.open(QIODevice::WriteOnly));
+        bad.write("{ \"format_version\": 2, \"hull\": ");
+        bad.close();
+        MainWindow w;
+        w.show();
+        QVERIFY(w.openSession(writeSession("good.json")));
+        QSignalSpy errors(&w, &MainWindow::errorShown);
+        QVERIFY(!w.openSession(path("bad.json")));
+        QCOMPARE(errors.count(), 1);
+        const QString message = errors.first().first().toString();
+        QVERIFY2(message.contains("bad.json") && message.contains("line"), qPrintable(message));
+        auto* box = w.findChild<QMessageBox*>("errorDialog");
+        QVERIFY(box != nullptr);
+        QVERIFY(box->isVisible());
+        QCOMPARE(box->text(), message);
+        box->button(QMessageBox::Ok)->click();
+        QTRY_VERIFY(w.findChild<QMessageBox*>("errorDialog") == nullptr);
+        // The good session is still open and editable.
+        QVERIFY(w.sessionFile().endsWith("good.json"));
+        w.findChild<QDoubleSpinBox*>("liveGd")->setValue(1.25);
+        QCOMPARE(w.session().autopilot->gd, 1.25);
+        QVERIFY(w.save());
+        QCOMPARE(loadSession(path("good.json").toStdString()).session.autopilot->gd, 1.25);
+    }
+
+    void unsavedChangesAreAskedAboutBeforeDiscarding() {
+        MainWindow w;
+        w.show();
+        QVERIFY(w.openSession(writeSession("first.json")));
+        w.findChild<QDoubleSpinBox*>("liveGp")->setValue(9.0);
+        const QString second = writeSession("second.json");
+        answerNextMessageBox(QMessageBox::Cancel);
+        QVERIFY(!w.openSession(second));
+        QVERIFY(w.sessionFile().endsWith("first.json"));
+        QCOMPARE(w.session().autopilot->gp, 9.0);
+        answerNextMessageBox(QMessageBox::Discard);
+        QVERIFY(w.openSession(second));
+        QVERIFY(w.sessionFile().endsWith("second.json"));
+        QCOMPARE(w.session().autopilot->gp, 3.75);
+        QCOMPARE(loadSession(path("first.json").toStdString()).session.autopilot->gp, 3.75);
+    }
+
+    void theViewDrawsTheHull() {
+        MainWindow w;
+        w.resize(1200, 800);
+        w.show();
+        QVERIFY(w.openSession(writeSession("view.json")));
+        QVERIFY(QTest::qWaitForWindowExposed(&w));
+        w.tankView()->setView(CameraView::Side);
+        const QImage image = w.tankView()->grabFramebuffer();
+        QVERIFY(!image.isNull());
+        // Not a black or empty frame: the background gradient and the hull differ in colour.
+        int distinct = 0;
+        QRgb first = image.pixel(0, 0);
+        for (int y = 0; y < image.height(); y += 7)
+            for (int x = 0; x < image.width(); x += 7)
+                if (image.pixel(x, y) != first) ++distinct;
+        qInfo("3-D view %dx%d: %d of %d sampled pixels differ from the corner", image.width(),
+              image.height(), distinct, (image.width() / 7 + 1) * (image.height() / 7 + 1));
+        QVERIFY(distinct > 500);
+        QVERIFY(qGray(image.pixel(image.width() / 2, image.height() / 2)) > 60);
+    }
+
+    void runPauseStepResumeStopDriveTheStepperAndThePlot() {
+        MainWindow w;
+        w.show();
+        QVERIFY(w.openSession(writeSession("run.json")));
+        auto gainSeen = std::make_shared<std::atomic<double>>(0.0);
+        // Step 25 waits for the gate, so that Pause is pressed while the run is surely going.
+        auto gate = std::make_shared<std::atomic<bool>>(false);
+        w.setSimulationFactory([gainSeen, gate](const Session& s) {
+            SimulationRun run;
+            auto k = std::make_shared<long>(0);
+            const double heel0 = s.hull.attitude.heel_deg;
+            // A damped roll decay, heel(t) = heel0 exp(-0.2 t) cos(2 t), sampled at 0.05 s.
+            run.step = [k, heel0, gainSeen, gate](RunSample& sample) {
+                ++*k;
+                while (*k == 25 && !gate->load())
+                    std::this_thread::sleep_for(std::chrono::milliseconds(1));
+                sample.step = *k;
+                sample.time_s = 0.05 * *k;
+                sample.values = {{"heel [deg]", heel0 * std::exp(-0.2 * sample.time_s) *
+                                                    std::cos(2.0 * sample.time_s)},
+                                 {"Gp [-]", gainSeen->load()}};
+                return *k < 400;
+            };
+            run.applyControls = [gainSeen](const LiveControls& c) { *gainSeen = c.gp; };
+            run.totalSteps = 400;
+            return run;
+        });
+        QSignalSpy states(&w, &MainWindow::runStateChanged);
+        w.findChild<QPushButton*>("run")->click();
+        QTRY_COMPARE(w.plot()->sampleCount(), 24);
+        QCOMPARE(gainSeen->load(), 3.75);  // the live controls reached the worker at start
+        w.findChild<QPushButton*>("pause")->click();
+        *gate = true;
+        QTRY_COMPARE(w.runState(), RunController::State::Paused);
+        QTRY_VERIFY(w.findChild<QPushButton*>("step")->isEnabled());
+        QTRY_COMPARE(w.plot()->sampleCount(), 25);  // the step under way when paused
+        QTest::qWait(50);
+        const int paused = w.plot()->sampleCount();
+        QCOMPARE(paused, 25);
+        w.findChild<QDoubleSpinBox*>("liveGp")->setValue(5.0);  // a live change while paused
+        w.findChild<QPushButton*>("step")->click();
+        QTRY_COMPARE(w.plot()->sampleCount(), paused + 1);
+        QCOMPARE(gainSeen->load(), 5.0);
+        w.findChild<QPushButton*>("resume")->click();
+        QTRY_COMPARE_WITH_TIMEOUT(w.runState(), RunController::State::Finished, 20000);
+        QTRY_COMPARE(w.plot()->sampleCount(), 400);
+        QVERIFY(w.findChild<QPushButton*>("run")->isEnabled());
+        QVERIFY(!w.findChild<QPushButton*>("stop")->isEnabled());
+        QCOMPARE(w.plot()->quantities(), QStringList({"heel [deg]", "Gp [-]"}));
+
+        // Export: the CSV has the header and one row per step; the PNG is written.
+        w.plot()->exportCsv(path("history.csv"));
+        QFile csv(path("history.csv"));
+        QVERIFY(csv.open(QIODevice::ReadOnly | QIODevice::Text));
+        const QStringList lines = QString(csv.readAll()).split('\n', Qt::SkipEmptyParts);
+        QCOMPARE(lines.size(), 401);
+        QCOMPARE(lines.first(), QString("time_s,\"heel [deg]\",\"Gp [-]\""));
+        const QStringList last = lines.last().split(',');
+        QCOMPARE(last[0].toDouble(), 20.0);
+        QVERIFY(std::abs(last[1].toDouble() - 15.0 * std::exp(-4.0) * std::cos(40.0)) < 1e-12);
+        w.plot()->exportPng(path("history.png"));
+        QVERIFY(QImage(path("history.png")).width() > 100);
+
+        // Run again and stop half-way.
+        *gate = false;
+        w.findChild<QPushButton*>("run")->click();
+        QTRY_COMPARE(w.plot()->sampleCount(), 24);
+        w.findChild<QPushButton*>("stop")->click();  // does not wait for the step at the gate
+        *gate = true;
+        QTRY_COMPARE(w.runState(), RunController::State::Stopped);
+        QVERIFY(w.plot()->sampleCount() < 400);
+    }
+
+    void runWithoutASolverSaysSo() {
+        MainWindow w;
+        w.show();
+        QVERIFY(w.openSession(writeSession("nosolver.json")));
+        QSignalSpy errors(&w, &MainWindow::errorShown);
+        w.findChild<QPushButton*>("run")->click();
+        QCOMPARE(errors.count(), 1);
+        QVERIFY(errors.first().first().toString().contains("solver"));
+        QCOMPARE(w.runState(), RunController::State::Idle);
+    }
+};
+
+QTEST_MAIN(MainWindowTest)
+#include "test_main_window.moc"

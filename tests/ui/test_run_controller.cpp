@@ -1,0 +1,170 @@
+// The run controller: a stepping callable on a worker thread with run, pause, step, resume,
+// stop, failure, and live changes applied between steps.
+#include <atomic>
+#include <cmath>
+#include <memory>
+#include <string>
+#include <chrono>
+#include <condition_variable>
+#include <cstdio>
+#include <mutex>
+#include <stdexcept>
+#include <thread>
+#include <vector>
+
+#include <gtest/gtest.h>
+
+#include "ui/run/RunController.hpp"
+
+namespace sailtank {
+namespace {
+
+using State = RunController::State;
+using namespace std::chrono_literals;
+
+// Records what the controller reports, and waits for a state with a timeout.
+struct Recorder {
+    std::mutex mutex;
+    std::condition_variable changed;
+    std::vector<RunSample> samples;
+    std::vector<State> states;
+    std::string message;
+
+    RunController::Callbacks callbacks() {
+        return {[this](const RunSample& s) {
+                    std::lock_guard lock(mutex);
+                    samples.push_back(s);
+                    changed.notify_all();
+                },
+                [this](State s, const std::string& m) {
+                    std::lock_guard lock(mutex);
+                    states.push_back(s);
+                    message = m;
+                    changed.notify_all();
+                }};
+    }
+    bool waitFor(State s) {
+        std::unique_lock lock(mutex);
+        return changed.wait_for(lock, 10s, [&] { return !states.empty() && states.back() == s; });
+    }
+    bool waitForSamples(std::size_t n) {
+        std::unique_lock lock(mutex);
+        return changed.wait_for(lock, 10s, [&] { return samples.size() >= n; });
+    }
+    std::size_t sampleCount() {
+        std::lock_guard lock(mutex);
+        return samples.size();
+    }
+};
+
+// Explicit Euler on dx/dt = -x with dt = 0.01 for n steps: x_n = (1 - dt)^n up to rounding.
+RunStepper decay(int n, std::atomic<double>* gain = nullptr) {
+    auto x = std::make_shared<double>(1.0);
+    auto k = std::make_shared<int>(0);
+    return [=](RunSample& s) {
+        *x += 0.01 * (-*x);
+        ++*k;
+        s.step = *k;
+        s.time_s = 0.01 * *k;
+        s.values = {{"x [-]", *x}};
+        if (gain != nullptr) s.values.push_back({"gain [-]", gain->load()});
+        return *k < n;
+    };
+}
+
+TEST(RunController, RunsToTheEndOnTheWorkerThread) {
+    Recorder r;
+    RunController c(r.callbacks());
+    c.start(decay(200), 200);
+    ASSERT_TRUE(r.waitFor(State::Finished));
+    ASSERT_EQ(r.sampleCount(), 200u);
+    const double x = r.samples.back().values[0].second;
+    const double exact = std::pow(0.99, 200);
+    std::printf("x after 200 steps %.15f, (0.99)^200 = %.15f, relative difference %.2e\n", x,
+                exact, std::abs(x - exact) / exact);
+    EXPECT_NEAR(x, exact, 1e-13 * exact);  // 200 roundings of x - 0.01 x: all steps were taken
+    EXPECT_EQ(r.samples.back().step, 200);
+}
+
+TEST(RunController, PauseStepResumeStop) {
+    Recorder r;
+    RunController c(r.callbacks());
+    c.start(decay(1000000), 0, /*paused=*/true);
+    ASSERT_TRUE(r.waitFor(State::Paused));
+    std::this_thread::sleep_for(20ms);
+    EXPECT_EQ(r.sampleCount(), 0u);  // paused: nothing runs
+    c.step();
+    c.step();
+    c.step();
+    ASSERT_TRUE(r.waitForSamples(3));
+    std::this_thread::sleep_for(20ms);
+    EXPECT_EQ(r.sampleCount(), 3u);  // exactly one step per request
+    c.resume();
+    ASSERT_TRUE(r.waitForSamples(50));
+    c.pause();
+    const std::size_t atPause = r.sampleCount();
+    std::this_thread::sleep_for(30ms);
+    EXPECT_LE(r.sampleCount(), atPause + 1);  // at most the step in progress
+    c.stop();
+    EXPECT_EQ(c.state(), State::Stopped);
+    std::printf("steps: 3 single, %zu in all when stopped\n", r.sampleCount());
+}
+
+TEST(RunController, AFailingStepFailsTheRunWithItsMessage) {
+    Recorder r;
+    RunController c(r.callbacks());
+    int calls = 0;
+    c.start(
+        [&](RunSample&) {
+            if (++calls == 5) throw std::runtime_error("pressure solver diverged at step 5");
+            return true;
+        },
+        0);
+    ASSERT_TRUE(r.waitFor(State::Failed));
+    EXPECT_EQ(r.message, "pressure solver diverged at step 5");
+    EXPECT_EQ(r.sampleCount(), 4u);
+}
+
+TEST(RunController, PostedChangesReachTheStepperBetweenSteps) {
+    Recorder r;
+    RunController c(r.callbacks());
+    std::atomic<double> gain{1.0};
+    c.start(decay(1000000, &gain), 0, /*paused=*/true);
+    ASSERT_TRUE(r.waitFor(State::Paused));
+    c.post([&] { gain = 3.75; });
+    c.step();
+    ASSERT_TRUE(r.waitForSamples(1));
+    EXPECT_EQ(r.samples[0].values[1].second, 3.75);
+    c.stop();
+}
+
+TEST(RunController, RequestStopReturnsWhileAStepIsUnderWay) {
+    Recorder r;
+    RunController c(r.callbacks());
+    std::atomic<bool> gate{false};
+    c.start(
+        [&](RunSample&) {
+            while (!gate) std::this_thread::sleep_for(1ms);
+            return true;
+        },
+        0);
+    ASSERT_TRUE(r.waitFor(State::Running));
+    c.requestStop();  // must not block on the step waiting at the gate
+    EXPECT_EQ(r.sampleCount(), 0u);
+    gate = true;
+    ASSERT_TRUE(r.waitFor(State::Stopped));
+    EXPECT_EQ(r.sampleCount(), 1u);  // the step under way completes, no further one starts
+}
+
+TEST(RunController, DestroyingARunningControllerStopsIt) {
+    Recorder r;
+    {
+        RunController c(r.callbacks());
+        c.start(decay(100000000), 0);
+        ASSERT_TRUE(r.waitForSamples(10));
+    }
+    EXPECT_EQ(r.states.back(), State::Stopped);
+}
+
+}  // namespace
+}  // namespace sailtank
