@@ -2,6 +2,7 @@
 // Hydrostatics of a hull at any attitude in a flat free surface z = 0 (ground frame), SI units.
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "solver/geometry/HullSurface.hpp"
@@ -16,7 +17,8 @@ struct HydrostaticResult {
     double vcb_m = 0.0;                     // hull-fixed Z of the centre of buoyancy
     double waterplaneArea_m2 = 0.0;
     Vec3 waterplaneCentroid = Vec3::Zero(); // ground frame, z = 0
-    double wettedArea_m2 = 0.0;
+    double wettedArea_m2 = 0.0;             // the Eq. 22 surface below z = 0 (end faces, if a
+                                            // hull file has any, are not part of it)
     double lwl_m = 0.0;
     double bwl_m = 0.0;
     double gmTransverse_m = 0.0;            // BM_T + KB - KG, with the CG given to compute()
@@ -29,6 +31,15 @@ struct HydrostaticsOptions {
     int girthPoints = 241; // and round each section
 };
 
+struct EquilibriumResult {
+    double sinkage_m = 0.0;
+    double trim_rad = 0.0;
+    double heel_rad = 0.0;
+    bool converged = false;
+    int iterations = 0;
+    std::string message;  // why it failed, if it did
+};
+
 class Hydrostatics {
 public:
     explicit Hydrostatics(const HullSurface& hull, HydrostaticsOptions options = {});
@@ -39,19 +50,27 @@ public:
     // equals `mass_kg` with the longitudinal centres aligned), CG hull-fixed.
     std::vector<double> gzCurve(const std::vector<double>& heel_rad, double mass_kg,
                                 const Vec3& centreOfGravity) const;
+    // Volume of the whole closed hull [m^3].
+    double totalVolume() const;
+    // As solveEquilibrium, with this hull and these options.
+    EquilibriumResult equilibrium(double mass_kg, const Vec3& centreOfGravity,
+                                  double heelingMoment_nm = 0.0,
+                                  std::optional<double> fixedHeel_rad = std::nullopt) const;
 
 private:
+    // Volume and CB; with surfaceTerms also waterplane, wetted area and GM.
+    HydrostaticResult integrate(const Attitude& attitude, const Vec3& cg, bool surfaceTerms) const;
+    std::pair<double, double> wettedRange(const Attitude& attitude) const;
+    bool stationWet(const Attitude& attitude, double xs) const;
+    Vec3 waterlineCrossing(const Attitude& attitude, double xs, int k, bool kWet) const;
+    // Newton on (sinkage, trim[, heel]) from `start` (sinkage, trim), or from the upright float.
+    EquilibriumResult balance(double mass_kg, const Vec3& cg, double heelingMoment_nm,
+                              std::optional<double> fixedHeel_rad,
+                              std::optional<Eigen::Vector2d> start) const;
+    double girthTheta(int k) const;
+
     const HullSurface* hull_;
     HydrostaticsOptions options_;
-};
-
-struct EquilibriumResult {
-    double sinkage_m = 0.0;
-    double trim_rad = 0.0;
-    double heel_rad = 0.0;
-    bool converged = false;
-    int iterations = 0;
-    std::string message;  // why it failed, if it did
 };
 
 // Free-floating equilibrium by Newton iteration: sinkage and trim (and heel, unless fixed) such
