@@ -1,2 +1,2 @@
 # sources of solver/geometry
-target_sources(sailtank_solver PRIVATE HullSurface.cpp WaterlineSearch.cpp Hydrostatics.cpp)
+target_sources(sailtank_solver PRIVATE HullSurface.cpp WaterlineSearch.cpp Hydrostatics.cpp HullFile.cpp)

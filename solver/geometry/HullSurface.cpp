@@ -2,6 +2,8 @@
 // second-order (blended quadratic) interpolation in Xs and theta; or the analytic Wigley hull.
 #include "solver/geometry/HullSurface.hpp"
 
+#include "solver/geometry/SectionRay.hpp"
+
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -183,23 +185,6 @@ bool starShaped(const Section2& s, double za) {
     return true;
 }
 
-// Crossing of the ray from a at direction d with segment [p, p + e]: the ray parameter, or -1.
-double rayHitsSegment(const Eigen::Vector2d& a, const Eigen::Vector2d& d, const Eigen::Vector2d& p,
-                      const Eigen::Vector2d& e) {
-    const Eigen::Vector2d ap = p - a;
-    const double den = d.x() * e.y() - d.y() * e.x();
-    const double scale = std::max(e.norm() + ap.norm(), 1e-300);
-    if (std::abs(den) <= 1e-14 * scale) {
-        // Parallel: if collinear with the ray, its far end counts.
-        if (std::abs(d.x() * ap.y() - d.y() * ap.x()) <= 1e-12 * scale)
-            return std::max({-1.0, ap.dot(d), (ap + e).dot(d)});
-        return -1.0;
-    }
-    const double t = (ap.x() * e.y() - ap.y() * e.x()) / den;
-    const double u = (ap.x() * d.y() - ap.y() * d.x()) / den;
-    return (t >= 0.0 && u >= -1e-12 && u <= 1.0 + 1e-12) ? t : -1.0;
-}
-
 // Radii of one section about (0, za) at angle theta: the shell polyline (port sheer, keel,
 // starboard sheer), continued straight past each sheer; and the deck line through the sheers.
 struct SectionRadii {
@@ -207,7 +192,7 @@ struct SectionRadii {
 };
 
 SectionRadii sectionRadii(const Section2& s, double za, double theta) {
-    const Eigen::Vector2d a(0.0, za), d(std::cos(theta), -std::sin(theta));
+    const Eigen::Vector2d a(0.0, za), d = rayDirection(theta);
     const auto& p = s.p;
     const size_t n = p.size();
     SectionRadii r;
@@ -243,7 +228,7 @@ SectionRadii sectionRadii(const Section2& s, double za, double theta) {
 }  // namespace
 
 HullSurface HullSurface::fromSections(const std::vector<SectionPoints>& sections,
-                                      std::string name) {
+                                      std::string name, std::optional<double> axisHeight) {
     if (sections.size() < 3) {
         std::ostringstream m;
         m << "hull '" << name << "': " << sections.size()
@@ -293,10 +278,22 @@ HullSurface HullSurface::fromSections(const std::vector<SectionPoints>& sections
     std::vector<double> mid(n);
     for (size_t i = 0; i < n; ++i) mid[i] = 0.5 * (secs[i].zKeel + secs[i].zTop);
     d->za = mid;
-    for (size_t i = 1; i + 1 < n; ++i) {
+    for (size_t i = 1; i + 1 < n && !axisHeight; ++i) {
         const double smooth = 0.25 * (mid[i - 1] + 2.0 * mid[i] + mid[i + 1]);
         if (smooth > secs[i].zKeel && smooth < secs[i].zTop && starShaped(secs[i], smooth))
             d->za[i] = smooth;
+    }
+    for (size_t i = 0; i < n && axisHeight; ++i) {
+        d->za[i] = *axisHeight;
+        const bool inside = secs[i].zTop == secs[i].zKeel ||
+                            (*axisHeight > secs[i].zKeel && *axisHeight < secs[i].zTop);
+        if (!inside || !starShaped(secs[i], *axisHeight)) {
+            std::ostringstream m;
+            m << "hull '" << d->name << "': section " << i << " (X = " << secs[i].x
+              << " m) is not star-shaped about the axis at Z = " << *axisHeight
+              << " m; expected an axis height that sees the whole section (or 'axis auto')";
+            throw std::runtime_error(m.str());
+        }
     }
     d->rShell.resize(n * kThetaNodes);
     d->rDeck.resize(n * kThetaNodes);

@@ -7,6 +7,7 @@
 // closed surface covers bottom, topsides and deck. r comes from the data points by second-order
 // interpolation in Xs and theta.
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -27,7 +28,10 @@ constexpr double kThetaDeckEnd = 3.0 * kPi / 2.0;
 class HullSurface {
 public:
     // From sections (any count >= 3, ordered by X). The deck closes each section between sheers.
-    static HullSurface fromSections(const std::vector<SectionPoints>& sections, std::string name);
+    // The axis runs midway between keel and sheer of each section (smoothed), or at a given
+    // constant height, which must see every section whole (star-shaped about it).
+    static HullSurface fromSections(const std::vector<SectionPoints>& sections, std::string name,
+                                    std::optional<double> axisHeight = std::nullopt);
     // Analytic Wigley hull y = (B/2)(1 - (2x/L)^2)(1 - (z/T)^2), -L/2 <= x <= L/2, -T <= z <= 0,
     // wall-sided above z = 0 up to the freeboard, flat deck; origin at midship on the design
     // waterline. r(Xs, theta) is evaluated exactly (closed-form ray/section intersection), with a
