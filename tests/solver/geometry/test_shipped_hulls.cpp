@@ -1,0 +1,126 @@
+// The hulls shipped in hulls/: the Wigley file against the analytic Wigley; the yachts' main
+// dimensions and hydrostatics against their class (sanity ranges), printed.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+
+#include "solver/core/Scales.hpp"
+#include "solver/geometry/HullFile.hpp"
+#include "solver/geometry/Hydrostatics.hpp"
+#include "solver/geometry/WaterlineSearch.hpp"
+
+using namespace sailtank;
+
+namespace {
+
+HullSurface shipped(const char* file) {
+    return loadHullFile(std::string(SAILTANK_SOURCE_DIR) + "/hulls/" + file);
+}
+
+struct Extent {
+    double loa, beam, depthBelowDwl;
+};
+
+Extent extent(const HullSurface& h) {
+    Extent e{h.xsMax() - h.xsMin(), 0.0, 0.0};
+    for (int i = 0; i <= 200; ++i)
+        for (int k = 0; k < 720; ++k) {
+            const Vec3 p = h.point(h.xsMin() + e.loa * i / 200.0, 2.0 * kPi * k / 720.0);
+            e.beam = std::max(e.beam, 2.0 * std::abs(p.y()));
+            e.depthBelowDwl = std::max(e.depthBelowDwl, -p.z());
+        }
+    return e;
+}
+
+// The smallest whole-degree heel at which the deck edge reaches the calm water.
+int deckImmersionHeel(const HullSurface& h) {
+    for (int d = 0; d <= 80; ++d) {
+        try {
+            WaterlineSearch(PlacedHull{&h, Attitude::fromHeelTrimSinkage(degToRad(d), 0, 0)},
+                            [](double, double) { return 0.0; })
+                .search();
+        } catch (const std::runtime_error&) {
+            return d;
+        }
+    }
+    return 90;
+}
+
+void report(const char* label, const HullSurface& h, const HydrostaticResult& r, const Extent& e) {
+    std::printf("%s (%s):\n  LOA %.3f m, beam %.3f m, canoe-body draft %.3f m\n"
+                "  LWL %.3f m, BWL %.3f m, volume %.4f m^3, displacement %.1f kg\n"
+                "  LCB %.3f m (%.2f %% LWL), VCB %.3f m, wetted %.3f m^2, waterplane %.3f m^2\n"
+                "  GM_T %.3f m, GM_L %.3f m (CG on the DWL at midship), deck edge in at %d deg\n",
+                label, h.name().c_str(), e.loa, e.beam, e.depthBelowDwl, r.lwl_m, r.bwl_m,
+                r.volume_m3, r.displacement_kg, r.lcb_m, 100.0 * r.lcb_m / r.lwl_m, r.vcb_m,
+                r.wettedArea_m2, r.waterplaneArea_m2, r.gmTransverse_m, r.gmLongitudinal_m,
+                deckImmersionHeel(h));
+}
+
+}  // namespace
+
+TEST(ShippedHulls, WigleyFileMatchesTheAnalyticHull) {
+    const HullSurface file = shipped("wigley.hull");
+    const HullSurface exact = HullSurface::wigley(4.0, 0.4, 0.25, 0.25);
+    const HydrostaticResult a = Hydrostatics(file).compute(Attitude{}, Vec3::Zero());
+    const HydrostaticResult b = Hydrostatics(exact).compute(Attitude{}, Vec3::Zero());
+    const double v = 4.0 / 9.0 * 4.0 * 0.4 * 0.25;
+    std::printf("wigley.hull: V %.6f (exact %.6f) S %.5f (analytic surface %.5f) Awp %.5f (exact "
+                "%.5f)\n", a.volume_m3, v, a.wettedArea_m2, b.wettedArea_m2, a.waterplaneArea_m2,
+                2.0 / 3.0 * 4.0 * 0.4);
+    EXPECT_NEAR(a.volume_m3 / v, 1.0, 0.005);
+    EXPECT_NEAR(a.wettedArea_m2 / b.wettedArea_m2, 1.0, 0.005);
+    EXPECT_NEAR(a.waterplaneArea_m2 / (2.0 / 3.0 * 4.0 * 0.4), 1.0, 0.005);
+    EXPECT_NEAR(a.lwl_m, 4.0, 1e-3);
+}
+
+TEST(ShippedHulls, IaccCanoeBodyIsInClass) {
+    const HullSurface h = shipped("iacc.hull");
+    const HydrostaticResult r = Hydrostatics(h).compute(Attitude{}, Vec3::Zero());
+    const Extent e = extent(h);
+    report("iacc.hull", h, r, e);
+    const double fn = knotsToMps(9.0) / std::sqrt(PhysicalConstants{}.gravity * r.lwl_m);
+    std::printf("  Fn at 9 kn: %.4f\n", fn);
+    EXPECT_NEAR(r.lwl_m, 17.8, 0.1);
+    EXPECT_NEAR(fn, 0.35, 0.002);
+    EXPECT_NEAR(e.loa, 24.0, 0.5);
+    EXPECT_GT(e.beam, 4.4);
+    EXPECT_LT(e.beam, 5.1);
+    EXPECT_GT(e.depthBelowDwl, 0.75);
+    EXPECT_LT(e.depthBelowDwl, 1.0);
+    // IACC boats displace about 24 t, some 19 t of it the lead bulb: the canoe body a little less.
+    EXPECT_GT(r.displacement_kg, 15000.0);
+    EXPECT_LT(r.displacement_kg, 25000.0);
+    EXPECT_LT(std::abs(r.lcb_m), 0.03 * r.lwl_m);
+    EXPECT_GT(r.gmTransverse_m, 0.0);
+    EXPECT_GE(deckImmersionHeel(h), 28);
+    // Heeled, the overhangs lengthen the waterline.
+    const Waterlines w = WaterlineSearch(PlacedHull{&h, Attitude::fromHeelTrimSinkage(degToRad(20), 0, 0)},
+                                         [](double, double) { return 0.0; })
+                             .search();
+    std::printf("  heel 20: FP x %.3f m, AP x %.3f m (upright: +-8.9 m)\n", w.fore.x.x(), w.aft.x.x());
+    EXPECT_GT(w.fore.x.x() - w.aft.x.x(), r.lwl_m);
+    // Righting arm of the canoe body, CG 0.5 m below the DWL (the bulb's share is not included).
+    const std::vector<double> heel = {degToRad(10), degToRad(20), degToRad(30), degToRad(45)};
+    const std::vector<double> gz = Hydrostatics(h).gzCurve(heel, r.displacement_kg, Vec3(r.lcb_m, 0, -0.5));
+    for (size_t i = 0; i < heel.size(); ++i) {
+        std::printf("  GZ(%2.0f deg) = %.3f m\n", radToDeg(heel[i]), gz[i]);
+        EXPECT_GT(gz[i], 0.0);
+    }
+}
+
+TEST(ShippedHulls, CruiserRacerIsInClass) {
+    const HullSurface h = shipped("cruiser-racer.hull");
+    const HydrostaticResult r = Hydrostatics(h).compute(Attitude{}, Vec3::Zero());
+    const Extent e = extent(h);
+    report("cruiser-racer.hull", h, r, e);
+    EXPECT_NEAR(r.lwl_m, 10.0, 0.1);
+    EXPECT_GT(e.beam, 3.0);
+    EXPECT_LT(e.beam, 3.8);
+    EXPECT_GT(r.displacement_kg, 4000.0);
+    EXPECT_LT(r.displacement_kg, 9000.0);
+    EXPECT_LT(std::abs(r.lcb_m), 0.03 * r.lwl_m);
+    EXPECT_GT(r.gmTransverse_m, 0.0);
+    EXPECT_GE(deckImmersionHeel(h), 28);
+}
