@@ -299,8 +299,7 @@ HullSurface hullFromMesh(const std::vector<Triangle>& mesh, std::string name,
         for (int k = 0; k < conversion.rayAngles; ++k)
             angles.push_back(kThetaDeckStart + 2.0 * kPi * k / conversion.rayAngles);
         auto thetaOf = [&](const Eigen::Vector2d& p) {
-            double t = std::atan2(a.y() - p.y(), p.x() - a.x());
-            return t < kThetaDeckStart ? t + 2.0 * kPi : t;
+            return wrapTheta(std::atan2(a.y() - p.y(), p.x() - a.x()));
         };
         for (const auto& s : segs) angles.push_back(thetaOf(s.first)), angles.push_back(thetaOf(s.second));
         std::sort(angles.begin(), angles.end());

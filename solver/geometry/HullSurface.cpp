@@ -19,13 +19,6 @@ constexpr double kTwoPi = 2.0 * kPi;
 // Angles of one section table: uniform, periodic over the closed parametrisation.
 constexpr int kThetaNodes = 720;
 
-// Map any angle into [kThetaDeckStart, kThetaDeckEnd).
-double wrapTheta(double theta) {
-    double t = std::fmod(theta - kThetaDeckStart, kTwoPi);
-    if (t < 0.0) t += kTwoPi;
-    return kThetaDeckStart + t;
-}
-
 // Second-order interpolation weights on x in [n_i, n_{i+1}]: the average of the quadratics
 // through (i-1, i, i+1) and (i, i+1, i+2), weighted linearly by position in the interval, so
 // that the interpolant passes through the data and is continuous (C1 on uniform nodes).

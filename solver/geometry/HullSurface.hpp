@@ -6,6 +6,7 @@
 // section: -pi/2 deck centre, 0 port, pi/2 keel, pi starboard, 3pi/2 deck centre again, so one
 // closed surface covers bottom, topsides and deck. r comes from the data points by second-order
 // interpolation in Xs and theta.
+#include <cmath>
 #include <memory>
 #include <optional>
 #include <string>
@@ -24,6 +25,12 @@ struct SectionPoints {
 // theta range of the closed parametrisation.
 constexpr double kThetaDeckStart = -kPi / 2.0;
 constexpr double kThetaDeckEnd = 3.0 * kPi / 2.0;
+// Any angle mapped into [kThetaDeckStart, kThetaDeckEnd).
+inline double wrapTheta(double theta) {
+    double t = std::fmod(theta - kThetaDeckStart, 2.0 * kPi);
+    if (t < 0.0) t += 2.0 * kPi;
+    return kThetaDeckStart + t;
+}
 
 class HullSurface {
 public:

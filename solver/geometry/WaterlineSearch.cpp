@@ -15,12 +15,7 @@ constexpr int kGirthSamples = 192;  // sampling round a section to bracket its c
 constexpr int kMaxEndIterations = 200;
 
 // An angle in [0, 2 pi).
-double positiveAngle(double a) {
-    double t = std::fmod(a, kTwoPi);
-    return t < 0.0 ? t + kTwoPi : t;
-}
-
-double wrapTheta(double theta) { return kThetaDeckStart + positiveAngle(theta - kThetaDeckStart); }
+double positiveAngle(double a) { return wrapTheta(a + kThetaDeckStart) - kThetaDeckStart; }
 
 std::string at(double xs) {
     std::ostringstream s;

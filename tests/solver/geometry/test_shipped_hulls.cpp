@@ -75,35 +75,46 @@ TEST(ShippedHulls, WigleyFileMatchesTheAnalyticHull) {
     EXPECT_NEAR(a.lwl_m, 4.0, 1e-3);
 }
 
-TEST(ShippedHulls, IaccCanoeBodyIsInClass) {
-    const HullSurface h = shipped("iacc.hull");
+// Class ranges of a yacht canoe body; prints its particulars.
+struct ClassRanges {
+    double lwl, beamMin, beamMax, draftMin, draftMax, massMin, massMax;
+};
+
+HydrostaticResult expectInClass(const char* file, const HullSurface& h, const ClassRanges& c) {
     const HydrostaticResult r = Hydrostatics(h).compute(Attitude{}, Vec3::Zero());
     const Extent e = extent(h);
-    report("iacc.hull", h, r, e);
+    report(file, h, r, e);
+    EXPECT_NEAR(r.lwl_m, c.lwl, 0.01 * c.lwl);
+    EXPECT_GT(e.beam, c.beamMin);
+    EXPECT_LT(e.beam, c.beamMax);
+    EXPECT_GT(e.depthBelowDwl, c.draftMin);
+    EXPECT_LT(e.depthBelowDwl, c.draftMax);
+    EXPECT_GT(r.displacement_kg, c.massMin);
+    EXPECT_LT(r.displacement_kg, c.massMax);
+    EXPECT_LT(std::abs(r.lcb_m), 0.03 * r.lwl_m);  // near midship
+    EXPECT_GT(r.gmTransverse_m, 0.0);
+    EXPECT_GE(deckImmersionHeel(h), 28);  // sails at 20-25 deg with the deck edge dry
+    return r;
+}
+
+TEST(ShippedHulls, IaccCanoeBodyIsInClass) {
+    const HullSurface h = shipped("iacc.hull");
+    // IACC boats displace about 24 t, some 19 t of it the lead bulb: the canoe body a little less.
+    const HydrostaticResult r =
+        expectInClass("iacc.hull", h, {17.8, 4.4, 5.1, 0.75, 1.0, 15000.0, 25000.0});
+    EXPECT_NEAR(extent(h).loa, 24.0, 0.5);
     const double fn = knotsToMps(9.0) / std::sqrt(PhysicalConstants{}.gravity * r.lwl_m);
     std::printf("  Fn at 9 kn: %.4f\n", fn);
-    EXPECT_NEAR(r.lwl_m, 17.8, 0.1);
     EXPECT_NEAR(fn, 0.35, 0.002);
-    EXPECT_NEAR(e.loa, 24.0, 0.5);
-    EXPECT_GT(e.beam, 4.4);
-    EXPECT_LT(e.beam, 5.1);
-    EXPECT_GT(e.depthBelowDwl, 0.75);
-    EXPECT_LT(e.depthBelowDwl, 1.0);
-    // IACC boats displace about 24 t, some 19 t of it the lead bulb: the canoe body a little less.
-    EXPECT_GT(r.displacement_kg, 15000.0);
-    EXPECT_LT(r.displacement_kg, 25000.0);
-    EXPECT_LT(std::abs(r.lcb_m), 0.03 * r.lwl_m);
-    EXPECT_GT(r.gmTransverse_m, 0.0);
-    EXPECT_GE(deckImmersionHeel(h), 28);
     // Heeled, the overhangs lengthen the waterline.
-    const Waterlines w = WaterlineSearch(PlacedHull{&h, Attitude::fromHeelTrimSinkage(degToRad(20), 0, 0)},
-                                         [](double, double) { return 0.0; })
-                             .search();
+    const PlacedHull heeled{&h, Attitude::fromHeelTrimSinkage(degToRad(20), 0, 0)};
+    const Waterlines w = WaterlineSearch(heeled, [](double, double) { return 0.0; }).search();
     std::printf("  heel 20: FP x %.3f m, AP x %.3f m (upright: +-8.9 m)\n", w.fore.x.x(), w.aft.x.x());
     EXPECT_GT(w.fore.x.x() - w.aft.x.x(), r.lwl_m);
     // Righting arm of the canoe body, CG 0.5 m below the DWL (the bulb's share is not included).
     const std::vector<double> heel = {degToRad(10), degToRad(20), degToRad(30), degToRad(45)};
-    const std::vector<double> gz = Hydrostatics(h).gzCurve(heel, r.displacement_kg, Vec3(r.lcb_m, 0, -0.5));
+    const std::vector<double> gz =
+        Hydrostatics(h).gzCurve(heel, r.displacement_kg, Vec3(r.lcb_m, 0, -0.5));
     for (size_t i = 0; i < heel.size(); ++i) {
         std::printf("  GZ(%2.0f deg) = %.3f m\n", radToDeg(heel[i]), gz[i]);
         EXPECT_GT(gz[i], 0.0);
@@ -111,16 +122,6 @@ TEST(ShippedHulls, IaccCanoeBodyIsInClass) {
 }
 
 TEST(ShippedHulls, CruiserRacerIsInClass) {
-    const HullSurface h = shipped("cruiser-racer.hull");
-    const HydrostaticResult r = Hydrostatics(h).compute(Attitude{}, Vec3::Zero());
-    const Extent e = extent(h);
-    report("cruiser-racer.hull", h, r, e);
-    EXPECT_NEAR(r.lwl_m, 10.0, 0.1);
-    EXPECT_GT(e.beam, 3.0);
-    EXPECT_LT(e.beam, 3.8);
-    EXPECT_GT(r.displacement_kg, 4000.0);
-    EXPECT_LT(r.displacement_kg, 9000.0);
-    EXPECT_LT(std::abs(r.lcb_m), 0.03 * r.lwl_m);
-    EXPECT_GT(r.gmTransverse_m, 0.0);
-    EXPECT_GE(deckImmersionHeel(h), 28);
+    expectInClass("cruiser-racer.hull", shipped("cruiser-racer.hull"),
+                  {10.0, 3.0, 3.8, 0.4, 0.8, 4000.0, 9000.0});
 }
