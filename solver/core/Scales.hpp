@@ -1,7 +1,8 @@
 #pragma once
 // Reference scales: the one place where SI quantities become the flow solver's non-dimensional
 // (L, U) ones and back. Inside the flow solver lengths are x/L, velocities u/U, time t U/L and
-// the kinematic pressure P = p/(rho U^2) - z/Fn^2 (paper Eq. 3).
+// the kinematic pressure P = p/(rho U^2) + z/Fn^2 (paper Eq. 3, with z up): gravity folded into P,
+// so P = 0 in still water and P = h/Fn^2 on the free surface (Eq. 10), p = rho U^2 (P - z/Fn^2).
 #include <cmath>
 
 namespace sailtank {

@@ -1,1 +1,1 @@
-target_sources(sailtank_solver PRIVATE MichellWaveResistance.cpp FreeSurface.cpp)
+target_sources(sailtank_solver PRIVATE MichellWaveResistance.cpp FreeSurface.cpp HullLoads.cpp)
