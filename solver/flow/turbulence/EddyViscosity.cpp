@@ -1,0 +1,171 @@
+#include "solver/flow/turbulence/EddyViscosity.hpp"
+
+#include <algorithm>
+#include <array>
+#include <limits>
+#include <stdexcept>
+#include <string>
+
+namespace sailtank::turbulence {
+
+namespace {
+
+constexpr double kInfinity = std::numeric_limits<double>::infinity();
+
+std::array<int, 3> extents(const StructuredGrid& g) { return {g.ni(), g.nj(), g.nk()}; }
+int dirA(int d) { return d == 0 ? 1 : 0; }
+int dirB(int d) { return d == 2 ? 1 : 2; }
+
+GridIndex toGridIndex(const std::array<int, 3>& idx) { return {idx[0], idx[1], idx[2]}; }
+
+void requireSize(std::size_t got, std::size_t expected, const char* what) {
+    if (got != expected)
+        throw std::invalid_argument(std::string("computeEddyViscosity: ") + what + " has " +
+                                    std::to_string(got) + " entries, expected " +
+                                    std::to_string(expected));
+}
+
+}  // namespace
+
+TurbulenceModel parseTurbulenceModel(std::string_view name) {
+    for (TurbulenceModel m : {TurbulenceModel::laminar, TurbulenceModel::baldwinLomax,
+                              TurbulenceModel::smagorinsky, TurbulenceModel::hybrid})
+        if (name == turbulenceModelName(m)) return m;
+    throw std::invalid_argument("numerics.turbulence_model: '" + std::string(name) +
+                                "' is not one of laminar, baldwin_lomax, smagorinsky, hybrid");
+}
+
+std::string_view turbulenceModelName(TurbulenceModel model) {
+    switch (model) {
+        case TurbulenceModel::laminar: return "laminar";
+        case TurbulenceModel::baldwinLomax: return "baldwin_lomax";
+        case TurbulenceModel::smagorinsky: return "smagorinsky";
+        case TurbulenceModel::hybrid: return "hybrid";
+    }
+    return "laminar";
+}
+
+int WallSide::lineLength(const StructuredGrid& g) const { return extents(g)[direction]; }
+int WallSide::faceCountA(const StructuredGrid& g) const { return extents(g)[dirA(direction)]; }
+int WallSide::faceCountB(const StructuredGrid& g) const { return extents(g)[dirB(direction)]; }
+std::size_t WallSide::faceCount(const StructuredGrid& g) const {
+    return std::size_t(faceCountA(g)) * faceCountB(g);
+}
+
+GridIndex WallSide::cell(const StructuredGrid& g, int ia, int ib, int m) const {
+    std::array<int, 3> idx{};
+    idx[dirA(direction)] = ia;
+    idx[dirB(direction)] = ib;
+    idx[direction] = atMaxIndex ? lineLength(g) - 1 - m : m;
+    return toGridIndex(idx);
+}
+
+GridIndex WallSide::face(const StructuredGrid& g, int ia, int ib) const {
+    std::array<int, 3> idx{};
+    idx[dirA(direction)] = ia;
+    idx[dirB(direction)] = ib;
+    idx[direction] = atMaxIndex ? lineLength(g) : 0;
+    return toGridIndex(idx);
+}
+
+double minimumSpacing(const StructuredGrid& g, int i, int j, int k) {
+    double delta = kInfinity;
+    for (int d = 0; d < 3; ++d) {
+        const Vec3 lo = g.faceCentre(d, i, j, k);
+        const Vec3 hi = g.faceCentre(d, i + (d == 0), j + (d == 1), k + (d == 2));
+        delta = std::min(delta, (hi - lo).norm());
+    }
+    return delta;
+}
+
+EddyViscosityField computeEddyViscosity(const StructuredGrid& grid, const WallSide& wall,
+                                        const std::vector<Mat3>& gradU,
+                                        const std::vector<Vec3>& velocity,
+                                        const std::vector<Vec3>& wallVelocity, double reynolds,
+                                        const TurbulenceOptions& options) {
+    if (wall.direction < 0 || wall.direction > 2)
+        throw std::invalid_argument("computeEddyViscosity: wall direction " +
+                                    std::to_string(wall.direction) + ", expected 0, 1 or 2");
+    if (!(reynolds > 0.0))
+        throw std::invalid_argument("computeEddyViscosity: Re = " + std::to_string(reynolds) +
+                                    ", expected > 0");
+    const std::size_t nCells = grid.cellCount(), nFaces = wall.faceCount(grid);
+    requireSize(gradU.size(), nCells, "the velocity gradient");
+    requireSize(velocity.size(), nCells, "the velocity");
+    requireSize(wallVelocity.size(), nFaces, "the wall velocity");
+    if (!wall.isWall.empty()) requireSize(wall.isWall.size(), nFaces, "the wall mask");
+    const TurbulenceModel model = options.model;
+    if (model == TurbulenceModel::hybrid) options.stations.validate();
+
+    EddyViscosityField out;
+    out.nuT.assign(nCells, 0.0);
+    out.wallDistance.assign(nCells, 0.0);
+    out.yPlus.assign(nCells, kInfinity);
+    out.frictionVelocity.assign(nFaces, 0.0);
+
+    const bool needBL = model == TurbulenceModel::baldwinLomax || model == TurbulenceModel::hybrid;
+    const bool needSGS = model == TurbulenceModel::smagorinsky || model == TurbulenceModel::hybrid;
+    const int nLine = wall.lineLength(grid), nA = wall.faceCountA(grid);
+    const long long nLines = static_cast<long long>(nFaces);
+
+#pragma omp parallel
+    {
+        std::vector<double> y(nLine), vort(nLine), speed(nLine), nuBL(nLine);
+        std::vector<std::size_t> cellOf(nLine);
+#pragma omp for schedule(static)
+        for (long long line = 0; line < nLines; ++line) {
+            const int ia = int(line % nA), ib = int(line / nA);
+            const bool isWall = wall.isWall.empty() || wall.isWall[line] != 0;
+            const GridIndex f = wall.face(grid, ia, ib);
+            const Vec3 fc = grid.faceCentre(wall.direction, f.i, f.j, f.k);
+            const Vec3 area = grid.faceArea(wall.direction, f.i, f.j, f.k);
+            const double areaNorm = area.norm();
+            const Vec3 normal = areaNorm > 0.0 ? Vec3(area / areaNorm) : Vec3::Zero();
+            const Vec3 uWall = wallVelocity[line];
+
+            for (int m = 0; m < nLine; ++m) {
+                const GridIndex c = wall.cell(grid, ia, ib, m);
+                const std::size_t ci = grid.cellIndex(c.i, c.j, c.k);
+                cellOf[m] = ci;
+                const Vec3 r = grid.centre(c.i, c.j, c.k) - fc;
+                y[m] = areaNorm > 0.0 ? std::abs(r.dot(normal)) : r.norm();
+                speed[m] = (velocity[ci] - uWall).norm();
+                vort[m] = vorticityMagnitude(gradU[ci]);
+                out.wallDistance[ci] = y[m];
+            }
+            double uTau = 0.0;
+            if (isWall && nLine > 0) {
+                const Vec3 rel = velocity[cellOf[0]] - uWall;
+                const Vec3 tangential = rel - rel.dot(normal) * normal;
+                uTau = frictionVelocity(tangential.norm(), y[0], reynolds, options.wallLaw);
+                out.frictionVelocity[line] = uTau;
+                for (int m = 0; m < nLine; ++m) out.yPlus[cellOf[m]] = yPlus(y[m], uTau, reynolds);
+            }
+            if (needBL && isWall) baldwinLomax(y, vort, speed, uTau, reynolds, options.baldwinLomax, nuBL);
+            else std::fill(nuBL.begin(), nuBL.end(), 0.0);
+
+            for (int m = 0; m < nLine; ++m) {
+                const std::size_t ci = cellOf[m];
+                double nuSGS = 0.0;
+                if (needSGS) {
+                    const GridIndex c = wall.cell(grid, ia, ib, m);
+                    nuSGS = smagorinskyViscosity(minimumSpacing(grid, c.i, c.j, c.k),
+                                                 strainRateMagnitude(gradU[ci]), out.yPlus[ci],
+                                                 options.smagorinsky);
+                }
+                switch (model) {
+                    case TurbulenceModel::laminar: break;
+                    case TurbulenceModel::baldwinLomax: out.nuT[ci] = nuBL[m]; break;
+                    case TurbulenceModel::smagorinsky: out.nuT[ci] = nuSGS; break;
+                    case TurbulenceModel::hybrid:
+                        out.nuT[ci] = options.stations.eddyViscosity(
+                            options.stations.axis.dot(grid.centres()[ci]), nuBL[m], nuSGS);
+                        break;
+                }
+            }
+        }
+    }
+    return out;
+}
+
+}  // namespace sailtank::turbulence
