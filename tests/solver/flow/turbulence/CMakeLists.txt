@@ -1,3 +1,4 @@
 # tests of solver/flow/turbulence
 sailtank_add_test(test_smagorinsky SOURCES test_smagorinsky.cpp LIBS sailtank_solver LABELS flow)
 sailtank_add_test(test_baldwin_lomax SOURCES test_baldwin_lomax.cpp LIBS sailtank_solver LABELS flow)
+sailtank_add_test(test_hybrid_blending SOURCES test_hybrid_blending.cpp LIBS sailtank_solver LABELS flow)
