@@ -1,0 +1,158 @@
+// Skin friction of a flat plate, turbulent from the leading edge as the paper assumes from x_FP,
+// with the Baldwin-Lomax closure: the thin-layer (boundary-layer) equations
+//   u du/dx + v du/dy = d/dy[(1/Re + nu_t) du/dy],  du/dx + dv/dy = 0,
+// marched implicitly in x from x = 1e-5 L, with nu_t from baldwinLomax() and the friction velocity
+// from frictionVelocity() at every station, as the flow solver calls them. Compared:
+//  - local c_f with the Coles-Fernholz relation c_f = 2 [ln(Re_theta)/0.384 + 4.127]^-2 at the
+//    same Re_theta >= 2000 (the model's equilibrium layer, free of the leading-edge history);
+//  - the plate's C_F = 2 theta(L) with the flat-plate friction lines: between Hughes (1952),
+//    0.066/(log10 Re - 2.03)^2, and Schoenherr (1932), 0.242/sqrt(C_F) = log10(Re C_F);
+//  - C_F with the ITTC-1957 line at Re 1e7 (within 10 %). At Re 1e6 the ITTC line, a model-ship
+//    correlation line made steeper than the flat-plate lines at low Re, lies 6 % above Schoenherr;
+//    the ratio is printed there, not asserted (see the report);
+//  - the momentum balance: int_0^L c_f dx = 2 theta(L).
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <vector>
+
+#include "solver/core/Scales.hpp"
+#include "solver/flow/turbulence/EddyViscosity.hpp"
+
+using namespace sailtank;
+using namespace sailtank::turbulence;
+
+namespace {
+
+struct FlatPlateResult {
+    double dragCoefficient = 0.0;    // 2 theta at x = L
+    double integratedFriction = 0.0;  // int_0^L c_f dx
+    double firstCellYPlus = 0.0;      // at x = L
+    double worstColesFernholz = 0.0;  // largest |c_f / c_f,Coles-Fernholz - 1| at Re_theta >= 2000
+};
+
+double momentumThickness(const std::vector<double>& y, const std::vector<double>& u) {
+    double theta = 0.0;
+    for (std::size_t j = 1; j < y.size(); ++j)
+        theta += 0.5 * (u[j] * (1 - u[j]) + u[j - 1] * (1 - u[j - 1])) * (y[j] - y[j - 1]);
+    return theta;
+}
+
+double colesFernholz(double reTheta) { return 2.0 / std::pow(std::log(reTheta) / 0.384 + 4.127, 2); }
+double hughes1952(double re) { return 0.066 / std::pow(std::log10(re) - 2.03, 2); }
+double schoenherr(double re) {
+    double lo = 1e-4, hi = 1e-1;  // 0.242/sqrt(C) - log10(Re C) decreases with C
+    for (int it = 0; it < 100; ++it) {
+        const double c = std::sqrt(lo * hi);
+        if (0.242 / std::sqrt(c) > std::log10(re * c)) lo = c;
+        else hi = c;
+    }
+    return std::sqrt(lo * hi);
+}
+
+// Thomas algorithm: a[j] u[j-1] + b[j] u[j] + c[j] u[j+1] = d[j], j = 1..n-2; u[0], u[n-1] given.
+void solveTridiagonal(const std::vector<double>& a, std::vector<double> b, const std::vector<double>& c,
+                      std::vector<double> d, std::vector<double>& u) {
+    const std::size_t n = u.size();
+    d[1] -= a[1] * u[0];
+    d[n - 2] -= c[n - 2] * u[n - 1];
+    for (std::size_t j = 2; j + 1 < n; ++j) {
+        const double w = a[j] / b[j - 1];
+        b[j] -= w * c[j - 1];
+        d[j] -= w * d[j - 1];
+    }
+    u[n - 2] = d[n - 2] / b[n - 2];
+    for (std::size_t j = n - 3; j >= 1; --j) u[j] = (d[j] - c[j] * u[j + 1]) / b[j];
+}
+
+FlatPlateResult marchFlatPlate(double re, bool print, double growth = 1.04, int steps = 3000) {
+    // Wall-normal nodes: first spacing y+ ~ 0.5 at the trailing edge, growing by `growth`, to 4 delta(L).
+    const double height = 4.0 * 0.37 * std::pow(re, -0.2);
+    std::vector<double> y{0.0};
+    for (double h = 0.5 / (0.04 * re); y.back() < height; h *= growth) y.push_back(y.back() + h);
+    const std::size_t n = y.size();
+    std::vector<double> u(n, 1.0), v(n, 0.0), nuT(n, 0.0);
+    u[0] = 0.0;
+    const BaldwinLomaxConstants blc;
+    std::vector<double> yIn(y.begin() + 1, y.end() - 1), vort(n - 2), speed(n - 2), nuIn(n - 2);
+
+    // Stations: geometric in x from x0 = 1e-5 to 1.
+    const double x0 = 1e-5, ratio = std::pow(1.0 / x0, 1.0 / steps);
+    double x = x0, cfPrev = 0.0, xPrev = 0.0, integral = 0.0, worstColes = 0.0;
+    std::vector<double> a(n), b(n), c(n), d(n), uOld(n);
+    if (print) std::printf("      Re_x      c_f      Re_theta   Coles-Fernholz  y1+\n");
+    for (int s = 1; s <= steps; ++s) {
+        const double xn = x0 * std::pow(ratio, s), dx = xn - x;
+        uOld = u;
+        const std::vector<double> vOld = v;
+        for (int picard = 0; picard < 2; ++picard) {
+            // Lagged coefficients: mean of the old and current iterate.
+            for (std::size_t j = 1; j + 1 < n; ++j) {
+                const double uc = 0.5 * (uOld[j] + u[j]), vc = 0.5 * (vOld[j] + v[j]);
+                const double hm = y[j] - y[j - 1], hp = y[j + 1] - y[j], hc = 0.5 * (hm + hp);
+                const double nuM = 1.0 / re + 0.5 * (nuT[j] + nuT[j - 1]);
+                const double nuP = 1.0 / re + 0.5 * (nuT[j] + nuT[j + 1]);
+                a[j] = -vc / (hm + hp) - nuM / (hm * hc);
+                c[j] = vc / (hm + hp) - nuP / (hp * hc);
+                b[j] = uc / dx + nuM / (hm * hc) + nuP / (hp * hc);
+                d[j] = uc / dx * uOld[j];
+            }
+            solveTridiagonal(a, b, c, d, u);
+            for (std::size_t j = 1; j < n; ++j)
+                v[j] = v[j - 1] - (y[j] - y[j - 1]) * 0.5 * ((u[j] - uOld[j]) + (u[j - 1] - uOld[j - 1])) / dx;
+            // Baldwin-Lomax on the wall-normal line of nodes, as on a grid line of cells.
+            for (std::size_t j = 1; j + 1 < n; ++j) {
+                vort[j - 1] = std::abs(u[j + 1] - u[j - 1]) / (y[j + 1] - y[j - 1]);
+                speed[j - 1] = u[j];
+            }
+            const double uTau = frictionVelocity(u[1], y[1], re);
+            baldwinLomax(yIn, vort, speed, uTau, re, blc, nuIn);
+            for (std::size_t j = 1; j + 1 < n; ++j) nuT[j] = nuIn[j - 1];
+        }
+        x = xn;
+        const double cf = 2.0 / re * u[1] / y[1];
+        integral += 0.5 * (cf + cfPrev) * (x - xPrev);
+        cfPrev = cf;
+        xPrev = x;
+        const double reTheta = momentumThickness(y, u) * re, cfColes = colesFernholz(reTheta);
+        if (reTheta >= 2000.0) worstColes = std::max(worstColes, std::abs(cf / cfColes - 1.0));
+        if (print && s % (steps / 10) == 0)
+            std::printf("%10.3e  %.4e  %8.0f   %.4e      %.2f\n", re * x, cf, reTheta, cfColes,
+                        y[1] * std::sqrt(cf / 2) * re);
+    }
+    FlatPlateResult r;
+    r.dragCoefficient = 2.0 * momentumThickness(y, u);
+    r.integratedFriction = integral;
+    r.firstCellYPlus = y[1] * std::sqrt(cfPrev / 2) * re;
+    r.worstColesFernholz = worstColes;
+    return r;
+}
+
+}  // namespace
+
+TEST(FlatPlateBaldwinLomax, SkinFrictionAgainstFlatPlateLines) {
+    for (double re : {1e6, 1e7}) {
+        std::printf("\nRe = %.0e, turbulent from the leading edge\n", re);
+        const FlatPlateResult r = marchFlatPlate(re, true);
+        const double ittc = ittc1957Cf(re), lo = hughes1952(re), hi = schoenherr(re);
+        std::printf("C_F = 2 theta(L) %.5e, int c_f dx %.5e; y1+ at L %.2f\n", r.dragCoefficient,
+                    r.integratedFriction, r.firstCellYPlus);
+        std::printf("Hughes %.5e (ratio %.4f), Schoenherr %.5e (ratio %.4f), ITTC-1957 %.5e (ratio %.4f)\n",
+                    lo, r.dragCoefficient / lo, hi, r.dragCoefficient / hi, ittc, r.dragCoefficient / ittc);
+        std::printf("local c_f vs Coles-Fernholz at Re_theta >= 2000: worst deviation %.4f\n",
+                    r.worstColesFernholz);
+        EXPECT_GT(r.dragCoefficient, lo);
+        EXPECT_LT(r.dragCoefficient, hi);
+        if (re >= 1e7) {
+            EXPECT_NEAR(r.dragCoefficient / ittc, 1.0, 0.10);
+        }
+        EXPECT_LT(r.worstColesFernholz, 0.03);
+        EXPECT_NEAR(r.integratedFriction / r.dragCoefficient, 1.0, 0.01);
+        // The discretisation is converged: twice coarser in y and in x changes C_F by < 0.5 %.
+        const FlatPlateResult coarse = marchFlatPlate(re, false, 1.0816, 1500);
+        std::printf("coarse (8 %% growth, 1500 stations) C_F %.5e, change %.2e\n", coarse.dragCoefficient,
+                    coarse.dragCoefficient / r.dragCoefficient - 1.0);
+        EXPECT_NEAR(coarse.dragCoefficient / r.dragCoefficient, 1.0, 0.005);
+    }
+}
