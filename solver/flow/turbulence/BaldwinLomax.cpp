@@ -1,5 +1,6 @@
 #include "solver/flow/turbulence/BaldwinLomax.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 #include <string>
@@ -40,41 +41,42 @@ BaldwinLomaxScales baldwinLomax(std::span<const double> y, std::span<const doubl
     s.crossover = n;
     if (n == 0) return s;
 
-    auto damping = [&](std::size_t m) { return vanDriestDamping(yPlus(y[m], uTau, reynolds), c.aPlus); };
-    auto fOf = [&](std::size_t m) { return y[m] * vorticity[m] * damping(m); };
+    // F(y) of every sample, kept in nuT until nu_t overwrites it: the inner value follows from it
+    // as l^2 |omega| = (kappa F)^2 / |omega|, so the damping is evaluated once per sample.
+    for (std::size_t m = 0; m < n; ++m)
+        nuT[m] = y[m] * vorticity[m] * vanDriestDamping(yPlus(y[m], uTau, reynolds), c.aPlus);
 
     std::size_t peak = 0;
     for (std::size_t m = 0; m < n; ++m) {
-        const double f = fOf(m);
-        if (f > s.fMax) {
-            s.fMax = f;
+        if (nuT[m] > s.fMax) {
+            s.fMax = nuT[m];
             peak = m;
-        } else if (f < c.peakCutoff * s.fMax) {
+        } else if (nuT[m] < c.peakCutoff * s.fMax) {
             break;
         }
     }
     s.yMax = y[peak];
     if (peak > 0 && peak + 1 < n)
-        refinePeak(y[peak - 1], fOf(peak - 1), y[peak], s.fMax, y[peak + 1], fOf(peak + 1), s.yMax,
-                   s.fMax);
+        refinePeak(y[peak - 1], nuT[peak - 1], y[peak], s.fMax, y[peak + 1], nuT[peak + 1], s.yMax, s.fMax);
     for (double u : speed) s.uDif = std::max(s.uDif, u);
-    if (s.fMax > 0.0)
-        s.fWake = std::min(s.yMax * s.fMax, c.cWk * s.yMax * s.uDif * s.uDif / s.fMax);
+    if (!(s.fMax > 0.0)) {  // no shear on the line: no eddy viscosity
+        std::fill(nuT.begin(), nuT.end(), 0.0);
+        return s;
+    }
+    s.fWake = std::min(s.yMax * s.fMax, c.cWk * s.yMax * s.uDif * s.uDif / s.fMax);
 
-    bool outer = false;
+    const double outerScale = c.k * c.cCp * s.fWake;
     for (std::size_t m = 0; m < n; ++m) {
-        const double r = c.cKleb * y[m] / s.yMax;
-        const double nuOuter = s.fMax > 0.0 ? c.k * c.cCp * s.fWake / (1.0 + 5.5 * std::pow(r, 6)) : 0.0;
-        if (!outer) {
-            const double l = c.kappa * y[m] * damping(m);
-            const double nuInner = l * l * vorticity[m];
-            if (nuInner >= nuOuter && s.fMax > 0.0) {
-                outer = true;
-                s.crossover = m;
-            } else {
+        const double r = c.cKleb * y[m] / s.yMax, r2 = r * r;
+        const double nuOuter = outerScale / (1.0 + 5.5 * r2 * r2 * r2);
+        if (s.crossover == n) {
+            const double kf = c.kappa * nuT[m];
+            const double nuInner = vorticity[m] > 0.0 ? kf * kf / vorticity[m] : 0.0;
+            if (nuInner < nuOuter) {
                 nuT[m] = nuInner;
                 continue;
             }
+            s.crossover = m;
         }
         nuT[m] = nuOuter;
     }

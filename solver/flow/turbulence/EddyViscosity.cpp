@@ -69,13 +69,18 @@ GridIndex WallSide::face(const StructuredGrid& g, int ia, int ib) const {
 }
 
 double minimumSpacing(const StructuredGrid& g, int i, int j, int k) {
-    double delta = kInfinity;
-    for (int d = 0; d < 3; ++d) {
-        const Vec3 lo = g.faceCentre(d, i, j, k);
-        const Vec3 hi = g.faceCentre(d, i + (d == 0), j + (d == 1), k + (d == 2));
-        delta = std::min(delta, (hi - lo).norm());
-    }
-    return delta;
+    // Face centres are node averages: the centre of face (d, +) minus that of face (d, -) is the
+    // mean over the cell's 8 nodes of +-node/4 by the node's side along d.
+    std::array<Vec3, 3> span{Vec3::Zero(), Vec3::Zero(), Vec3::Zero()};
+    for (int c = 0; c < 2; ++c)
+        for (int b = 0; b < 2; ++b)
+            for (int a = 0; a < 2; ++a) {
+                const Vec3& p = g.node(i + a, j + b, k + c);
+                span[0] += a ? p : Vec3(-p);
+                span[1] += b ? p : Vec3(-p);
+                span[2] += c ? p : Vec3(-p);
+            }
+    return 0.25 * std::min({span[0].norm(), span[1].norm(), span[2].norm()});
 }
 
 EddyViscosityField computeEddyViscosity(const StructuredGrid& grid, const WallSide& wall,

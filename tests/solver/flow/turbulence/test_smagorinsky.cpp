@@ -230,3 +230,29 @@ TEST(TurbulenceModel, SessionNamesAndBadInput) {
     const auto lam = computeEddyViscosity(g, {2, false, {}}, grad, u, uw, 1e6, opt);
     for (double v : lam.nuT) EXPECT_EQ(v, 0.0);
 }
+
+TEST(TurbulenceModel, DegenerateWallFaceUsesCentreDistance) {
+    // An O-O grid's pole: the wall face collapses to a segment (zero area vector), so the wall
+    // distance is measured from the face centre itself.
+    StructuredGrid g(1, 1, 3);
+    for (int k = 0; k <= 3; ++k)
+        for (int j = 0; j <= 1; ++j)
+            for (int i = 0; i <= 1; ++i) {
+                const double w = k == 0 ? 0.0 : 0.1 * k;  // the wall face's i-extent is zero
+                g.node(i, j, k) = Vec3(w * (i - 0.5), 0.1 * j, 0.1 * k);
+            }
+    g.computeMetrics();
+    EXPECT_EQ(g.faceArea(2, 0, 0, 0).norm(), 0.0);
+    std::vector<Mat3> grad(g.cellCount(), Mat3::Zero());
+    std::vector<Vec3> u(g.cellCount(), Vec3(0.05, 0.0, 0.0));
+    TurbulenceOptions opt;
+    opt.model = TurbulenceModel::smagorinsky;
+    const auto field = computeEddyViscosity(g, {2, false, {}}, grad, u, {Vec3::Zero()}, 1e6, opt);
+    for (int k = 0; k < 3; ++k) {
+        const double expected = (g.centre(0, 0, k) - g.faceCentre(2, 0, 0, 0)).norm();
+        std::printf("k %d: wall distance %.12f, |centre - face centre| %.12f\n", k,
+                    field.wallDistance[g.cellIndex(0, 0, k)], expected);
+        EXPECT_NEAR(field.wallDistance[g.cellIndex(0, 0, k)], expected, 1e-15);
+    }
+    EXPECT_GT(field.frictionVelocity[0], 0.0);
+}
