@@ -13,7 +13,17 @@ target_sources(sailtank_app PRIVATE
   Version.cpp
   Session.cpp
   SessionJson.cpp
-  SessionFile.cpp)
+  SessionFile.cpp
+  SessionHull.cpp
+  HullExport.cpp
+  cli/CommandLine.cpp
+  cli/CommandTable.cpp
+  cli/SessionArguments.cpp
+  cli/ValidateCommand.cpp
+  cli/HydrostaticsCommand.cpp
+  cli/EquilibriumCommand.cpp
+  cli/ExportHullCommand.cpp
+  cli/UpgradeCommand.cpp)
 
 add_executable(sailtank-cli cli_main.cpp)
 target_link_libraries(sailtank-cli PRIVATE sailtank_app)

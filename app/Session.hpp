@@ -153,7 +153,7 @@ struct SpeedValue {
 
 struct WindSpec {
     SpeedValue true_wind_speed;        // kn or m/s (not a Froude number)
-    double true_wind_angle_deg = 0.0;  // from the bow, 0..180
+    double true_wind_angle_deg = 0.0;  // off the bow; + wind from port (port tack, heel +)
     double gradient_exponent = 0.0;    // U(z) = U_ref (z / z_ref)^n; 0 = uniform
     double reference_height_m = 10.0;  // z_ref
     bool operator==(const WindSpec&) const = default;

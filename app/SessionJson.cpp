@@ -539,7 +539,7 @@ Json writeSails(const SailPlanSpec& s) {
 WindSpec readWind(ObjectReader& o) {
     WindSpec w;
     w.true_wind_speed = readSpeed(o, windSpeedKeys());
-    w.true_wind_angle_deg = o.number("true_wind_angle_deg", closed(0.0, 180.0, "deg"));
+    w.true_wind_angle_deg = o.number("true_wind_angle_deg", closed(-180.0, 180.0, "deg"));
     w.gradient_exponent = o.number("gradient_exponent", w.gradient_exponent, closed(0.0, 1.0, "-"));
     w.reference_height_m = o.number("reference_height_m", w.reference_height_m, positive("m"));
     o.finish();

@@ -1,14 +1,11 @@
-// sailtank-cli: the headless entry point. Commands are added by app/Cli.
-#include <cstring>
+// sailtank-cli: the headless entry point; the commands are in app/cli/.
 #include <iostream>
+#include <string>
+#include <vector>
 
-#include "app/Version.hpp"
+#include "app/cli/CommandLine.hpp"
 
 int main(int argc, char** argv) {
-    if (argc > 1 && std::strcmp(argv[1], "--version") == 0) {
-        std::cout << sailtank::versionString() << "\n";
-        return 0;
-    }
-    std::cout << "usage: sailtank-cli --version\n";
-    return argc > 1 ? 2 : 0;
+    const std::vector<std::string> args(argv + 1, argv + argc);
+    return sailtank::cli::runCli(args, std::cout, std::cerr);
 }
