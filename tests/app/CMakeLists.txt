@@ -1,4 +1,5 @@
 # tests of app/
+find_package(VTK 9.1 REQUIRED COMPONENTS CommonCore CommonDataModel IOXML)  # to read exported .vtp files
 sailtank_add_test(test_app_session SOURCES test_session_file.cpp LIBS sailtank_app LABELS app)
 
 # These run the real sailtank-cli binary.

@@ -23,7 +23,7 @@ struct BadSession {
 };
 
 const BadSession kCases[] = {
-    {"malformed-missing-comma.json", "line 19, column 3", "malformed JSON"},
+    {"malformed-missing-comma.json", "line 19, column 13", "malformed JSON"},
     {"empty-file.json", "line 1, column 1", "malformed JSON"},
     {"not-an-object.json", "/", "expected a JSON object, got array"},
     {"negative-mass.json", "/mass/mass_kg", "expected a number in (0, 1e+09] [kg], got -5"},

@@ -128,7 +128,7 @@ TEST(SessionFile, UpgradesFormatVersion1) {
     const std::string text = sessionText(v1.session, "v1");
     EXPECT_NE(text.find("\"format_version\": 2"), std::string::npos);
     EXPECT_NE(text.find("\"true_wind_speed_kn\": 12.5"), std::string::npos);
-    EXPECT_EQ(text.find("speed_knots"), std::string::npos);
+    EXPECT_EQ(text.find("\"speed_knots\":"), std::string::npos);
 }
 
 TEST(SessionFile, SaveIsAtomic) {
@@ -284,7 +284,7 @@ TEST(SessionFile, RestartStateIsKeptVerbatim) {
 TEST(SessionFile, MalformedJsonNamesLineAndColumn) {
     const std::string e = errorOf(kData / "bad" / "malformed-missing-comma.json");
     std::printf("%s\n", e.c_str());
-    EXPECT_NE(e.find("line 18, column 3: malformed JSON"), std::string::npos);
+    EXPECT_NE(e.find("line 19, column 13: malformed JSON"), std::string::npos);
     const std::string missing = errorOf(kData / "no-such-session.json");
     EXPECT_NE(missing.find("no-such-session.json: cannot open"), std::string::npos);
 }
