@@ -321,7 +321,7 @@ HullFileRef readHullFile(ObjectReader& hull) {
         searched = name.parent_path().string();
     } else {
         for (const auto& dir : hullSearchDirectories(hull.context().file())) {
-            if (ref.resolved.empty() && std::filesystem::is_regular_file(dir / name)) ref.resolved = dir / name;
+            if (ref.resolved.empty() && std::filesystem::is_regular_file(dir / name)) ref.resolved = (dir / name).lexically_normal();
             searched += (searched.empty() ? "" : ", ") + dir.string();
         }
     }

@@ -32,6 +32,7 @@ const BadSession kCases[] = {
     {"missing-format-version.json", "/format_version", "missing; expected an integer in [1, 2]"},
     {"newer-format-version.json", "/format_version", "this build reads up to 2), got 7"},
     {"unknown-hull-file.json", "/hull/file", "expected an existing hull file; \"no-such-hull.hull\" is not in"},
+    {"hull-file-unreadable.json", "/hull/file", "expected a readable hull file; "},
     {"hull-file-extension.json", "/hull/file", "expected a .hull or .stl file, got \"boat.obj\""},
     {"hull-file-and-wigley.json", "/hull", "expected only one of file, wigley"},
     {"procedure-type-unknown.json", "/procedure/type",
