@@ -1,6 +1,8 @@
 // sailtank-cli hydrostatics SESSION: the hydrostatic particulars at the session's attitude.
+#include <cmath>
 #include <iomanip>
 #include <ostream>
+#include <sstream>
 
 #include <nlohmann/json.hpp>
 
@@ -31,6 +33,12 @@ int runHydrostatics(const ParsedArguments& args, Streams& io) {
     } catch (const std::exception& e) {
         throw ComputationError(std::string("hydrostatics failed: ") + e.what());
     }
+    if (!(r.volume_m3 > 0.0)) {
+        std::ostringstream m;
+        m << "the hull is clear of the water at heel " << attitude.heel_deg << " deg, trim "
+          << attitude.trim_deg << " deg, sinkage " << attitude.sinkage_m << " m: nothing is immersed";
+        throw ComputationError(m.str());
+    }
     const Particular table[] = {
         {"volume_m3", "displaced volume", "m^3", r.volume_m3},
         {"displacement_kg", "displacement", "kg", r.displacement_kg},
@@ -42,6 +50,8 @@ int runHydrostatics(const ParsedArguments& args, Streams& io) {
         {"bwl_m", "waterline beam", "m", r.bwl_m},
         {"gm_t_m", "transverse GM", "m", r.gmTransverse_m},
         {"gm_l_m", "longitudinal GM", "m", r.gmLongitudinal_m}};
+    for (const auto& p : table)
+        if (!std::isfinite(p.value)) throw ComputationError(std::string("hydrostatics gave a non-finite ") + p.key);
     if (args.flag("--json")) {
         nlohmann::ordered_json j;
         for (const auto& p : table) j[p.key] = p.value;

@@ -156,6 +156,12 @@ TEST(CliHull, HydrostaticsJsonOfTheWigleySession) {
     ASSERT_EQ(sunk.exitCode, 0) << sunk.err;
     expectRelative("volume, sinkage 0.05", nlohmann::json::parse(sunk.out)["volume_m3"].get<double>(),
                    V + 2.0 * L * B / 3.0 * 0.05, 2e-3);
+    // Lifted clear of the water: nothing to compute, exit code 1.
+    const auto clear = runCli("hydrostatics '" + kWigley + "' --sinkage -1 --json");
+    std::printf("lifted 1 m: exit %d, %s", clear.exitCode, clear.err.c_str());
+    EXPECT_EQ(clear.exitCode, 1);
+    EXPECT_TRUE(clear.out.empty());
+    EXPECT_NE(clear.err.find("clear of the water"), std::string::npos);
 }
 
 TEST(CliHull, WigleyFloatsAtItsDesignWaterline) {
