@@ -260,3 +260,31 @@ TEST(CliHull, UpgradeRewritesVersion1Canonically) {
     EXPECT_EQ(again.exitCode, 0);
     EXPECT_TRUE(again.err.empty()) << again.err;  // no upgrade warning any more
 }
+
+TEST(CliHull, WigleyHullFileFromTheHullsFolderMatchesTheClosedForm) {
+    // A relative hull name not next to the session is found in the repository's hulls/.
+    const fs::path dir = scratch("cli-wigley-file");
+    LoadedSession analytic = loadSession(kWigley);
+    Session s = analytic.session;
+    s.hull.shape = HullFileRef{"wigley.hull", {}};
+    saveSession(s, dir / "wigley-file.json");
+    const auto r = runCli("hydrostatics '" + (dir / "wigley-file.json").string() + "' --json");
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+    std::printf("hulls/wigley.hull through a session:\n");
+    expectRelative("volume_m3", nlohmann::json::parse(r.out)["volume_m3"].get<double>(), 4.0 * L * B * T / 9.0, 2e-3);
+}
+
+TEST(CliHull, IaccExamplesStartAtTheirFreeFloatingEquilibrium) {
+    for (const char* name : {"iacc-upright-9kn", "iacc-heel21-leeway2", "iacc-course-change-case1"}) {
+        const fs::path file = kSessions / (std::string(name) + ".json");
+        const Session s = loadSession(file).session;
+        const auto r = runCli("equilibrium '" + file.string() + "' --json");
+        ASSERT_EQ(r.exitCode, 0) << r.err;
+        const auto j = nlohmann::json::parse(r.out);
+        std::printf("%-26s heel %5.1f deg: equilibrium sinkage %8.4f m trim %7.3f deg; session %8.4f m %7.3f deg\n",
+                    name, s.hull.attitude.heel_deg, j["sinkage_m"].get<double>(), j["trim_deg"].get<double>(),
+                    s.hull.attitude.sinkage_m, s.hull.attitude.trim_deg);
+        EXPECT_NEAR(j["sinkage_m"].get<double>(), s.hull.attitude.sinkage_m, 1e-3);
+        EXPECT_NEAR(j["trim_deg"].get<double>(), s.hull.attitude.trim_deg, 1e-2);
+    }
+}
