@@ -7,6 +7,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <sstream>
 
 #include "app/SessionError.hpp"
@@ -287,4 +288,60 @@ TEST(SessionFile, MalformedJsonNamesLineAndColumn) {
     EXPECT_NE(e.find("line 19, column 13: malformed JSON"), std::string::npos);
     const std::string missing = errorOf(kData / "no-such-session.json");
     EXPECT_NE(missing.find("no-such-session.json: cannot open"), std::string::npos);
+}
+
+// Never a crash: every field of an example replaced by a value of each wrong kind, and every
+// truncation of the file, either loads or throws a SessionError naming the file.
+TEST(SessionFile, EveryMutationLoadsOrGivesASessionError) {
+    using Json = nlohmann::ordered_json;
+    const fs::path source = kSessions / "iacc-course-change-case1.json";
+    const std::string text = readFile(source);
+    const Json original = Json::parse(text);
+    const Json replacements[] = {Json(nullptr), Json("text"), Json(-1.0), Json(1e300), Json(0),
+                                 Json::array({1, 2}), Json::object({{"x", 1}}), Json(true)};
+    std::vector<Json::json_pointer> leaves;
+    const std::function<void(const Json&, const Json::json_pointer&)> walk = [&](const Json& v,
+                                                                                const Json::json_pointer& p) {
+        leaves.push_back(p);
+        if (v.is_object())
+            for (const auto& item : v.items()) walk(item.value(), p / item.key());
+        if (v.is_array())
+            for (std::size_t i = 0; i < v.size(); ++i) walk(v[i], p / i);
+    };
+    walk(original, Json::json_pointer());
+    int loaded = 0, rejected = 0, other = 0;
+    std::vector<std::string> warnings;
+    for (const auto& leaf : leaves) {
+        for (const Json& r : replacements) {
+            Json doc = original;
+            doc[leaf] = r;
+            try {
+                sessionFromJson(doc, source, warnings);
+                ++loaded;
+            } catch (const SessionError& e) {
+                ++rejected;
+                EXPECT_EQ(e.file(), source.string());
+            } catch (const std::exception& e) {
+                ++other;
+                ADD_FAILURE() << leaf.to_string() << " = " << r.dump() << ": " << e.what();
+            }
+        }
+    }
+    for (std::size_t n = 0; n < text.size(); n += 7) {
+        const fs::path cut = scratch("truncated") / "cut.json";
+        std::ofstream(cut, std::ios::binary) << text.substr(0, n);
+        try {
+            loadSession(cut);
+            ADD_FAILURE() << "a file cut at byte " << n << " loaded";
+        } catch (const SessionError& e) {
+            ++rejected;
+        } catch (const std::exception& e) {
+            ++other;
+            ADD_FAILURE() << "cut at " << n << ": " << e.what();
+        }
+    }
+    std::printf("%zu fields x %zu wrong values and %zu truncations: %d loaded, %d SessionError, %d other\n",
+                leaves.size(), std::size(replacements), text.size() / 7 + 1, loaded, rejected, other);
+    EXPECT_EQ(other, 0);
+    EXPECT_GT(rejected, loaded);
 }
