@@ -237,11 +237,13 @@ RigidBodyAcceleration accelerations(const MassProperties& mass, const RigidBodyS
         const Eigen::VectorXd sol = aff.ldlt().solve(rhs);
         for (int a = 0; a < nFree; ++a) eddot(freeIdx[a]) = sol(a);
     }
-    const Vec3 qc = A * eddot - b;
-    for (int i = 0; i < 3; ++i) out.constraintMoment(i) = c.isFree(3 + i) ? 0.0 : qc(i);
+    Vec3 qc = A * eddot - b;
+    for (int i = 0; i < 3; ++i) qc(i) = c.isFree(3 + i) ? 0.0 : qc(i);
     out.angular = T * eddot + tdotEdot;
-    // The damping moment as a body moment M with T^T M = Q_damp, reported in the ground frame.
-    out.dampingMoment = R * (T.transpose().inverse() * qDamp);
+    // Generalised moments Q reported as the ground moment M with T^T (R^T M) = Q.
+    const Mat3 toGround = R * T.transpose().inverse();
+    out.constraintMoment = toGround * qc;
+    out.dampingMoment = toGround * qDamp;
     return out;
 }
 

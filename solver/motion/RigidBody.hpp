@@ -127,7 +127,7 @@ struct RigidBodyAcceleration {
     Vec3 linear = Vec3::Zero();        // dv_G/dt, ground
     Vec3 angular = Vec3::Zero();       // d omega/dt, body
     Vec3 constraintForce = Vec3::Zero();
-    Vec3 constraintMoment = Vec3::Zero();  // generalised, on (heel, trim, heading)
+    Vec3 constraintMoment = Vec3::Zero();  // ground
     Vec3 dampingForce = Vec3::Zero();      // ground
     Vec3 dampingMoment = Vec3::Zero();     // ground
 };

@@ -97,13 +97,15 @@ TEST(RigidBody, FixedHeelYawUnderMomentMatchesLagrange) {
     const DofVector q = generalisedCoordinates(s), r = generalisedRates(s);
     const double qcExpected = std::pow(alpha * tEnd, 2) * std::sin(phi) * std::cos(phi) * (3.0 - 2.0);
     const RigidBodyAcceleration acc = accelerations(m, s, c, f(s));
+    // The heel reaction about the body X axis (T^T M_body = Q with Q on heel only).
+    const double qHeel = (s.rotation().transpose() * acc.constraintMoment).x();
     std::printf("heading %.10f (exact %.10f), heel %.12f (fixed %.12f), constraint moment %.8f "
                 "(exact %.8f)\n", q(5), 0.5 * alpha * tEnd * tEnd, q(3), phi,
-                acc.constraintMoment.x(), qcExpected);
+                qHeel, qcExpected);
     EXPECT_NEAR(q(5), 0.5 * alpha * tEnd * tEnd, 1e-9);
     EXPECT_NEAR(r(5), alpha * tEnd, 1e-9);
     EXPECT_DOUBLE_EQ(q(3), phi);
-    EXPECT_NEAR(acc.constraintMoment.x(), qcExpected, 1e-9);
+    EXPECT_NEAR(qHeel, qcExpected, 1e-9);
 }
 
 TEST(RigidBody, ForcedAndDampedDofs) {

@@ -1,0 +1,106 @@
+#pragma once
+// Forces and moments of the main hull about the CG (paper Eqs. 14-15: pressure including the
+// hydrostatic part, and viscous stress; the hull's gravity is applied with the whole mass by the
+// rigid body, not here). One interface, two kinds of source:
+//  - a fast model that can be evaluated at any trial state (FastHullModel below);
+//  - a flow solver (the CFD of solver/flow, later), whose forces belong to its current flow: the
+//    coupled step holds them over the step (forces at n move the boat to n+1) and may sub-iterate
+//    by advancing the flow repeatedly from the same accepted flow to refined trial states.
+// The hull's added mass comes with the flow solver's pressure integral; the fast model has none.
+#include <memory>
+#include <string>
+
+#include "solver/core/Scales.hpp"
+#include "solver/motion/RigidBody.hpp"
+
+namespace sailtank {
+
+struct HullLoad {
+    Wrench total;                 // ground, about the CG
+    Wrench hydrostatic;           // buoyancy (the fast model's restoring part)
+    Wrench hydrodynamic;          // resistance and side force
+    double frictionalResistance_n = 0.0;
+    double residuaryResistance_n = 0.0;
+    double inducedResistance_n = 0.0;
+    double sideForce_n = 0.0;     // + to port of the track
+    double leeway_rad = 0.0;      // heading minus course of the hull's reference point
+};
+
+class HullForces {
+public:
+    virtual ~HullForces() = default;
+    // The labelled source the history carries, e.g. "fast model (not CFD): ...".
+    virtual std::string name() const = 0;
+    // True if forces() may be called at any trial state (fast models); false for a flow solver.
+    virtual bool evaluatesTrialStates() const = 0;
+    virtual HullLoad forces(const RigidBodyState& state) = 0;
+    // Flow solvers: advance the flow from the accepted state `from` to `trial` over dt (the grid
+    // follows the trial motion), so that forces(trial) returns the new flow's loads. Called once
+    // per sub-iteration, each time from the same accepted flow; accept() commits the last one.
+    virtual void advance(const RigidBodyState& /*from*/, const RigidBodyState& /*trial*/,
+                         double /*dt*/) {}
+    virtual void accept() {}
+};
+
+// Buoyancy of the hull at the state's attitude: the restoring part of the fast model. The
+// geometric implementation integrates the hull surface (solver/geometry Hydrostatics).
+class HydrostaticRestoring {
+public:
+    virtual ~HydrostaticRestoring() = default;
+    virtual std::string name() const = 0;
+    // Buoyancy force and its moment about the CG, ground frame.
+    virtual Wrench restoring(const RigidBodyState& state, const MassProperties& mass) const = 0;
+};
+
+// Canoe-body particulars for the Delft Systematic Yacht Hull Series regression (upright).
+struct CanoeBody {
+    double lwl_m = 10.0;
+    double bwl_m = 3.0;
+    double draft_m = 0.5;                // canoe-body draft Tc
+    double volume_m3 = 5.0;              // canoe-body displaced volume
+    double waterplaneArea_m2 = 20.0;
+    double wettedArea_m2 = 25.0;         // canoe body, upright
+    double prismaticCoefficient = 0.55;
+    double lcbFraction = 0.53;           // LCB from the forward perpendicular / LWL
+    double lcfFraction = 0.56;           // LCF from the forward perpendicular / LWL
+    double formFactor = 1.0;             // (1 + k) on the ITTC-57 friction (DSYHS uses 1)
+    Vec3 resistanceCentre = Vec3::Zero();  // hull-fixed point where resistance acts
+    Vec3 sideForceCentre = Vec3::Zero();   // hull-fixed centre of the canoe body's side force
+};
+// Throws std::invalid_argument naming the field outside the regression's validity.
+void validate(const CanoeBody& hull);
+
+// Fast hull model (not CFD):
+//  - buoyancy from a HydrostaticRestoring;
+//  - frictional resistance R_f = 1/2 rho U^2 S_c (1 + k) C_f, C_f the ITTC-1957 line at
+//    Re = U 0.7 LWL / nu (the DSYHS convention);
+//  - residuary resistance R_r = rho g V_c P(Fn), the bare-hull polynomial of Keuning &
+//    Sonnenberg (1998), "Approximation of the hydrodynamic forces on a sailing yacht based on the
+//    'Delft Systematic Yacht Hull Series'", 15th HISWA Symposium, Amsterdam: coefficients a0..a8
+//    at Fn = 0.10 .. 0.60, linear in Fn between them, zero at Fn = 0, extrapolated beyond 0.60
+//    with the last interval's slope;
+//  - side force of the canoe body as a slender low-aspect-ratio wing mirrored in the free
+//    surface (R. T. Jones 1946, NACA Report 835): L = pi q T_e^2 sin(2 beta)/2, T_e = Tc cos(heel),
+//    with its induced resistance D_i = L beta / 2; the keel and rudder carry the rest.
+// Forces act horizontally (resistance against, side force across, the horizontal velocity of the
+// reference points).
+class FastHullModel final : public HullForces {
+public:
+    FastHullModel(CanoeBody hull, MassProperties mass,
+                  std::shared_ptr<const HydrostaticRestoring> restoring,
+                  PhysicalConstants constants = {});
+    std::string name() const override;
+    bool evaluatesTrialStates() const override { return true; }
+    HullLoad forces(const RigidBodyState& state) override;
+
+    // Rr / (rho g V_c) of the regression at a Froude number (exposed for tests and reports).
+    double residuaryResistanceRatio(double froude) const;
+
+private:
+    CanoeBody hull_;
+    MassProperties mass_;
+    std::shared_ptr<const HydrostaticRestoring> restoring_;
+    PhysicalConstants constants_;
+};
+
+}  // namespace sailtank
