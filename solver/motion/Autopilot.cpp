@@ -16,14 +16,15 @@ double headingError(double target, double heading) {
     return std::remainder(target - heading, 2.0 * kPi);
 }
 
-double updateRudder(const AutopilotState& pilot, const RudderLimits& limits, double rudder,
+double updateRudder(AutopilotState& pilot, const RudderLimits& limits, double rudder,
                     double e0, double e1, double dt) {
     if (!pilot.engaged) return rudder;
     const double change = pilot.gains.proportional_per_s * 0.5 * (e0 + e1) * dt +
                           pilot.gains.derivative * std::remainder(e1 - e0, 2.0 * kPi);
+    pilot.commandedRudder_rad =
+        std::clamp(pilot.commandedRudder_rad + change, -limits.maxAngle_rad, limits.maxAngle_rad);
     const double maxChange = limits.maxRate_radps * dt;
-    const double next = rudder + std::clamp(change, -maxChange, maxChange);
-    return std::clamp(next, -limits.maxAngle_rad, limits.maxAngle_rad);
+    return rudder + std::clamp(pilot.commandedRudder_rad - rudder, -maxChange, maxChange);
 }
 
 }  // namespace sailtank

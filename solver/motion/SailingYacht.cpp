@@ -41,12 +41,15 @@ void SailingYacht::beginPhase(YachtState& s) const {
     s.procedure.phase = next;
     s.procedure.anchor = {generalisedCoordinates(s.body), generalisedRates(s.body), s.body.time_s};
     const ProcedurePhase& ph = model_.procedure.phases[next];
+    const bool wasEngaged = s.autopilot.engaged;
     if (ph.autopilotEngaged) s.autopilot.engaged = *ph.autopilotEngaged;
     if (ph.targetHeading_rad) s.autopilot.targetHeading_rad = *ph.targetHeading_rad;
     if (ph.gains) s.autopilot.gains = *ph.gains;
     if (ph.wind) s.wind = *ph.wind;
     if (ph.rudder_rad) s.rudder_rad = *ph.rudder_rad;
     if (ph.trimTab_rad) s.trimTab_rad = *ph.trimTab_rad;
+    // The autopilot takes over from the rudder where it is.
+    if ((s.autopilot.engaged && !wasEngaged) || ph.rudder_rad) s.autopilot.commandedRudder_rad = s.rudder_rad;
 }
 
 YachtLoads SailingYacht::loads(const YachtState& s, const RigidBodyState& body,
@@ -94,17 +97,19 @@ RigidBodyState SailingYacht::moveBody(const YachtState& s, double dt) {
     return trial;
 }
 
-void SailingYacht::steer(YachtState& s, const RigidBodyState& before, double dt) const {
-    const double e0 = headingError(s.autopilot.targetHeading_rad, eulerAngles(before.orientation).z());
+void SailingYacht::steer(YachtState& s, const RigidBodyState& before, double targetBefore,
+                         double dt) const {
+    const double e0 = headingError(targetBefore, eulerAngles(before.orientation).z());
     const double e1 = headingError(s.autopilot.targetHeading_rad, eulerAngles(s.body.orientation).z());
     s.rudder_rad = updateRudder(s.autopilot, model_.rudderLimits, s.rudder_rad, e0, e1, dt);
 }
 
 HistoryRow SailingYacht::advance(YachtState& s, double dt) {
+    const double targetBefore = s.autopilot.targetHeading_rad;
     beginPhase(s);
     const RigidBodyState before = s.body;
     s.body = moveBody(s, dt);
-    steer(s, before, dt);
+    steer(s, before, targetBefore, dt);
     ++s.stepCount;
     return record(s);
 }

@@ -86,7 +86,8 @@ public:
 
     void beginPhase(YachtState& state) const;
     RigidBodyState moveBody(const YachtState& state, double dt);
-    void steer(YachtState& state, const RigidBodyState& before, double dt) const;
+    // Eq. 23 between the heading error before the step (with the target then in force) and after.
+    void steer(YachtState& state, const RigidBodyState& before, double targetBefore_rad, double dt) const;
     HistoryRow record(const YachtState& state);
 
     // Every load at a body state with the controls of `state` and given hull forces.

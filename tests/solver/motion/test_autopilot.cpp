@@ -103,3 +103,23 @@ TEST(Autopilot, NonDimensionalGains) {
     EXPECT_NEAR(g.proportional_per_s, 3.75 * s.speed_mps / s.length_m, 1e-12);
     EXPECT_EQ(g.derivative, 3.0);
 }
+
+TEST(Autopilot, TargetStepKicksTheCommandAndTheGearFollowsAtItsRate) {
+    // A 4 deg step of the target with Gd = 3: the command jumps 12 deg; the rudder follows at
+    // 15 deg/s whatever the time step (heading held still here).
+    for (double dt : {0.01, 0.001}) {
+        AutopilotState pilot;
+        pilot.engaged = true;
+        pilot.gains = {0.0, 3.0};
+        const RudderLimits limits{degToRad(30.0), degToRad(15.0)};
+        double delta = 0.0;
+        const double step = degToRad(4.0);
+        delta = updateRudder(pilot, limits, delta, 0.0, step, dt);
+        const int n = static_cast<int>(std::lround(0.5 / dt));
+        for (int i = 1; i < n; ++i) delta = updateRudder(pilot, limits, delta, step, step, dt);
+        std::printf("dt %.3f: command %.4f deg, rudder after 0.5 s %.6f deg (15 deg/s x 0.5 s = 7.5)\n", dt,
+                    radToDeg(pilot.commandedRudder_rad), radToDeg(delta));
+        EXPECT_NEAR(radToDeg(pilot.commandedRudder_rad), 12.0, 1e-9);
+        EXPECT_NEAR(radToDeg(delta), 7.5, 1e-9);
+    }
+}
