@@ -40,6 +40,20 @@ double polynomial(const std::array<double, 9>& a, const CanoeBody& h) {
 
 }  // namespace
 
+HullHydrostaticRestoring::HullHydrostaticRestoring(HullSurface hull, HydrostaticsOptions options,
+                                                   double gravity)
+    : hull_(std::move(hull)), options_(options), hydrostatics_(hull_, options_), gravity_(gravity) {}
+
+std::string HullHydrostaticRestoring::name() const {
+    return "hull hydrostatics of '" + hull_.name() + "'";
+}
+
+Wrench HullHydrostaticRestoring::restoring(const RigidBodyState& s, const MassProperties& mass) const {
+    const HydrostaticResult r = hydrostatics_.compute(s.attitude(mass), mass.centreOfGravity);
+    const Vec3 buoyancy(0.0, 0.0, options_.waterDensity * gravity_ * r.volume_m3);
+    return forceAtPoint(buoyancy, r.centreOfBuoyancy, s.position);
+}
+
 void validate(const CanoeBody& h) {
     auto check = [](const char* field, double v, double lo, double hi) {
         if (!(v >= lo && v <= hi))

@@ -11,6 +11,7 @@
 #include <string>
 
 #include "solver/core/Scales.hpp"
+#include "solver/geometry/Hydrostatics.hpp"
 #include "solver/motion/RigidBody.hpp"
 
 namespace sailtank {
@@ -50,6 +51,25 @@ public:
     virtual std::string name() const = 0;
     // Buoyancy force and its moment about the CG, ground frame.
     virtual Wrench restoring(const RigidBodyState& state, const MassProperties& mass) const = 0;
+};
+
+// Buoyancy from the hull surface at the state's attitude in the flat free surface z = 0:
+// F = rho g V e_z at the centre of buoyancy (solver/geometry Hydrostatics), moment about the CG.
+class HullHydrostaticRestoring final : public HydrostaticRestoring {
+public:
+    HullHydrostaticRestoring(HullSurface hull, HydrostaticsOptions options = {},
+                             double gravity = PhysicalConstants{}.gravity);
+    HullHydrostaticRestoring(const HullHydrostaticRestoring&) = delete;
+    HullHydrostaticRestoring& operator=(const HullHydrostaticRestoring&) = delete;
+    std::string name() const override;
+    Wrench restoring(const RigidBodyState& state, const MassProperties& mass) const override;
+    const Hydrostatics& hydrostatics() const { return hydrostatics_; }
+
+private:
+    HullSurface hull_;  // owned: hydrostatics_ refers to it
+    HydrostaticsOptions options_;
+    Hydrostatics hydrostatics_;
+    double gravity_;
 };
 
 // Canoe-body particulars for the Delft Systematic Yacht Hull Series regression (upright).

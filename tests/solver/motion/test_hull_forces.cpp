@@ -108,6 +108,54 @@ TEST(FastHullModel, HeaveAndRollDecayPeriods) {
     EXPECT_NEAR(roll.period, roll.expected, 0.02 * roll.expected);
 }
 
+TEST(FastHullModel, DecayWithHullHydrostaticsOfAWigleyHull) {
+    // The geometric restoring (solver/geometry Hydrostatics) of a Wigley hull, L/B 5, B/T 6,
+    // floating at its design draft; periods against GM and A_wp from the same hydrostatics.
+    const double L = 17.8, B = 3.56, T = 0.6;
+    HydrostaticsOptions opt;
+    opt.stations = 41;
+    opt.girthPoints = 81;
+    auto restoring = std::make_shared<HullHydrostaticRestoring>(HullSurface::wigley(L, B, T, 1.0), opt);
+    MassProperties mass;
+    mass.centreOfGravity = Vec3(0.0, 0.0, -0.1);
+    const HydrostaticResult rest = restoring->hydrostatics().compute(Attitude{}, mass.centreOfGravity);
+    mass.mass_kg = rest.displacement_kg;
+    mass.inertia_kgm2 = Vec3(mass.mass_kg * std::pow(0.4 * B, 2), 1.0, 1.0).asDiagonal();
+    std::printf("Wigley: displacement %.2f kg (4/9 L B T rho = %.2f), A_wp %.4f m^2, GM_T %.5f m\n",
+                rest.displacement_kg, 4.0 / 9.0 * L * B * T * 1025.0, rest.waterplaneArea_m2,
+                rest.gmTransverse_m);
+    const double g = PhysicalConstants{}.gravity;
+    const LoadFunction f = [&](const RigidBodyState& b) {
+        Wrench w = restoring->restoring(b, mass);
+        w.force.z() -= mass.mass_kg * g;
+        return w;
+    };
+    for (int dof : {2, 3}) {
+        RigidBodyState s;
+        s.position = Vec3(0.0, 0.0, -0.1);
+        if (dof == 2) s.position.z() += 0.02;
+        if (dof == 3) s.orientation = quaternionFromEuler(degToRad(3.0), 0.0, 0.0);
+        MotionConstraints c;
+        for (auto& d : c.settings) d = DofSetting::fixed();
+        c.settings[dof] = DofSetting::free();
+        c.anchor.q0 = generalisedCoordinates(s);
+        const double expected = dof == 2
+            ? 2.0 * kPi * std::sqrt(mass.mass_kg / (1025.0 * g * rest.waterplaneArea_m2))
+            : 2.0 * kPi * std::sqrt(mass.inertia_kgm2(0, 0) / (mass.mass_kg * g * rest.gmTransverse_m));
+        const double dt = expected / 50.0;
+        std::vector<double> t, x;
+        for (int n = 0; n < 50 * 3; ++n) {
+            s = step(mass, s, c, f, dt);
+            t.push_back(s.time_s);
+            x.push_back(generalisedCoordinates(s)(dof));
+        }
+        const double period = measuredPeriod(t, x, dof == 2 ? -0.1 : 0.0);
+        std::printf("%s: period %.5f s, expected %.5f s, rel. diff %.2e (%s)\n", dof == 2 ? "heave" : "roll ",
+                    period, expected, std::abs(period - expected) / expected, restoring->name().c_str());
+        EXPECT_NEAR(period, expected, 0.02 * expected);
+    }
+}
+
 TEST(FastHullModel, ResistanceAndSideForce) {
     FastHullModel hull(iaccCanoeBody(), iaccMass(), iaccRestoring());
     EXPECT_NE(hull.name().find("fast model (not CFD)"), std::string::npos);
