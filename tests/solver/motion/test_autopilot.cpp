@@ -24,14 +24,19 @@ struct Nomoto {
     }
 };
 
+AutopilotState engaged(double gp, double gd, double targetDeg) {
+    AutopilotState pilot;
+    pilot.engaged = true;
+    pilot.gains = {gp, gd};
+    pilot.targetHeading_rad = degToRad(targetDeg);
+    return pilot;
+}
+
 }  // namespace
 
 TEST(Autopilot, NomotoStepResponseMatchesAnalytic) {
     const Nomoto plant;
-    AutopilotState pilot;
-    pilot.engaged = true;
-    pilot.gains = {0.5, 3.0};
-    pilot.targetHeading_rad = degToRad(4.0);
+    AutopilotState pilot = engaged(0.5, 3.0, 4.0);
     RudderLimits unlimited{1e3, 1e6};
     // Closed loop x = (psi, r, delta): psi' = r, r' = (K delta - r)/T, delta' = Gp (psi_t - psi) - Gd r.
     Eigen::Matrix3d a;
@@ -69,10 +74,7 @@ TEST(Autopilot, NomotoStepResponseMatchesAnalytic) {
 
 TEST(Autopilot, RudderAngleAndRateLimits) {
     const Nomoto plant;
-    AutopilotState pilot;
-    pilot.engaged = true;
-    pilot.gains = {2.0, 6.0};
-    pilot.targetHeading_rad = degToRad(30.0);
+    AutopilotState pilot = engaged(2.0, 6.0, 30.0);
     const RudderLimits limits{degToRad(10.0), degToRad(5.0)};
     const double dt = 0.01;
     double psi = 0.0, r = 0.0, delta = 0.0, maxRate = 0.0, maxAngle = 0.0;
@@ -108,9 +110,7 @@ TEST(Autopilot, TargetStepKicksTheCommandAndTheGearFollowsAtItsRate) {
     // A 4 deg step of the target with Gd = 3: the command jumps 12 deg; the rudder follows at
     // 15 deg/s whatever the time step (heading held still here).
     for (double dt : {0.01, 0.001}) {
-        AutopilotState pilot;
-        pilot.engaged = true;
-        pilot.gains = {0.0, 3.0};
+        AutopilotState pilot = engaged(0.0, 3.0, 0.0);
         const RudderLimits limits{degToRad(30.0), degToRad(15.0)};
         double delta = 0.0;
         const double step = degToRad(4.0);

@@ -24,41 +24,26 @@ double measuredPeriod(const std::vector<double>& t, const std::vector<double>& x
     return (crossings.back() - crossings.front()) / static_cast<double>(crossings.size() - 1);
 }
 
-struct Decay {
-    double period;
-    double expected;
-};
-
-Decay runDecay(int freeDof, double offset) {
-    const MassProperties mass = iaccMass();
-    auto hull = iaccFastHull();
-    const auto restoring = iaccRestoring();
-    RigidBodyState s;
-    s.position = Vec3(0.0, 0.0, restoring->equilibriumHeight_m);
-    if (freeDof == 2) s.position.z() += offset;
-    if (freeDof == 3) s.orientation = quaternionFromEuler(offset, 0.0, 0.0);
+// Free decay of one DOF (the others fixed) from state s under loads plus gravity.
+double decayPeriod(const MassProperties& mass, RigidBodyState s, int dof, const LoadFunction& hull,
+                   double dt, int steps, double mean) {
     MotionConstraints c;
     for (auto& d : c.settings) d = DofSetting::fixed();
-    c.settings[freeDof] = DofSetting::free();
+    c.settings[dof] = DofSetting::free();
     c.anchor.q0 = generalisedCoordinates(s);
+    const double weight = mass.mass_kg * PhysicalConstants{}.gravity;
     const LoadFunction f = [&](const RigidBodyState& b) {
-        Wrench w = hull->forces(b).total;
-        w.force.z() -= mass.mass_kg * 9.80665;
+        Wrench w = hull(b);
+        w.force.z() -= weight;
         return w;
     };
-    const double displacementWeight = 1025.0 * 9.80665 * restoring->volume_m3;
-    const double expected = freeDof == 2
-        ? 2.0 * kPi * std::sqrt(mass.mass_kg / (1025.0 * 9.80665 * restoring->waterplaneArea_m2))
-        : 2.0 * kPi * std::sqrt(mass.inertia_kgm2(0, 0) / (displacementWeight * restoring->gmTransverse_m));
-    const double dt = expected / 400.0;
     std::vector<double> t, x;
-    for (int n = 0; n < 400 * 6; ++n) {
+    for (int n = 0; n < steps; ++n) {
         s = step(mass, s, c, f, dt);
         t.push_back(s.time_s);
-        x.push_back(generalisedCoordinates(s)(freeDof));
+        x.push_back(generalisedCoordinates(s)(dof));
     }
-    const double mean = freeDof == 2 ? restoring->equilibriumHeight_m : 0.0;
-    return {measuredPeriod(t, x, mean), expected};
+    return measuredPeriod(t, x, mean);
 }
 
 // A flow-solver stand-in: the fast model's forces, but only at the accepted (or advanced) flow
@@ -98,14 +83,27 @@ double heaveAfter(std::shared_ptr<HullForces> hull, int subIterations, double dt
 }  // namespace
 
 TEST(FastHullModel, HeaveAndRollDecayPeriods) {
-    const Decay heave = runDecay(2, 0.05);
-    const Decay roll = runDecay(3, degToRad(2.0));
-    std::printf("heave: period %.5f s, 2 pi sqrt(m/(rho g A_wp)) = %.5f s, rel. diff %.2e\n",
-                heave.period, heave.expected, std::abs(heave.period - heave.expected) / heave.expected);
-    std::printf("roll:  period %.5f s, 2 pi sqrt(I/(Delta GM)) = %.5f s, rel. diff %.2e\n",
-                roll.period, roll.expected, std::abs(roll.period - roll.expected) / roll.expected);
-    EXPECT_NEAR(heave.period, heave.expected, 0.02 * heave.expected);
-    EXPECT_NEAR(roll.period, roll.expected, 0.02 * roll.expected);
+    // The IACC-like fast model with the linearised restoring fixture, added mass zero.
+    const MassProperties mass = iaccMass();
+    auto hull = iaccFastHull();
+    const auto restoring = iaccRestoring();
+    const LoadFunction loads = [&](const RigidBodyState& b) { return hull->forces(b).total; };
+    const double g = PhysicalConstants{}.gravity;
+    for (int dof : {2, 3}) {
+        RigidBodyState s;
+        s.position = Vec3(0.0, 0.0, restoring->equilibriumHeight_m + (dof == 2 ? 0.05 : 0.0));
+        if (dof == 3) s.orientation = quaternionFromEuler(degToRad(2.0), 0.0, 0.0);
+        const double expected = dof == 2
+            ? 2.0 * kPi * std::sqrt(mass.mass_kg / (1025.0 * g * restoring->waterplaneArea_m2))
+            : 2.0 * kPi * std::sqrt(mass.inertia_kgm2(0, 0) /
+                                    (1025.0 * g * restoring->volume_m3 * restoring->gmTransverse_m));
+        const double period = decayPeriod(mass, s, dof, loads, expected / 400.0, 400 * 6,
+                                          dof == 2 ? restoring->equilibriumHeight_m : 0.0);
+        std::printf("%s: period %.5f s, %s = %.5f s, rel. diff %.2e\n", dof == 2 ? "heave" : "roll ",
+                    period, dof == 2 ? "2 pi sqrt(m/(rho g A_wp))" : "2 pi sqrt(I/(Delta GM))", expected,
+                    std::abs(period - expected) / expected);
+        EXPECT_NEAR(period, expected, 0.02 * expected);
+    }
 }
 
 TEST(FastHullModel, DecayWithHullHydrostaticsOfAWigleyHull) {
@@ -125,31 +123,15 @@ TEST(FastHullModel, DecayWithHullHydrostaticsOfAWigleyHull) {
                 rest.displacement_kg, 4.0 / 9.0 * L * B * T * 1025.0, rest.waterplaneArea_m2,
                 rest.gmTransverse_m);
     const double g = PhysicalConstants{}.gravity;
-    const LoadFunction f = [&](const RigidBodyState& b) {
-        Wrench w = restoring->restoring(b, mass);
-        w.force.z() -= mass.mass_kg * g;
-        return w;
-    };
+    const LoadFunction loads = [&](const RigidBodyState& b) { return restoring->restoring(b, mass); };
     for (int dof : {2, 3}) {
         RigidBodyState s;
-        s.position = Vec3(0.0, 0.0, -0.1);
-        if (dof == 2) s.position.z() += 0.02;
+        s.position = Vec3(0.0, 0.0, -0.1 + (dof == 2 ? 0.02 : 0.0));
         if (dof == 3) s.orientation = quaternionFromEuler(degToRad(3.0), 0.0, 0.0);
-        MotionConstraints c;
-        for (auto& d : c.settings) d = DofSetting::fixed();
-        c.settings[dof] = DofSetting::free();
-        c.anchor.q0 = generalisedCoordinates(s);
         const double expected = dof == 2
             ? 2.0 * kPi * std::sqrt(mass.mass_kg / (1025.0 * g * rest.waterplaneArea_m2))
             : 2.0 * kPi * std::sqrt(mass.inertia_kgm2(0, 0) / (mass.mass_kg * g * rest.gmTransverse_m));
-        const double dt = expected / 50.0;
-        std::vector<double> t, x;
-        for (int n = 0; n < 50 * 3; ++n) {
-            s = step(mass, s, c, f, dt);
-            t.push_back(s.time_s);
-            x.push_back(generalisedCoordinates(s)(dof));
-        }
-        const double period = measuredPeriod(t, x, dof == 2 ? -0.1 : 0.0);
+        const double period = decayPeriod(mass, s, dof, loads, expected / 50.0, 50 * 3, dof == 2 ? -0.1 : 0.0);
         std::printf("%s: period %.5f s, expected %.5f s, rel. diff %.2e (%s)\n", dof == 2 ? "heave" : "roll ",
                     period, expected, std::abs(period - expected) / expected, restoring->name().c_str());
         EXPECT_NEAR(period, expected, 0.02 * expected);

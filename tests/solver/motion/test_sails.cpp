@@ -5,20 +5,13 @@
 
 #include <gtest/gtest.h>
 
-#include "solver/motion/SailPlan.hpp"
+#include "IaccYacht.hpp"
 
 using namespace sailtank;
 
 namespace {
 
-SailPlan iaccLikeRig() {
-    SailPlan p;
-    p.sails = {{"main", 200.0, Vec3(-1.0, 0.0, 14.0), SailCoefficientTable::imsMainsail()},
-               {"genoa", 110.0, Vec3(3.5, 0.0, 10.0), SailCoefficientTable::imsJib()}};
-    p.deckHeight_m = 1.0;
-    p.effectiveRigHeight_m = 1.1 * 35.0;
-    return p;
-}
+SailPlan iaccLikeRig() { return sailtank::testing::iaccSails(); }
 
 RigidBodyState sailing(double heading, double speed, double heel) {
     RigidBodyState s;
