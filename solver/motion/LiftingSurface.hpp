@@ -7,7 +7,7 @@
 //   F = 1/2 rho |v_a|^2 S (C_L Z_r + C_D X_r)                  (21)
 // Coefficients (paper's empirical equations after Eq. 21):
 //   C_L = dC_L/dalpha (alpha - alpha_induced), lift slope of lifting-line theory with the
-//   Helmbold / DATCOM aspect-ratio correction
+//   Helmbold / DATCOM aspect-ratio correction (the "Helmholtz" formula)
 //     dC_L/dalpha = 2 pi A / (2 + sqrt(A^2 (1 + tan^2 Lambda_c/2) / kappa^2 + 4))
 //   (kappa = section slope / 2 pi), A the effective aspect ratio: a surface whose root is
 //   against the hull is mirrored in it (end-plate image), so A = 2 b^2 / S;
@@ -23,6 +23,9 @@
 // Trim tab: a plain flap of chord fraction E on the keel; thin-aerofoil theory (Glauert; Abbott
 // & von Doenhoff, Theory of Wing Sections, sec. 8.4) gives an equivalent angle-of-attack change
 //   delta_alpha = tau(E) delta_tab,  tau = 1 - (theta_f - sin theta_f)/pi,  cos theta_f = 2E - 1.
+// Deflections (rudder angle, trim tab) turn the surface about its span axis (root to tip) by the
+// right-hand rule: for a fin hanging down a positive angle moves the trailing edge to port and
+// gives lift to starboard, so a positive rudder angle turns the bow to port (heading +).
 #include <optional>
 #include <string>
 

@@ -137,6 +137,42 @@ TEST(SailingYacht, ForcedRollAtThirtyDegreesPerTimeUnit) {
     EXPECT_NEAR(row.speed_mps, kScales.speed_mps, 1e-9);
 }
 
+TEST(SailingYacht, ResumedRunMatchesUninterruptedBitForBit) {
+    // Everything needed to resume is in YachtState: a copy taken mid-manoeuvre, continued by a
+    // new SailingYacht, reproduces the uninterrupted run exactly.
+    const double t = kScales.timeScale_s();
+    ProcedurePhase steady = freeRunningProcedure({Dof::Heave, Dof::Roll, Dof::Pitch}).phases.front();
+    steady.duration_s = 0.5 * t;
+    steady.gains = AutopilotGains::fromNonDimensionalGains(3.75, 3.0, kScales);
+    ProcedurePhase turn = steady;
+    turn.name = "turn";
+    turn.targetHeading_rad = degToRad(-4.0);
+    const YachtModel model = iaccModel({{steady, turn}});
+    YachtState s;
+    s.body.position = Vec3(0.0, 0.0, -2.7);
+    s.body.orientation = quaternionFromEuler(degToRad(20.0), 0.0, 0.0);
+    s.body.velocity = Vec3(kScales.speed_mps, 0.0, 0.0);
+    s.wind = Wind::fromTrueWindAngle(4.0, degToRad(45.0), 0.0);
+    SailingYacht first(model, iaccFastHull());
+    YachtState saved;
+    HistoryRow uninterrupted;
+    for (int n = 0; n < 400; ++n) {
+        if (n == 150) saved = s;
+        uninterrupted = first.advance(s, 0.01 * t);
+    }
+    SailingYacht second(model, iaccFastHull());
+    HistoryRow resumed;
+    for (int n = 150; n < 400; ++n) resumed = second.advance(saved, 0.01 * t);
+    std::printf("after 400 steps: heading %.15f / %.15f deg, rudder %.15f / %.15f deg\n",
+                radToDeg(uninterrupted.euler_rad.z()), radToDeg(resumed.euler_rad.z()),
+                radToDeg(uninterrupted.rudder_rad), radToDeg(resumed.rudder_rad));
+    EXPECT_EQ(saved.body.position, s.body.position);
+    EXPECT_EQ(saved.body.orientation.coeffs(), s.body.orientation.coeffs());
+    EXPECT_EQ(saved.rudder_rad, s.rudder_rad);
+    EXPECT_EQ(saved.autopilot.commandedRudder_rad, s.autopilot.commandedRudder_rad);
+    EXPECT_EQ(saved.stepCount, s.stepCount);
+}
+
 TEST(SailingYacht, BadInputNamesTheField) {
     YachtModel m = iaccModel(freeRunningProcedure());
     m.mass.mass_kg = -1.0;
