@@ -1,1 +1,1 @@
-target_sources(sailtank_solver PRIVATE StructuredGrid.cpp)
+target_sources(sailtank_solver PRIVATE StructuredGrid.cpp OOGrid.cpp)

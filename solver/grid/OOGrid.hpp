@@ -1,0 +1,144 @@
+#pragma once
+// The O-O type boundary-fitted grid of the water round the hull (paper, "Grid generation",
+// Fig. 6), regenerated at every time step from the hull surface r(Xs, theta) (Eq. 22), the
+// attitude E(X) and the current free surface z = h(x, y).
+//
+// Topology (a spherical system whose inner "sphere" is the wetted hull):
+//   i = 0 .. ni   lengthwise, from the fore end point FP (i = 0) to the aft end point AP (i = ni);
+//                 on the outer boundary i is the polar angle alpha = pi i / ni from the bow axis.
+//   j = 0 .. nj   girthwise, from the STARBOARD waterline (j = 0) under the keel to the PORT
+//                 waterline (j = nj); on the outer boundary the azimuth beta below the free surface,
+//                 0 at starboard, pi at port. (Starboard first makes (i, j, k) right-handed in the
+//                 x-forward, y-port, z-up frame, so that cell volumes are positive and face areas
+//                 point towards increasing index as StructuredGrid states.)
+//   k = 0 .. nk   outward, from the hull (k = 0) to the hemisphere of radius R (k = nk).
+// The faces j = 0 and j = nj are the starboard and port free-surface sheets (their nodes lie on
+// z = h(x, y)). The node lines i = 0 and i = ni are the pole lines ahead of FP and behind AP, on
+// the bow axis from the hull end to the outer sphere: every node (0, j, k) is the same point, so
+// the i = 0 faces have zero area and the cells next to them are wedges. Appendages are not gridded.
+//
+// Generation steps:
+//   1. FP, AP by repeated bisection (Fig. 9) and each station's waterlines by bisection (Fig. 8);
+//   2. body surface grid on the wetted surface: stations Xs_i = Xs_mid + Xs_half cos(alpha_i)
+//      (clustered at bow and stern), girth nodes at tanh-clustered arc-length fractions between
+//      the waterlines (clustered at the waterline); nodes are hull parameters (Xs, theta) chosen
+//      afresh each step, so they slip along the hull;
+//   3. free-surface sheets from the waterline to the rim of the hemisphere, heights from h(x, y);
+//   4. volume nodes along lines from each hull node to its outer node, leaving the hull along its
+//      normal (bent into the water near the waterline) and turning towards the chord over
+//      `normalExtent`, with a one-sided tanh stretching whose first cell height is set per line;
+//      the free-surface heights are carried into the interior by transfinite blending in j;
+//   5. node velocities and face swept volumes from two successive grids (gridMotion), with the
+//      exact discrete geometric conservation of StructuredGrid.
+// Every node is a continuous function of the attitude and of h: no re-ordering, no index jumps.
+#include <string>
+#include <vector>
+
+#include "solver/geometry/HullSurface.hpp"
+#include "solver/geometry/WaterlineSearch.hpp"
+#include "solver/grid/StructuredGrid.hpp"
+
+namespace sailtank {
+
+struct OOGridOptions {
+    // Default 60 x 25 x 30 = 45,000 cells.
+    int ni = 60;  // lengthwise cells, FP -> AP
+    int nj = 25;  // girthwise cells, starboard waterline -> port waterline
+    int nk = 30;  // cells from the hull to the outer boundary
+    double referenceLength_m = 0.0;   // L [m]; required (> 0)
+    double outerRadius = 3.0;         // R / L
+    double firstCellHeight = 1.0e-3;  // wall-normal height of the first cell / L
+    // Girth spacing at the waterline as a fraction of the uniform spacing 1 / nj (<= 1).
+    double waterlineSpacing = 0.25;
+    // Distance / L over which the k-lines leave the hull along its normal before they turn
+    // towards the outer boundary.
+    double normalExtent = 0.1;
+    // Girth lines next to the waterline over which the departure direction turns from the
+    // free-surface sheet's to the wall normal.
+    int waterlineBlendCells = 3;
+    // Points per section for the girth arc length (0: 8 nj).
+    int sectionSamples = 0;
+    // Nodes in metres (false) or in units of L for the non-dimensional flow solver (true).
+    bool nondimensional = false;
+    WaterlineOptions waterline;
+};
+
+// First cell height / L for a target y+ from the flat-plate friction (ITTC-1957 line):
+// u_tau = U sqrt(Cf / 2), y = y+ nu / u_tau, so y / L = y+ / (Re sqrt(Cf / 2)).
+double firstCellHeightForYPlus(double yPlus, double reynolds);
+
+// A block of faces of one direction d, face indices [begin, end) per axis as in
+// StructuredGrid::faceIndex(d, i, j, k).
+struct FaceBlock {
+    int direction = 0;
+    GridIndex begin, end;
+    std::size_t count() const {
+        return std::size_t(end.i - begin.i) * (end.j - begin.j) * (end.k - begin.k);
+    }
+};
+
+struct OOGrid {
+    StructuredGrid grid;
+    Waterlines waterlines;             // FP, AP and the waterlines the grid was fitted to
+    std::vector<HullPoint> hullNodes;  // hull parameters of the k = 0 nodes, index i + (ni+1) j
+    double outerRadius = 0.0;          // R in grid units
+    Vec3 centre = Vec3::Zero();        // centre of the outer hemisphere (grid units, z = 0)
+
+    FaceBlock hullFaces() const;             // k = 0
+    FaceBlock outerFaces() const;            // k = nk
+    FaceBlock starboardSurfaceFaces() const; // j = 0
+    FaceBlock portSurfaceFaces() const;      // j = nj
+    FaceBlock forePoleFaces() const;         // i = 0: zero area, ahead of FP
+    FaceBlock aftPoleFaces() const;          // i = ni: zero area, behind AP
+};
+
+class OOGridGenerator {
+public:
+    // Throws std::invalid_argument naming the option if an option is out of range.
+    OOGridGenerator(const HullSurface& hull, OOGridOptions options);
+
+    // The grid for the hull at `attitude` in the free surface `h` (ground frame, metres).
+    // Throws std::runtime_error with the reason if the hull is out of the water, fully submerged,
+    // heeled until the deck edge is immersed, or the grid would have a non-positive cell.
+    OOGrid generate(const Attitude& attitude, const FreeSurfaceHeight& h) const;
+
+    const OOGridOptions& options() const { return options_; }
+
+private:
+    const HullSurface* hull_;
+    OOGridOptions options_;
+};
+
+// Node velocities and face swept volumes between two successive grids of the same size: the
+// inputs the flow solver's moving-grid finite-volume terms need (GCL exact, see StructuredGrid).
+struct GridMotion {
+    std::vector<Vec3> nodeVelocity;               // (x_after - x_before) / dt, node order
+    std::array<std::vector<double>, 3> swept;     // as sweptVolumes(before, after)
+};
+GridMotion gridMotion(const StructuredGrid& before, const StructuredGrid& after, double dt);
+
+// Cell quality over the whole grid.
+//   skewness: largest deviation from 90 degrees of the angles between a cell's mean i, j and k
+//             edge vectors;
+//   aspect ratio: longest over shortest mean edge vector of a cell;
+//   wall non-orthogonality: largest angle between a hull face's normal and the k-line leaving it;
+//   closure: largest |sum of a cell's six outward face area vectors| / sum of their magnitudes.
+struct GridQuality {
+    std::size_t cells = 0;
+    double minVolume = 0.0;
+    double maxVolume = 0.0;
+    double maxSkew_deg = 0.0;
+    double meanSkew_deg = 0.0;
+    double maxAspect = 0.0;
+    double maxWallNonOrthogonality_deg = 0.0;
+    double meanWallNonOrthogonality_deg = 0.0;
+    double maxClosure = 0.0;
+    double totalVolume = 0.0;
+};
+GridQuality measureGridQuality(const OOGrid& grid);
+
+// VTK XML structured grid (.vts, ASCII), with the cell volumes as cell data. Throws
+// std::runtime_error naming the path if it cannot be written.
+void writeVtkStructuredGrid(const StructuredGrid& grid, const std::string& path);
+
+}  // namespace sailtank
