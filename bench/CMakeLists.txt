@@ -1,1 +1,3 @@
 # benchmarks
+add_executable(bench_grid_regeneration bench_grid_regeneration.cpp)
+target_link_libraries(bench_grid_regeneration PRIVATE sailtank_solver)

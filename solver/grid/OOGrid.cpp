@@ -92,6 +92,7 @@ OOGridGenerator::OOGridGenerator(const HullSurface& hull, OOGridOptions options)
     require(o.normalExtent > 0.0, "normalExtent must be > 0 (fraction of L)");
     require(o.waterlineBlendCells >= 1, "waterlineBlendCells must be >= 1");
     require(o.sectionSamples >= 0, "sectionSamples must be >= 0");
+    require(o.directionSmoothing >= 0, "directionSmoothing must be >= 0");
 }
 
 OOGrid OOGridGenerator::generate(const Attitude& attitude, const FreeSurfaceHeight& h) const {
@@ -127,7 +128,7 @@ OOGrid OOGridGenerator::generate(const Attitude& attitude, const FreeSurfaceHeig
     // Xs = Xs_mid + Xs_half cos(alpha_i): station i belongs to polar angle alpha_i = pi i / ni of
     // the outer sphere, which makes the lines from hull to sphere nest (for a slender hull the
     // surfaces of constant line parameter are then confocal-like ellipsoids).
-    const int samples = o.sectionSamples > 0 ? o.sectionSamples : 8 * nj;
+    const int samples = o.sectionSamples > 0 ? o.sectionSamples : 6 * nj;  // per side of the keel
     out.hullNodes.assign(std::size_t(ni + 1) * (nj + 1), HullPoint{});
     auto hullNode = [&](int i, int j) -> HullPoint& { return out.hullNodes[i + std::size_t(ni + 1) * j]; };
     for (int j = 0; j <= nj; ++j) {
@@ -146,21 +147,27 @@ OOGrid OOGridGenerator::generate(const Attitude& attitude, const FreeSurfaceHeig
     }
 #pragma omp parallel for schedule(dynamic)
     for (int i = 1; i < ni; ++i) {
-        // Girth nodes at the fractions tau of the wetted arc length, starboard to port.
+        // Girth nodes at the fractions tau of the wetted arc length, starboard to port. Near a
+        // fine stem the section is a narrow V that spans only a sliver of theta round the keel
+        // (theta = pi/2), so the samples crowd there: theta = keel + (end - keel) u^3 each way.
         const double xs = hullNode(i, 0).xs;
         const double thetaStbd = hullNode(i, 0).theta, thetaPort = hullNode(i, nj).theta;
-        std::vector<double> theta(samples + 1), arc(samples + 1, 0.0);
-        Vec3 prev = hull_->point(xs, thetaStbd);
-        for (int m = 0; m <= samples; ++m) {
-            theta[m] = thetaStbd + (thetaPort - thetaStbd) * m / samples;
+        const double thetaKeel = std::clamp(kPi / 2.0, thetaPort, thetaStbd);
+        std::vector<double> theta(2 * samples + 1), arc(2 * samples + 1, 0.0);
+        for (int m = 0; m <= 2 * samples; ++m) {
+            const double u = double(std::abs(m - samples)) / samples;
+            theta[m] = thetaKeel + ((m < samples ? thetaStbd : thetaPort) - thetaKeel) * u * u * u;
+        }
+        Vec3 prev = hull_->point(xs, theta[0]);
+        for (int m = 1; m <= 2 * samples; ++m) {
             const Vec3 p = hull_->point(xs, theta[m]);
-            if (m > 0) arc[m] = arc[m - 1] + (p - prev).norm();
+            arc[m] = arc[m - 1] + (p - prev).norm();
             prev = p;
         }
         int m = 0;
         for (int j = 1; j < nj; ++j) {
-            const double target = tau[j] * arc[samples];
-            while (m < samples - 1 && arc[m + 1] < target) ++m;
+            const double target = tau[j] * arc[2 * samples];
+            while (m < 2 * samples - 1 && arc[m + 1] < target) ++m;
             const double f = (target - arc[m]) / std::max(arc[m + 1] - arc[m], 1e-300);
             HullPoint& hp = hullNode(i, j);
             hp.xs = xs;
@@ -176,22 +183,31 @@ OOGrid OOGridGenerator::generate(const Attitude& attitude, const FreeSurfaceHeig
     const Vec3 starboard(std::sin(psi), -std::cos(psi), 0.0);
     const Vec3 centre = horizontal(attitude.origin + 0.5 * (hull_->xsMin() + hull_->xsMax()) * axis);
     const double R = o.outerRadius * L;
+
+    // The volume grid is built in a flattened space where the free surface is zeta = 0 and then
+    // mapped by z = zeta + h(x, y) (1 + zeta / R), which keeps z = -R and puts the sheets, the
+    // pole lines and the rim of the hemisphere exactly on z = h; it is monotone in zeta, so a node
+    // below zeta = 0 stays under the free surface however steep the wave.
+    auto toFlat = [&](const Vec3& p) {
+        const double hz = h(p.x(), p.y());
+        return Vec3(p.x(), p.y(), (p.z() - hz) / (1.0 + hz / R));
+    };
+    auto fromFlat = [&](Vec3& p) { p.z() += h(p.x(), p.y()) * (1.0 + p.z() / R); };
+
     const double dAlpha = kPi / ni;
-    // Nodes sit at R (1 + (dalpha^2 + sin^2 alpha dbeta^2) / 12): bilinear faces between nodes on
-    // a sphere fall short of it by that mean depth, so the outer faces then enclose the
-    // hemisphere's volume (an inscribed polyhedron would be 0.3 % short on the default grid).
+    // Outer nodes (flattened space) at R (1 + (dalpha^2 + sin^2 alpha dbeta^2) / 12): bilinear
+    // faces between nodes on a sphere fall short of it by that mean depth, so the outer faces
+    // then enclose the hemisphere's volume (an inscribed polyhedron would be 0.3 % short on the
+    // default grid).
     auto outerNode = [&](int i, int j) {
-        const double alpha = dAlpha * i;
-        const double sa = (i == 0 || i == ni) ? 0.0 : std::sin(alpha);
-        const double ca = i == ni ? -1.0 : std::cos(alpha);
+        const double sa = (i == 0 || i == ni) ? 0.0 : std::sin(dAlpha * i);
+        const double ca = i == ni ? -1.0 : std::cos(dAlpha * i);
         const double beta = kPi * tau[j];
         const double dBeta = kPi * (j == 0 ? tau[1] : j == nj ? 1.0 - tau[nj - 1]
                                                                 : 0.5 * (tau[j + 1] - tau[j - 1]));
         const double r = R * (1.0 + (dAlpha * dAlpha + sa * sa * dBeta * dBeta) / 12.0);
         Vec3 p = centre + r * (ca * axis + sa * (std::cos(beta) * starboard - std::sin(beta) * Vec3::UnitZ()));
         if (sa == 0.0 || j == 0 || j == nj) p.z() = 0.0;
-        // The sphere z in [-r, 0] is stretched to [-r, h] so the rim lies on the free surface.
-        p.z() += h(p.x(), p.y()) * (1.0 + p.z() / r);
         return p;
     };
 
@@ -199,77 +215,106 @@ OOGrid OOGridGenerator::generate(const Attitude& attitude, const FreeSurfaceHeig
     g = StructuredGrid(ni, nj, nk);
     const double h1 = o.firstCellHeight * L;
     const double extent = o.normalExtent * L;
-    // One k-line: nodes from p0 to p1 with departure d, first cell height h1.
-    auto fillLine = [&](int i, int j, const Vec3& p0, const Vec3& p1, const Vec3& d) {
+    // One k-line (flattened space): nodes from p0 to p1 with departure d, first cell height h1;
+    // on a free-surface sheet or pole line (inSurface) its interior nodes get zeta = 0.
+    auto fillLine = [&](int i, int j, const Vec3& p0, const Vec3& p1, const Vec3& d, bool inSurface) {
         const Vec3 chord = p1 - p0;
         const double B = stretchingFor(nk, h1 / chord.norm(), oneSidedStretch);
-        g.node(i, j, 0) = p0;
-        for (int k = 1; k < nk; ++k)
+        for (int k = 1; k < nk; ++k) {
             g.node(i, j, k) = linePoint(p0, chord, d, oneSidedStretch(double(k) / nk, B), extent);
+            if (inSurface) g.node(i, j, k).z() = 0.0;
+        }
         g.node(i, j, nk) = p1;
     };
+    auto at = [ni](int i, int j) { return i + std::size_t(ni + 1) * j; };
+    std::vector<Vec3> hullFlat(out.hullNodes.size());
+#pragma omp parallel for schedule(static)
+    for (std::size_t n = 0; n < hullFlat.size(); ++n) hullFlat[n] = toFlat(out.hullNodes[n].x);
 
     // Pole lines: straight along the axis from FP (AP) to the sphere's pole, in the free surface.
-    for (int pole = 0; pole < 2; ++pole) {
-        const int i = pole == 0 ? 0 : ni;
-        const Vec3 p0 = pole == 0 ? fp.x : ap.x;
-        const Vec3 p1 = outerNode(i, 0);
-        fillLine(i, 0, p0, p1, (p1 - p0).normalized());
-        for (int k = 1; k < nk; ++k) {
-            Vec3& x = g.node(i, 0, k);
-            x.z() = h(x.x(), x.y());
-        }
-        for (int j = 1; j <= nj; ++j)
-            for (int k = 0; k <= nk; ++k) g.node(i, j, k) = g.node(i, 0, k);
+    std::vector<Vec3> dir(std::size_t(ni + 1) * (nj + 1));
+    for (int i : {0, ni}) {
+        const Vec3 p0 = hullFlat[at(i, 0)], p1 = outerNode(i, 0);
+        fillLine(i, 0, p0, p1, (p1 - p0).normalized(), true);
+        for (int j = 0; j <= nj; ++j) dir[at(i, j)] = (p1 - p0).normalized();
     }
 
-    // Steps 3 and 4: free-surface sheets and volume lines of the stations.
-    std::vector<double> dzStbd(std::size_t(ni + 1) * (nk + 1), 0.0), dzPort(dzStbd.size(), 0.0);
+    // Departure directions of the k-lines at every other hull node, in the flattened space.
     const int blend = o.waterlineBlendCells;
-#pragma omp parallel for schedule(dynamic)
+    const double eps = 1e-7 * L;
+#pragma omp parallel for schedule(static)
     for (int i = 1; i < ni; ++i) {
-        // Outward normals of the surface grid (right-handed (i, j, k): t_i x t_j points out).
+        // Outward normals of the surface grid (right-handed (i, j, k): t_i x t_j points out),
+        // carried into the flattened space so that the mapped line leaves along them.
         std::vector<Vec3> normal(nj + 1);
         for (int j = 0; j <= nj; ++j) {
             const Vec3 ti = hullNode(i + 1, j).x - hullNode(i - 1, j).x;
             const Vec3 tj = hullNode(i, std::min(j + 1, nj)).x - hullNode(i, std::max(j - 1, 0)).x;
-            normal[j] = ti.cross(tj).normalized();
+            const Vec3 n = ti.cross(tj).normalized();
+            const Vec3& x = hullNode(i, j).x;
+            const double hx = (h(x.x() + eps, x.y()) - h(x.x() - eps, x.y())) / (2.0 * eps);
+            const double hy = (h(x.x(), x.y() + eps) - h(x.x(), x.y() - eps)) / (2.0 * eps);
+            const double hz = h(x.x(), x.y()), shear = 1.0 + hullFlat[at(i, j)].z() / R;
+            normal[j] = Vec3(n.x(), n.y(), (n.z() - shear * (hx * n.x() + hy * n.y())) / (1.0 + hz / R)).normalized();
         }
         // The free-surface sheets leave the waterline along the normal's horizontal part.
-        std::array<Vec3, 2> sheetDir;
-        for (int side = 0; side < 2; ++side) {
-            const int j = side == 0 ? 0 : nj;
-            const Vec3 p0 = hullNode(i, j).x, p1 = outerNode(i, j);
-            sheetDir[side] = unitOr(horizontal(normal[j]), horizontal(p1 - p0));
-            fillLine(i, j, p0, p1, sheetDir[side]);
-            auto& dz = side == 0 ? dzStbd : dzPort;
-            for (int k = 1; k < nk; ++k) {
-                Vec3& x = g.node(i, j, k);
-                const double z = h(x.x(), x.y());
-                dz[i + std::size_t(ni + 1) * k] = z - x.z();
-                x.z() = z;
-            }
-        }
+        for (int j : {0, nj})
+            dir[at(i, j)] = unitOr(horizontal(normal[j]), horizontal(outerNode(i, j) - hullFlat[at(i, j)]));
         for (int j = 1; j < nj; ++j) {
-            const Vec3 p0 = hullNode(i, j).x, p1 = outerNode(i, j);
-            // A normal pointing up (the raised side of a heeled hull) would leave the water:
-            // drop its upward part, then turn it into the sheet's direction near the waterline.
+            const Vec3 chord = outerNode(i, j) - hullFlat[at(i, j)];
+            // Near the waterline the direction turns into the sheet's.
             Vec3 d = normal[j];
-            d.z() = std::min(d.z(), 0.0);
-            d = unitOr(d, p1 - p0);
             const int fromWaterline = std::min(j, nj - j);
             if (fromWaterline < blend) {
                 const double w = std::pow(1.0 - double(fromWaterline) / blend, 2);
-                d = unitOr((1.0 - w) * d + w * sheetDir[j <= nj - j ? 0 : 1], p1 - p0);
+                d = unitOr((1.0 - w) * d + w * dir[at(i, j <= nj - j ? 0 : nj)], chord);
             }
-            fillLine(i, j, p0, p1, d);
-            // Transfinite blending of the sheets' height corrections into the interior.
-            for (int k = 1; k < nk; ++k) {
-                const std::size_t ik = i + std::size_t(ni + 1) * k;
-                g.node(i, j, k).z() += (1.0 - tau[j]) * dzStbd[ik] + tau[j] * dzPort[ik];
-            }
+            dir[at(i, j)] = d;
         }
     }
+    // Jacobi smoothing of the interior directions: across a sharp keel or stem the normals of
+    // neighbouring nodes differ by up to 180 degrees, and lines that leave along them would twist
+    // the cells between; smoothed, they fan out over a few cells instead.
+    for (int pass = 0; pass < o.directionSmoothing; ++pass) {
+        std::vector<Vec3> next = dir;
+#pragma omp parallel for schedule(static)
+        for (int i = 1; i < ni; ++i)
+            for (int j = 1; j < nj; ++j) {
+                const Vec3 mean = 0.25 * (dir[at(i - 1, j)] + dir[at(i + 1, j)] + dir[at(i, j - 1)] + dir[at(i, j + 1)]);
+                next[at(i, j)] = unitOr(0.5 * (dir[at(i, j)] + mean), dir[at(i, j)]);
+            }
+        dir.swap(next);
+    }
+    // A line that leaves upward (the raised side of a heeled hull) rises at most about
+    // d_z extent / e before it turns to the chord; capping d_z at 1.2 depth / extent keeps it
+    // below half its starting depth, under the free surface and in order with its neighbours.
+#pragma omp parallel for schedule(static)
+    for (int i = 1; i < ni; ++i)
+        for (int j = 1; j < nj; ++j) {
+            Vec3& d = dir[at(i, j)];
+            d.z() = std::min(d.z(), 1.2 * std::max(-hullFlat[at(i, j)].z(), 0.0) / extent);
+            d = unitOr(d, outerNode(i, j) - hullFlat[at(i, j)]);
+        }
+
+    // Steps 3 and 4: free-surface sheets and volume lines of the stations.
+#pragma omp parallel for schedule(dynamic)
+    for (int i = 1; i < ni; ++i)
+        for (int j = 0; j <= nj; ++j)
+            fillLine(i, j, hullFlat[at(i, j)], outerNode(i, j), dir[at(i, j)], j == 0 || j == nj);
+    // Back to the physical space; the hull nodes exactly as found on the hull.
+#pragma omp parallel for collapse(2) schedule(static)
+    for (int k = 1; k <= nk; ++k)
+        for (int j = 0; j <= nj; ++j)
+            for (int i = 0; i <= ni; ++i) {
+                if ((i == 0 || i == ni) && j > 0) continue;
+                fromFlat(g.node(i, j, k));
+            }
+    for (int j = 0; j <= nj; ++j)
+        for (int i = 0; i <= ni; ++i) {
+            g.node(i, j, 0) = hullNode(i, j).x;
+            if ((i == 0 || i == ni) && j > 0)
+                for (int k = 1; k <= nk; ++k) g.node(i, j, k) = g.node(i, 0, k);
+        }
 
     out.outerRadius = R;
     out.centre = centre;

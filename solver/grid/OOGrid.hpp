@@ -56,7 +56,9 @@ struct OOGridOptions {
     // Girth lines next to the waterline over which the departure direction turns from the
     // free-surface sheet's to the wall normal.
     int waterlineBlendCells = 3;
-    // Points per section for the girth arc length (0: 8 nj).
+    // Jacobi passes that smooth the departure directions over the hull grid (sharp keels, stems).
+    int directionSmoothing = 2;
+    // Points each side of the keel for the girth arc length of a section (0: 6 nj).
     int sectionSamples = 0;
     // Nodes in metres (false) or in units of L for the non-dimensional flow solver (true).
     bool nondimensional = false;
