@@ -278,4 +278,20 @@ TEST(BaldwinLomax, GridLinesMatchTheLineModel) {
                 field.frictionVelocity[0], uTau, worst, field.yPlus[g.cellIndex(0, nj - 1, 0)]);
     EXPECT_NEAR(field.frictionVelocity[0] / uTau, 1.0, 1e-12);
     EXPECT_LT(worst, 1e-9);
+
+    // A face marked as not a wall (a slip part of the side) carries no boundary layer.
+    WallSide partial = wall;
+    partial.isWall.assign(wall.faceCount(g), 1);
+    partial.isWall[0] = 0;  // face (i, k) = (0, 0)
+    const auto masked = computeEddyViscosity(g, partial, grad, u, std::vector<Vec3>(wall.faceCount(g), uWall), kRe, opt);
+    double maskedMax = 0.0, otherDiff = 0.0;
+    for (int m = 0; m < nj; ++m) {
+        maskedMax = std::max(maskedMax, masked.nuT[g.cellIndex(0, nj - 1 - m, 0)]);
+        otherDiff = std::max(otherDiff, std::abs(masked.nuT[g.cellIndex(1, nj - 1 - m, 0)] - nuT[m]));
+    }
+    std::printf("non-wall face: largest nu_t on its line %.1e, other lines unchanged to %.1e\n", maskedMax, otherDiff);
+    EXPECT_EQ(maskedMax, 0.0);
+    EXPECT_EQ(otherDiff, 0.0);
+    EXPECT_EQ(masked.frictionVelocity[0], 0.0);
+    EXPECT_TRUE(std::isinf(masked.yPlus[g.cellIndex(0, nj - 1, 0)]));
 }
