@@ -27,24 +27,6 @@ void requireSize(std::size_t got, std::size_t expected, const char* what) {
 
 }  // namespace
 
-TurbulenceModel parseTurbulenceModel(std::string_view name) {
-    for (TurbulenceModel m : {TurbulenceModel::laminar, TurbulenceModel::baldwinLomax,
-                              TurbulenceModel::smagorinsky, TurbulenceModel::hybrid})
-        if (name == turbulenceModelName(m)) return m;
-    throw std::invalid_argument("numerics.turbulence_model: '" + std::string(name) +
-                                "' is not one of laminar, baldwin_lomax, smagorinsky, hybrid");
-}
-
-std::string_view turbulenceModelName(TurbulenceModel model) {
-    switch (model) {
-        case TurbulenceModel::laminar: return "laminar";
-        case TurbulenceModel::baldwinLomax: return "baldwin_lomax";
-        case TurbulenceModel::smagorinsky: return "smagorinsky";
-        case TurbulenceModel::hybrid: return "hybrid";
-    }
-    return "laminar";
-}
-
 int WallSide::lineLength(const StructuredGrid& g) const { return extents(g)[direction]; }
 int WallSide::faceCountA(const StructuredGrid& g) const { return extents(g)[dirA(direction)]; }
 int WallSide::faceCountB(const StructuredGrid& g) const { return extents(g)[dirB(direction)]; }
@@ -100,7 +82,7 @@ EddyViscosityField computeEddyViscosity(const StructuredGrid& grid, const WallSi
     requireSize(wallVelocity.size(), nFaces, "the wall velocity");
     if (!wall.isWall.empty()) requireSize(wall.isWall.size(), nFaces, "the wall mask");
     const TurbulenceModel model = options.model;
-    if (model == TurbulenceModel::hybrid) options.stations.validate();
+    if (model == TurbulenceModel::Hybrid) options.stations.validate();
 
     EddyViscosityField out;
     out.nuT.assign(nCells, 0.0);
@@ -108,8 +90,8 @@ EddyViscosityField computeEddyViscosity(const StructuredGrid& grid, const WallSi
     out.yPlus.assign(nCells, kInfinity);
     out.frictionVelocity.assign(nFaces, 0.0);
 
-    const bool needBL = model == TurbulenceModel::baldwinLomax || model == TurbulenceModel::hybrid;
-    const bool needSGS = model == TurbulenceModel::smagorinsky || model == TurbulenceModel::hybrid;
+    const bool needBL = model == TurbulenceModel::BaldwinLomax || model == TurbulenceModel::Hybrid;
+    const bool needSGS = model == TurbulenceModel::Smagorinsky || model == TurbulenceModel::Hybrid;
     const int nLine = wall.lineLength(grid), nA = wall.faceCountA(grid);
     const long long nLines = static_cast<long long>(nFaces);
 
@@ -159,10 +141,10 @@ EddyViscosityField computeEddyViscosity(const StructuredGrid& grid, const WallSi
                                                  options.smagorinsky);
                 }
                 switch (model) {
-                    case TurbulenceModel::laminar: break;
-                    case TurbulenceModel::baldwinLomax: out.nuT[ci] = nuBL[m]; break;
-                    case TurbulenceModel::smagorinsky: out.nuT[ci] = nuSGS; break;
-                    case TurbulenceModel::hybrid:
+                    case TurbulenceModel::Laminar: break;
+                    case TurbulenceModel::BaldwinLomax: out.nuT[ci] = nuBL[m]; break;
+                    case TurbulenceModel::Smagorinsky: out.nuT[ci] = nuSGS; break;
+                    case TurbulenceModel::Hybrid:
                         out.nuT[ci] = options.stations.eddyViscosity(
                             options.stations.axis.dot(grid.centres()[ci]), nuBL[m], nuSGS);
                         break;

@@ -1,8 +1,9 @@
 #pragma once
 // The eddy viscosity nu_t of every control volume of a structured grid, for the flow solver's
-// stress tensor (paper Eq. 2, T = -P I + (1/Re + nu_t)(grad u + grad u^T)), non-dimensional (L, U).
+// stress tensor (paper Eq. 3, T = -(u - v) u - P I + (1/Re + nu_t)(grad u + grad u^T)),
+// non-dimensional (L, U).
 //
-// The model is the session's numerics.turbulence_model:
+// The model is the session's numerics.turbulence_model (the session file's spelling on the left):
 //   laminar        nu_t = 0;
 //   baldwin_lomax  Baldwin-Lomax on every wall-normal grid line (BaldwinLomax.hpp);
 //   smagorinsky    Smagorinsky SGS with van Driest damping (Smagorinsky.hpp);
@@ -17,7 +18,6 @@
 // an O-O grid's poles), and the wall's friction velocity is found from the first cell through the
 // wall law (WallLaw.hpp). Faces marked as not a wall (a slip or inflow part of the same side) get
 // no Baldwin-Lomax viscosity (it needs a wall) and no van Driest damping (y+ infinite).
-#include <string_view>
 #include <vector>
 
 #include "solver/core/Attitude.hpp"
@@ -29,12 +29,7 @@
 
 namespace sailtank::turbulence {
 
-enum class TurbulenceModel { laminar, baldwinLomax, smagorinsky, hybrid };
-
-// "laminar" | "baldwin_lomax" | "smagorinsky" | "hybrid" (the session's spelling). Throws
-// std::invalid_argument naming numerics.turbulence_model and the accepted values otherwise.
-TurbulenceModel parseTurbulenceModel(std::string_view name);
-std::string_view turbulenceModelName(TurbulenceModel model);
+enum class TurbulenceModel { Laminar, BaldwinLomax, Smagorinsky, Hybrid };
 
 struct WallSide {
     int direction = 2;        // d: 0 (i), 1 (j) or 2 (k)
@@ -54,7 +49,7 @@ struct WallSide {
 };
 
 struct TurbulenceOptions {
-    TurbulenceModel model = TurbulenceModel::hybrid;
+    TurbulenceModel model = TurbulenceModel::Hybrid;
     BaldwinLomaxConstants baldwinLomax{};
     SmagorinskyConstants smagorinsky{};
     SpaldingLaw wallLaw{};

@@ -30,25 +30,25 @@ void HullStations::validate() const {
 
 HybridRegion HullStations::region(double x) const {
     const double a = aftOf(*this, x);
-    if (a < 0.0) return HybridRegion::upstream;
-    if (a < aftOf(*this, xMID)) return HybridRegion::baldwinLomax;
-    if (a < aftOf(*this, xAP)) return HybridRegion::blend;
-    return HybridRegion::subgrid;
+    if (a < 0.0) return HybridRegion::Upstream;
+    if (a < aftOf(*this, xMID)) return HybridRegion::BaldwinLomax;
+    if (a < aftOf(*this, xAP)) return HybridRegion::Blend;
+    return HybridRegion::Subgrid;
 }
 
 double HullStations::blendFactor(double x) const {
     switch (region(x)) {
-        case HybridRegion::upstream:
-        case HybridRegion::baldwinLomax: return 1.0;
-        case HybridRegion::blend:
+        case HybridRegion::Upstream:
+        case HybridRegion::BaldwinLomax: return 1.0;
+        case HybridRegion::Blend:
             return std::clamp(std::sqrt(std::max(0.0, sectionalArea(x)) / sectionalArea(xMID)), 0.0, 1.0);
-        case HybridRegion::subgrid: return 0.0;
+        case HybridRegion::Subgrid: return 0.0;
     }
     return 0.0;
 }
 
 double HullStations::eddyViscosity(double x, double nuBaldwinLomax, double nuSubgrid) const {
-    if (region(x) == HybridRegion::upstream) return 0.0;
+    if (region(x) == HybridRegion::Upstream) return 0.0;
     const double b = blendFactor(x);
     return b * nuBaldwinLomax + (1.0 - b) * nuSubgrid;
 }

@@ -17,7 +17,7 @@
 
 namespace sailtank::turbulence {
 
-enum class HybridRegion { upstream, baldwinLomax, blend, subgrid };
+enum class HybridRegion { Upstream, BaldwinLomax, Blend, Subgrid };
 
 struct HullStations {
     double xFP = 0.5, xMID = 0.0, xAP = -0.5;

@@ -254,7 +254,7 @@ TEST(BaldwinLomax, GridLinesMatchTheLineModel) {
     }
     const WallSide wall{1, true, {}};
     TurbulenceOptions opt;
-    opt.model = TurbulenceModel::baldwinLomax;
+    opt.model = TurbulenceModel::BaldwinLomax;
     const auto field = computeEddyViscosity(g, wall, grad, u, std::vector<Vec3>(wall.faceCount(g), uWall), kRe, opt);
 
     std::vector<double> y(nj), vort(nj), speed(nj), nuT(nj);

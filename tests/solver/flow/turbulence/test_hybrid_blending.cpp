@@ -30,10 +30,10 @@ HullStations wigleyStations() {
 TEST(HybridBlending, WigleyRegionsAndBlendFactor) {
     const HullStations st = wigleyStations();
     st.validate();
-    EXPECT_EQ(st.region(0.6), HybridRegion::upstream);
-    EXPECT_EQ(st.region(0.3), HybridRegion::baldwinLomax);
-    EXPECT_EQ(st.region(-0.2), HybridRegion::blend);
-    EXPECT_EQ(st.region(-0.7), HybridRegion::subgrid);
+    EXPECT_EQ(st.region(0.6), HybridRegion::Upstream);
+    EXPECT_EQ(st.region(0.3), HybridRegion::BaldwinLomax);
+    EXPECT_EQ(st.region(-0.2), HybridRegion::Blend);
+    EXPECT_EQ(st.region(-0.7), HybridRegion::Subgrid);
     const double nuBL = 3e-4, nuSGS = 1e-4;
     std::printf("     x      region  b(x)       sqrt(1-4x^2)  nu_t\n");
     for (double x : {0.7, 0.5, 0.25, 0.0, -0.1, -0.25, -0.4, -0.49, -0.5, -0.8}) {
@@ -126,11 +126,11 @@ TEST(HybridBlending, GridFieldBlendsTheTwoModels) {
     const std::vector<Vec3> uWall(wall.faceCount(g), Vec3::Zero());
     TurbulenceOptions opt;
     opt.stations = wigleyStations();
-    opt.model = TurbulenceModel::baldwinLomax;
+    opt.model = TurbulenceModel::BaldwinLomax;
     const auto bl = computeEddyViscosity(g, wall, grad, u, uWall, re, opt);
-    opt.model = TurbulenceModel::smagorinsky;
+    opt.model = TurbulenceModel::Smagorinsky;
     const auto sgs = computeEddyViscosity(g, wall, grad, u, uWall, re, opt);
-    opt.model = TurbulenceModel::hybrid;
+    opt.model = TurbulenceModel::Hybrid;
     const auto hyb = computeEddyViscosity(g, wall, grad, u, uWall, re, opt);
     double worst = 0.0;
     int counts[4] = {0, 0, 0, 0};

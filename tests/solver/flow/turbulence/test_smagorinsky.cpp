@@ -82,7 +82,7 @@ TEST(Smagorinsky, LinearShearOnStretchedGridMatchesFormula) {
     for (std::size_t c = 0; c < g.cellCount(); ++c) u[c] = Vec3(a * g.centres()[c].z(), 0.0, 0.0);
     const WallSide wall{2, false, {}};
     TurbulenceOptions opt;
-    opt.model = TurbulenceModel::smagorinsky;
+    opt.model = TurbulenceModel::Smagorinsky;
     const auto field = computeEddyViscosity(g, wall, grad, u, std::vector<Vec3>(wall.faceCount(g), Vec3::Zero()),
                                             re, opt);
     std::printf("u_tau from the first cell %.12e, exact %.12e\n", field.frictionVelocity[0], uTau);
@@ -123,7 +123,7 @@ TEST(Smagorinsky, PureStrainWithoutWallIsUndamped) {
     WallSide wall{2, false, {}};
     wall.isWall.assign(wall.faceCount(g), 0);
     TurbulenceOptions opt;
-    opt.model = TurbulenceModel::smagorinsky;
+    opt.model = TurbulenceModel::Smagorinsky;
     const auto field = computeEddyViscosity(g, wall, grad, u, std::vector<Vec3>(wall.faceCount(g), Vec3::Zero()),
                                             1e5, opt);
     double worst = 0.0;
@@ -163,7 +163,7 @@ TEST(Smagorinsky, WallOnTheMaximumISide) {
     }
     const WallSide wall{0, true, {}};
     TurbulenceOptions opt;
-    opt.model = TurbulenceModel::smagorinsky;
+    opt.model = TurbulenceModel::Smagorinsky;
     const auto field = computeEddyViscosity(g, wall, grad, u, std::vector<Vec3>(wall.faceCount(g), Vec3(0, 0, wWall)),
                                             re, opt);
     double worst = 0.0;
@@ -205,24 +205,12 @@ TEST(WallLaw, SpaldingLimitsAndFrictionVelocity) {
     EXPECT_DOUBLE_EQ(frictionVelocityFromShear(-4e-6), 2e-3);
 }
 
-TEST(TurbulenceModel, SessionNamesAndBadInput) {
-    for (auto m : {TurbulenceModel::laminar, TurbulenceModel::baldwinLomax, TurbulenceModel::smagorinsky,
-                   TurbulenceModel::hybrid})
-        EXPECT_EQ(parseTurbulenceModel(turbulenceModelName(m)), m);
-    EXPECT_EQ(parseTurbulenceModel("baldwin_lomax"), TurbulenceModel::baldwinLomax);
-    try {
-        parseTurbulenceModel("k-omega");
-        FAIL() << "no error for an unknown model";
-    } catch (const std::invalid_argument& e) {
-        std::printf("error: %s\n", e.what());
-        EXPECT_NE(std::string(e.what()).find("numerics.turbulence_model"), std::string::npos);
-        EXPECT_NE(std::string(e.what()).find("baldwin_lomax"), std::string::npos);
-    }
+TEST(TurbulenceModel, BadInputAndLaminar) {
     const StructuredGrid g = stretchedBox(2, 2, 2, 1, 1, 0.1, 1.0);
     std::vector<Mat3> grad(g.cellCount(), Mat3::Zero());
     std::vector<Vec3> u(g.cellCount(), Vec3::Zero()), uw(4, Vec3::Zero());
     TurbulenceOptions opt;
-    opt.model = TurbulenceModel::laminar;
+    opt.model = TurbulenceModel::Laminar;
     EXPECT_THROW(computeEddyViscosity(g, {2, false, {}}, grad, std::vector<Vec3>(3), uw, 1e6, opt),
                  std::invalid_argument);
     EXPECT_THROW(computeEddyViscosity(g, {3, false, {}}, grad, u, uw, 1e6, opt), std::invalid_argument);
@@ -246,7 +234,7 @@ TEST(TurbulenceModel, DegenerateWallFaceUsesCentreDistance) {
     std::vector<Mat3> grad(g.cellCount(), Mat3::Zero());
     std::vector<Vec3> u(g.cellCount(), Vec3(0.05, 0.0, 0.0));
     TurbulenceOptions opt;
-    opt.model = TurbulenceModel::smagorinsky;
+    opt.model = TurbulenceModel::Smagorinsky;
     const auto field = computeEddyViscosity(g, {2, false, {}}, grad, u, {Vec3::Zero()}, 1e6, opt);
     for (int k = 0; k < 3; ++k) {
         const double expected = (g.centre(0, 0, k) - g.faceCentre(2, 0, 0, 0)).norm();
