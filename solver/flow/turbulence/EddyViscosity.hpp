@@ -15,8 +15,10 @@
 // index the faces, face = ia + n_a * ib (d = 0: (j, k); d = 1: (i, k); d = 2: (i, j)).
 // Along a line, a cell's wall distance y is its centre's distance from the plane of the wall face
 // (along the face's unit normal; from the face centre itself where the face is degenerate, as at
-// an O-O grid's poles), and the wall's friction velocity is found from the first cell through the
-// wall law (WallLaw.hpp). Faces marked as not a wall (a slip or inflow part of the same side) get
+// an O-O grid's poles). That is exact at the wall and, on a convex hull, a lower bound of the
+// distance to the hull further out, where the models hardly depend on it (|omega| -> 0, F_kleb ->
+// 0, y+ large). The wall's friction velocity is found from the first cell through the wall law
+// (WallLaw.hpp). Faces marked as not a wall (a slip or inflow part of the same side) get
 // no Baldwin-Lomax viscosity (it needs a wall) and no van Driest damping (y+ infinite).
 #include <vector>
 
