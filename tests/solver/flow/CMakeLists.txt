@@ -1,2 +1,3 @@
 # tests of solver/flow
+sailtank_add_test(test_flow_operators SOURCES test_flow_operators.cpp LIBS sailtank_solver LABELS flow)
 add_subdirectory(turbulence)

@@ -1,0 +1,62 @@
+#pragma once
+// The constant part of a flow computation: grid topology, boundary conditions per grid side (or
+// index range of a side), Reynolds number and the scheme options. Everything that changes in
+// time lives in FlowState.
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "solver/flow/FlowBoundary.hpp"
+
+namespace sailtank {
+
+enum class GridSide { iMin, iMax, jMin, jMax, kMin, kMax };
+inline int sideDirection(GridSide s) { return int(s) / 2; }
+inline bool sideIsMax(GridSide s) { return int(s) % 2 == 1; }
+const char* sideName(GridSide s);
+
+// A boundary condition on the cells [aBegin, aEnd) x [bBegin, bEnd) of one side, a along the
+// direction (d+1)%3 and b along (d+2)%3 of the side's normal direction d. The default range
+// (aEnd, bEnd < 0) is the whole side.
+struct BoundaryPatch {
+    GridSide side = GridSide::iMin;
+    std::shared_ptr<const BoundaryCondition> condition;
+    int aBegin = 0, aEnd = -1, bBegin = 0, bEnd = -1;
+};
+
+enum class TimeScheme {
+    EulerExplicit,  // first order, as in the paper
+    AdamsBashforth2,  // second order for convection and diffusion (grid-motion flux stays Euler)
+};
+
+enum class PressureSolverKind { HypreBoomerAMG, EigenBiCGSTAB };
+
+struct SchemeOptions {
+    // Third-order upwind face value u_f = central4 + sign(w) kappa D3 / 12 along each grid line:
+    // kappa = 1 the standard third-order upwind scheme, kappa = 3 Kawamura-Kuwahara.
+    double upwindDissipation = 1.0;
+    TimeScheme timeScheme = TimeScheme::EulerExplicit;
+    double courantNumber = 0.5;   // target for FlowSolver::stableTimeStep
+    double viscousNumber = 0.8;   // fraction of the explicit viscous limit
+    double blowUpCourant = 5.0;   // a step above this local Courant number is a blow-up
+    PressureSolverKind pressureSolver = PressureSolverKind::HypreBoomerAMG;
+    double pressureTolerance = 1e-10;  // relative residual of the pressure equation
+    int pressureMaxIterations = 500;
+};
+
+struct FlowModel {
+    int ni = 0, nj = 0, nk = 0;
+    double reynolds = 100.0;  // Re = U L / nu
+    SchemeOptions scheme;
+    std::vector<BoundaryPatch> patches;
+
+    // The patches with their default ranges resolved; throws std::invalid_argument naming the
+    // side and cell when a boundary face has no condition or two, or when a periodic side is not
+    // matched by a periodic opposite side.
+    std::vector<BoundaryPatch> resolvedPatches() const;
+    // Which patch owns each face of side s, indexed a + na * b; -1 where none.
+    std::vector<int> patchOfFaces(GridSide s) const;
+    bool periodic(int direction) const;
+};
+
+}  // namespace sailtank

@@ -1,0 +1,65 @@
+#pragma once
+// The discrete operators of the momentum equation (Eqs. 1-3) on a FiniteVolumeMetrics grid,
+// acting on padded cell fields whose dummy cells are already filled. Face arrays are indexed
+// like StructuredGrid::faceAreas(d); face quantities point along +d.
+#include <array>
+#include <vector>
+
+#include "solver/flow/FiniteVolumeMetrics.hpp"
+
+namespace sailtank {
+
+using FaceField = std::array<std::vector<double>, 3>;
+using FaceVectorField = std::array<std::vector<Vec3>, 3>;
+
+FaceField makeFaceField(const StructuredGrid& g);
+FaceVectorField makeFaceVectorField(const StructuredGrid& g);
+
+// Third-order upwind-biased face values along each grid line, upwind side from the sign of the
+// relative flux w (= (u - v).S): u_f = (-u_{-2} + 7 u_{-1} + 7 u_{+1} - u_{+2}) / 12
+// + sign(w) kappa (-u_{-2} + 3 u_{-1} - 3 u_{+1} + u_{+2}) / 12. kappa = 1 is the third-order
+// upwind scheme, kappa = 3 Kawamura-Kuwahara. On non-periodic boundary faces the value is the
+// boundary value (mean of interior and dummy cell).
+void upwindFaceValues(const FiniteVolumeMetrics& m, const std::vector<Vec3>& u, const FaceField& w,
+                      double kappa, FaceVectorField& faceValue);
+
+// Viscous flux through each face: nu_f (grad u)_f . S + nuT_f (grad u)_f^T . S (the transpose
+// part of Eq. 3 matters only where the eddy viscosity varies; pass nullptr to omit it).
+void viscousFluxes(const FiniteVolumeMetrics& m, const std::vector<Vec3>& u, const FaceField& nu,
+                   const FaceField* nuTranspose, FaceVectorField& flux);
+
+// Cell-centred gradient J^-T (centred differences), exact for linear fields.
+void cellGradient(const FiniteVolumeMetrics& m, const std::vector<double>& p, std::vector<Vec3>& grad);
+
+// Net outflow sum_f (+/-) q_f of every cell, in StructuredGrid::cellIndex order.
+template <class T>
+void faceBalance(const StructuredGrid& g, const std::array<std::vector<T>, 3>& q, std::vector<T>& cell) {
+    cell.resize(g.cellCount());
+#pragma omp parallel for collapse(2) schedule(static)
+    for (int k = 0; k < g.nk(); ++k)
+        for (int j = 0; j < g.nj(); ++j)
+            for (int i = 0; i < g.ni(); ++i)
+                cell[g.cellIndex(i, j, k)] = q[0][g.faceIndex(0, i + 1, j, k)] - q[0][g.faceIndex(0, i, j, k)] +
+                                             q[1][g.faceIndex(1, i, j + 1, k)] - q[1][g.faceIndex(1, i, j, k)] +
+                                             q[2][g.faceIndex(2, i, j, k + 1)] - q[2][g.faceIndex(2, i, j, k)];
+}
+
+// Visit every face (d; i, j, k) of the grid in parallel; onBoundary is true for faces on a
+// non-periodic grid side.
+template <class F>
+void forEachFace(const FiniteVolumeMetrics& m, F&& visit) {
+    for (int d = 0; d < 3; ++d) {
+        const int n0 = m.n(0) + (d == 0), n1 = m.n(1) + (d == 1), n2 = m.n(2) + (d == 2);
+        const int nd = m.n(d);
+        const bool periodic = m.periodic(d);
+#pragma omp parallel for collapse(2) schedule(static)
+        for (int k = 0; k < n2; ++k)
+            for (int j = 0; j < n1; ++j)
+                for (int i = 0; i < n0; ++i) {
+                    const int id = d == 0 ? i : d == 1 ? j : k;
+                    visit(d, i, j, k, !periodic && (id == 0 || id == nd));
+                }
+    }
+}
+
+}  // namespace sailtank

@@ -1,0 +1,486 @@
+#include "solver/flow/FlowSolver.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+#include <limits>
+#include <sstream>
+
+#include "solver/flow/FiniteVolumeMetrics.hpp"
+#include "solver/flow/FlowOperators.hpp"
+#include "solver/flow/PressureEquation.hpp"
+
+namespace sailtank {
+
+FlowBlowUp::FlowBlowUp(long step_, GridIndex cell_, std::string quantity_, double value_)
+    : std::runtime_error([&] {
+          std::ostringstream os;
+          os << "flow solver blew up in step " << step_ << " at cell (" << cell_.i << ", " << cell_.j << ", "
+             << cell_.k << "): " << quantity_ << " = " << value_;
+          return os.str();
+      }()),
+      step(step_), cell(cell_), quantity(std::move(quantity_)), value(value_) {}
+
+namespace {
+
+using VelocityGhostMaps = GhostMaps<Mat3, Vec3>;
+
+int tangentialCount(const StructuredGrid& g, int d, int t) {
+    const int n[3] = {g.ni(), g.nj(), g.nk()};
+    return n[(d + 1 + t) % 3];
+}
+
+}  // namespace
+
+// One grid level: a private copy of the grid, its metrics and its pressure equation.
+struct GridLevel {
+    std::unique_ptr<StructuredGrid> grid;
+    std::unique_ptr<FiniteVolumeMetrics> metrics;
+    std::unique_ptr<PressureEquation> pressure;
+};
+
+struct FlowSolver::Cache {
+    std::vector<BoundaryPatch> patches;
+    std::array<bool, 3> periodic{};
+    std::array<std::array<std::vector<int>, 2>, 3> facePatch;  // patch of each boundary face
+    bool prescribedPressure = false;
+    GridLevel current;
+
+    const BoundaryPatch& patchAt(int d, int s, int a, int b, int na) const {
+        return patches[std::size_t(facePatch[d][s][std::size_t(a) + std::size_t(na) * b])];
+    }
+
+    BoundaryFace face(const StructuredGrid& g, int d, int s, int a, int b, double time,
+                      const std::vector<RigidBodyMotion>& bodies, const FlowState& state) const {
+        const int na = tangentialCount(g, d, 0);
+        std::array<int, 3> f{};
+        f[d] = s == 0 ? 0 : (d == 0 ? g.ni() : d == 1 ? g.nj() : g.nk());
+        f[(d + 1) % 3] = a;
+        f[(d + 2) % 3] = b;
+        BoundaryFace out;
+        out.centre = g.faceCentre(d, f[0], f[1], f[2]);
+        const Vec3& S = g.faceArea(d, f[0], f[1], f[2]);
+        out.area = s == 0 ? Vec3(-S) : S;
+        const double area = out.area.norm();
+        out.normal = area > 0.0 ? Vec3(out.area / area) : Vec3::Zero();
+        out.time = time;
+        out.bodies = &bodies;
+        const std::size_t p = std::size_t(facePatch[d][s][std::size_t(a) + std::size_t(na) * b]);
+        if (p < state.patchPressure.size() && !state.patchPressure[p].empty()) {
+            const BoundaryPatch& patch = patches[p];
+            out.patchPressure = state.patchPressure[p][std::size_t(a - patch.aBegin) +
+                                                       std::size_t(patch.aEnd - patch.aBegin) * (b - patch.bBegin)];
+        }
+        return out;
+    }
+
+    VelocityGhostMaps velocityMaps(const FiniteVolumeMetrics& m, double time, const std::vector<RigidBodyMotion>& bodies,
+                                   const FlowState& state) const {
+        const StructuredGrid& g = m.grid();
+        return buildGhostMaps<Mat3, Vec3>(
+            m.layout(), periodic,
+            [&](int d, int s, const std::array<int, 3>& cell, int a, int b, GhostLink<Mat3, Vec3>& link) {
+                const BoundaryFace f = face(g, d, s, a, b, time, bodies, state);
+                const VelocityGhost vg = patchAt(d, s, a, b, tangentialCount(g, d, 0)).condition->velocityGhost(f);
+                link.add(m.layout()(cell), vg.weight);
+                link.offset = vg.offset;
+            },
+            [](int, int, int, int) -> Vec3 { return Vec3::Zero(); });
+    }
+
+    PressureGhostMaps pressureMaps(const FiniteVolumeMetrics& m, double time, const std::vector<RigidBodyMotion>& bodies,
+                                   const FlowState& state) const {
+        const StructuredGrid& g = m.grid();
+        const auto& L = m.layout();
+        return buildGhostMaps<double, double>(
+            L, periodic,
+            [&](int d, int s, const std::array<int, 3>& cell, int a, int b, GhostLink<double, double>& link) {
+                const BoundaryFace f = face(g, d, s, a, b, time, bodies, state);
+                std::array<int, 3> ghost = cell;
+                ghost[d] += s == 0 ? -1 : 1;
+                const double distance = (m.paddedCentres()[L(ghost)] - m.paddedCentres()[L(cell)]).dot(f.normal);
+                const PressureGhost pg =
+                    patchAt(d, s, a, b, tangentialCount(g, d, 0)).condition->pressureGhost(f, distance);
+                addPressureGhostTerms(m, d, s, cell, pg.weight, pg.offset, f.normal, link);
+            },
+            [](int, int, int, int) { return 0.0; });
+    }
+
+    // Eddy viscosity dummies: mirrored to zero at solid walls, copied elsewhere.
+    PressureGhostMaps eddyViscosityMaps(const FiniteVolumeMetrics& m) const {
+        const StructuredGrid& g = m.grid();
+        return buildGhostMaps<double, double>(
+            m.layout(), periodic,
+            [&](int d, int s, const std::array<int, 3>& cell, int a, int b, GhostLink<double, double>& link) {
+                const bool wall = patchAt(d, s, a, b, tangentialCount(g, d, 0)).condition->solidWall();
+                link.add(m.layout()(cell), wall ? -1.0 : 1.0);
+            },
+            [](int, int, int, int) { return 0.0; });
+    }
+
+    FaceFluxRule ruleOfFace(const StructuredGrid& g, int d, int i, int j, int k, bool boundary, int* side) const {
+        if (!boundary) return FaceFluxRule::Periodic;
+        const int idx[3] = {i, j, k};
+        *side = idx[d] == 0 ? 0 : 1;
+        return patchAt(d, *side, idx[(d + 1) % 3], idx[(d + 2) % 3], tangentialCount(g, d, 0)).condition->fluxRule();
+    }
+
+    GridLevel makeLevel(const StructuredGrid& g, const FlowState& state, PressureSolver& solver) const {
+        GridLevel level;
+        level.grid = std::make_unique<StructuredGrid>(g);
+        level.metrics = std::make_unique<FiniteVolumeMetrics>(*level.grid, periodic);
+        std::array<std::vector<char>, 3> mask;
+        for (int d = 0; d < 3; ++d) mask[d].assign(g.faceCount(d), 0);
+        const StructuredGrid& lg = *level.grid;
+        forEachFace(*level.metrics, [&](int d, int i, int j, int k, bool boundary) {
+            int side = 0;
+            const FaceFluxRule r = ruleOfFace(lg, d, i, j, k, boundary, &side);
+            mask[d][lg.faceIndex(d, i, j, k)] = r == FaceFluxRule::Periodic || r == FaceFluxRule::PressureDriven;
+        });
+        const auto maps = pressureMaps(*level.metrics, state.time, state.bodies, state);
+        level.pressure = std::make_unique<PressureEquation>(*level.metrics, maps, std::move(mask), !prescribedPressure);
+        solver.setMatrix(level.pressure->matrix(), level.pressure->symmetric());
+        return level;
+    }
+};
+
+FlowSolver::FlowSolver(FlowModel model)
+    : model_(std::move(model)), pressureSolver_(makePressureSolver(model_.scheme)), cache_(std::make_unique<Cache>()) {
+    Cache& c = *cache_;
+    c.patches = model_.resolvedPatches();
+    for (int d = 0; d < 3; ++d) {
+        c.periodic[d] = model_.periodic(d);
+        for (int s = 0; s < 2; ++s) c.facePatch[d][s] = model_.patchOfFaces(GridSide(2 * d + s));
+    }
+    for (const auto& p : c.patches)
+        c.prescribedPressure = c.prescribedPressure || p.condition->fluxRule() == FaceFluxRule::PressureDriven;
+}
+
+FlowSolver::~FlowSolver() = default;
+
+void FlowSolver::setPressureSolver(std::unique_ptr<PressureSolver> solver) {
+    pressureSolver_ = std::move(solver);
+    if (cache_->current.pressure)
+        pressureSolver_->setMatrix(cache_->current.pressure->matrix(), cache_->current.pressure->symmetric());
+}
+
+FlowState makeFlowState(const FlowModel& model, const StructuredGrid& grid, const std::function<Vec3(const Vec3&)>& u0) {
+    if (grid.ni() != model.ni || grid.nj() != model.nj || grid.nk() != model.nk)
+        throw std::invalid_argument("makeFlowState: grid size differs from FlowModel (ni, nj, nk)");
+    FlowState s;
+    s.grid = grid;
+    if (s.grid.volumes().size() != s.grid.cellCount()) s.grid.computeMetrics();
+    const std::size_t n = grid.cellCount();
+    s.velocity.resize(n);
+    for (std::size_t c = 0; c < n; ++c) s.velocity[c] = u0(s.grid.centres()[c]);
+    s.pressure.assign(n, 0.0);
+    s.eddyViscosity.assign(n, 0.0);
+    for (int d = 0; d < 3; ++d) {
+        s.faceFlux[d].assign(grid.faceCount(d), 0.0);
+        const int n0 = grid.ni() + (d == 0), n1 = grid.nj() + (d == 1), n2 = grid.nk() + (d == 2);
+        for (int k = 0; k < n2; ++k)
+            for (int j = 0; j < n1; ++j)
+                for (int i = 0; i < n0; ++i)
+                    s.faceFlux[d][grid.faceIndex(d, i, j, k)] =
+                        u0(s.grid.faceCentre(d, i, j, k)).dot(s.grid.faceArea(d, i, j, k));
+    }
+    const auto patches = model.resolvedPatches();
+    s.patchPressure.resize(patches.size());
+    for (std::size_t p = 0; p < patches.size(); ++p)
+        if (const auto* pp = dynamic_cast<const PrescribedPressure*>(patches[p].condition.get()))
+            s.patchPressure[p].assign(std::size_t(patches[p].aEnd - patches[p].aBegin) * (patches[p].bEnd - patches[p].bBegin),
+                                      pp->initialValue());
+    return s;
+}
+
+double FlowSolver::stableTimeStep(const FlowState& s) const {
+    const StructuredGrid& g = s.grid;
+    double dt = std::numeric_limits<double>::infinity();
+#pragma omp parallel for collapse(2) schedule(static) reduction(min : dt)
+    for (int k = 0; k < g.nk(); ++k)
+        for (int j = 0; j < g.nj(); ++j)
+            for (int i = 0; i < g.ni(); ++i) {
+                const std::size_t c = g.cellIndex(i, j, k);
+                double flux = 0.0, area2 = 0.0;
+                for (int d = 0; d < 3; ++d)
+                    for (int e = 0; e < 2; ++e) {
+                        std::array<int, 3> f{i, j, k};
+                        f[d] += e;
+                        const std::size_t fi = g.faceIndex(d, f[0], f[1], f[2]);
+                        flux += std::abs(s.faceFlux[d][fi]);
+                        area2 += g.faceAreas(d)[fi].squaredNorm();
+                    }
+                const double V = g.volumes()[c];
+                const double nu = 1.0 / model_.reynolds + s.eddyViscosity[c];
+                if (flux > 0.0) dt = std::min(dt, model_.scheme.courantNumber * 2.0 * V / flux);
+                dt = std::min(dt, model_.scheme.viscousNumber * V * V / (nu * area2));
+            }
+    return dt;
+}
+
+std::vector<double> FlowSolver::divergence(const FlowState& s) const {
+    std::vector<double> div;
+    faceBalance(s.grid, s.faceFlux, div);
+    for (std::size_t c = 0; c < div.size(); ++c) div[c] /= s.grid.volumes()[c];
+    return div;
+}
+
+double FlowSolver::maxCourant(const FlowState& s, double dt) const {
+    FaceField absFlux = s.faceFlux;
+    for (auto& a : absFlux)
+        for (double& v : a) v = std::abs(v);
+    std::vector<double> sum;
+    const StructuredGrid& g = s.grid;
+    sum.resize(g.cellCount());
+    double worst = 0.0;
+    for (int k = 0; k < g.nk(); ++k)
+        for (int j = 0; j < g.nj(); ++j)
+            for (int i = 0; i < g.ni(); ++i) {
+                double f = 0.0;
+                for (int d = 0; d < 3; ++d)
+                    for (int e = 0; e < 2; ++e) {
+                        std::array<int, 3> q{i, j, k};
+                        q[d] += e;
+                        f += absFlux[d][g.faceIndex(d, q[0], q[1], q[2])];
+                    }
+                worst = std::max(worst, dt * f / (2.0 * g.volume(i, j, k)));
+            }
+    return worst;
+}
+
+StepReport FlowSolver::step(FlowState& state, double dt) { return advance(state, dt, nullptr); }
+
+StepReport FlowSolver::step(FlowState& state, double dt, const GridMotion& next) { return advance(state, dt, &next); }
+
+StepReport FlowSolver::advance(FlowState& s, double dt, const GridMotion* next) {
+    Cache& c = *cache_;
+    const std::size_t N = s.grid.cellCount();
+    if (s.grid.ni() != model_.ni || s.grid.nj() != model_.nj || s.grid.nk() != model_.nk || s.velocity.size() != N ||
+        s.pressure.size() != N || s.eddyViscosity.size() != N)
+        throw std::invalid_argument("FlowSolver::step: state sizes differ from the FlowModel grid");
+    if (!(dt > 0.0) || !std::isfinite(dt)) throw std::invalid_argument("FlowSolver::step: dt must be finite and > 0");
+    if (next && (next->grid.ni() != model_.ni || next->grid.nj() != model_.nj || next->grid.nk() != model_.nk))
+        throw std::invalid_argument("FlowSolver::step: next grid differs in size");
+
+    // The cached level follows the state's grid.
+    const auto sameNodes = [](const StructuredGrid& a, const StructuredGrid& b) {
+        return a.nodes().size() == b.nodes().size() &&
+               std::memcmp(a.nodes().data(), b.nodes().data(), a.nodes().size() * sizeof(Vec3)) == 0;
+    };
+    if (!c.current.grid || !sameNodes(*c.current.grid, s.grid)) c.current = c.makeLevel(s.grid, s, *pressureSolver_);
+    GridLevel nextLevel;
+    if (next) nextLevel = c.makeLevel(next->grid, s, *pressureSolver_);
+    const GridLevel& L1 = next ? nextLevel : c.current;
+    const FiniteVolumeMetrics& mn = *c.current.metrics;
+    const FiniteVolumeMetrics& m1 = *L1.metrics;
+    const StructuredGrid& gn = *c.current.grid;
+    const StructuredGrid& g1 = *L1.grid;
+    const std::vector<RigidBodyMotion>& bodies1 = next ? next->bodies : s.bodies;
+    const double t1 = s.time + dt;
+    const PaddedLayout& L = mn.layout();
+
+    auto padded = [&](const auto& field, auto fillValue) {
+        std::vector<std::decay_t<decltype(field[0])>> out(L.count(), fillValue);
+#pragma omp parallel for collapse(2) schedule(static)
+        for (int k = 0; k < gn.nk(); ++k)
+            for (int j = 0; j < gn.nj(); ++j)
+                for (int i = 0; i < gn.ni(); ++i) out[L(i, j, k)] = field[gn.cellIndex(i, j, k)];
+        return out;
+    };
+
+    // --- Momentum predictor (Eqs. 1, 3) on grid n: relative flux (u - v).S with the grid
+    // motion as swept volumes (Rosenfeld & Kwak), so V^{n+1} u* = V^n u^n + dt R.
+    FaceField swept;
+    if (next) swept = sweptVolumes(gn, g1);
+    FaceField w = s.faceFlux;
+    if (next)
+        for (int d = 0; d < 3; ++d)
+            for (std::size_t f = 0; f < w[d].size(); ++f) w[d][f] -= swept[d][f] / dt;
+
+    std::vector<Vec3> u = padded(s.velocity, Vec3::Zero().eval());
+    c.velocityMaps(mn, s.time, s.bodies, s).apply(u);
+
+    FaceField nu = makeFaceField(gn), nuT;
+    const bool turbulent = std::any_of(s.eddyViscosity.begin(), s.eddyViscosity.end(), [](double v) { return v != 0.0; });
+    if (turbulent) {
+        std::vector<double> nt = padded(s.eddyViscosity, 0.0);
+        c.eddyViscosityMaps(mn).apply(nt);
+        nuT = makeFaceField(gn);
+        forEachFace(mn, [&](int d, int i, int j, int k, bool) {
+            const auto fc = mn.faceCells(d, i, j, k);
+            nuT[d][gn.faceIndex(d, i, j, k)] = 0.5 * (nt[fc.left] + nt[fc.right]);
+        });
+    }
+    for (int d = 0; d < 3; ++d)
+        for (std::size_t f = 0; f < nu[d].size(); ++f) nu[d][f] = 1.0 / model_.reynolds + (turbulent ? nuT[d][f] : 0.0);
+
+    FaceVectorField faceU = makeFaceVectorField(gn), faceQ = makeFaceVectorField(gn);
+    upwindFaceValues(mn, u, w, model_.scheme.upwindDissipation, faceU);
+    viscousFluxes(mn, u, nu, turbulent ? &nuT : nullptr, faceQ);
+    for (int d = 0; d < 3; ++d)
+#pragma omp parallel for schedule(static)
+        for (std::size_t f = 0; f < faceQ[d].size(); ++f) faceQ[d][f] -= faceU[d][f] * s.faceFlux[d][f];
+    std::vector<Vec3> increment;  // convection + diffusion per unit time, volume-integrated
+    faceBalance(gn, faceQ, increment);
+    std::vector<Vec3> gridTransport;
+    if (next) {
+        for (int d = 0; d < 3; ++d)
+#pragma omp parallel for schedule(static)
+            for (std::size_t f = 0; f < faceQ[d].size(); ++f) faceQ[d][f] = faceU[d][f] * (swept[d][f] / dt);
+        faceBalance(gn, faceQ, gridTransport);
+    }
+    const bool ab2 = model_.scheme.timeScheme == TimeScheme::AdamsBashforth2 && s.previousIncrement.size() == N &&
+                     s.previousTimeStep > 0.0;
+    const double r = ab2 ? dt / s.previousTimeStep : 0.0;
+    std::vector<Vec3> uStar(N);
+#pragma omp parallel for schedule(static)
+    for (std::size_t q = 0; q < N; ++q) {
+        Vec3 R = ab2 ? Vec3((1.0 + 0.5 * r) * increment[q] - 0.5 * r * s.previousIncrement[q]) : increment[q];
+        if (next) R += gridTransport[q];
+        uStar[q] = (gn.volumes()[q] * s.velocity[q] + dt * R) / g1.volumes()[q];
+    }
+
+    // --- Face fluxes of u* on grid n+1 (momentum interpolation; boundary rules).
+    std::vector<Vec3> us = padded(uStar, Vec3::Zero().eval());
+    c.velocityMaps(m1, t1, bodies1, s).apply(us);
+    FaceField F = makeFaceField(g1);
+    forEachFace(m1, [&](int d, int i, int j, int k, bool boundary) {
+        const std::size_t f = g1.faceIndex(d, i, j, k);
+        const auto fc = m1.faceCells(d, i, j, k);
+        const Vec3& S = g1.faceAreas(d)[f];
+        int side = 0;
+        const FaceFluxRule rule = c.ruleOfFace(g1, d, i, j, k, boundary, &side);
+        if (rule == FaceFluxRule::Prescribed) {
+            const int idx[3] = {i, j, k};
+            const int a = idx[(d + 1) % 3], b = idx[(d + 2) % 3];
+            const BoundaryFace bf = c.face(g1, d, side, a, b, t1, bodies1, s);
+            const double out = c.patchAt(d, side, a, b, tangentialCount(g1, d, 0)).condition->prescribedFlux(bf);
+            F[d][f] = side == 0 ? -out : out;
+        } else if (rule == FaceFluxRule::Extrapolated) {
+            F[d][f] = us[side == 0 ? fc.right : fc.left].dot(S);
+        } else {
+            F[d][f] = 0.5 * (us[fc.left] + us[fc.right]).dot(S);
+        }
+    });
+    // Global mass balance through outflow faces when no pressure is prescribed.
+    if (!c.prescribedPressure) {
+        double net = 0.0, outflowArea = 0.0;
+        for (int d = 0; d < 3; ++d)
+            for (int side = 0; side < 2; ++side) {
+                if (c.periodic[d]) continue;
+                const int na = tangentialCount(g1, d, 0), nb = tangentialCount(g1, d, 1);
+                for (int b = 0; b < nb; ++b)
+                    for (int a = 0; a < na; ++a) {
+                        const auto fi = boundaryFaceIndex(m1.layout(), d, side, a, b);
+                        const std::size_t f = g1.faceIndex(d, fi[0], fi[1], fi[2]);
+                        net += side == 0 ? -F[d][f] : F[d][f];
+                        if (c.patchAt(d, side, a, b, na).condition->fluxRule() == FaceFluxRule::Extrapolated)
+                            outflowArea += g1.faceAreas(d)[f].norm();
+                    }
+            }
+        if (outflowArea > 0.0)
+            for (int d = 0; d < 3; ++d)
+                for (int side = 0; side < 2; ++side) {
+                    if (c.periodic[d]) continue;
+                    const int na = tangentialCount(g1, d, 0), nb = tangentialCount(g1, d, 1);
+                    for (int b = 0; b < nb; ++b)
+                        for (int a = 0; a < na; ++a) {
+                            if (c.patchAt(d, side, a, b, na).condition->fluxRule() != FaceFluxRule::Extrapolated) continue;
+                            const auto fi = boundaryFaceIndex(m1.layout(), d, side, a, b);
+                            const std::size_t f = g1.faceIndex(d, fi[0], fi[1], fi[2]);
+                            const double correction = net * g1.faceAreas(d)[f].norm() / outflowArea;
+                            F[d][f] -= side == 0 ? -correction : correction;
+                        }
+                }
+    }
+
+    // --- Pressure equation and projection.
+    std::vector<double> source;
+    faceBalance(g1, F, source);
+    StepReport report;
+    report.timeStep = dt;
+    for (std::size_t q = 0; q < N; ++q) {
+        report.predictedDivergence = std::max(report.predictedDivergence, std::abs(source[q]) / g1.volumes()[q]);
+        source[q] /= dt;
+    }
+    std::vector<double> p = padded(s.pressure, 0.0);
+    const PressureGhostMaps pMaps = c.pressureMaps(m1, t1, bodies1, s);
+    report.pressure = L1.pressure->solve(source, pMaps, *pressureSolver_, p);
+    forEachFace(m1, [&](int d, int i, int j, int k, bool) {
+        const std::size_t f = g1.faceIndex(d, i, j, k);
+        if (L1.pressure->inMatrix(d, f)) F[d][f] -= dt * L1.pressure->faceGradientFlux(d, i, j, k, p);
+    });
+    std::vector<Vec3> gradP;
+    cellGradient(m1, p, gradP);
+    std::vector<Vec3> uNew(N);
+    std::vector<double> pNew(N);
+#pragma omp parallel for collapse(2) schedule(static)
+    for (int k = 0; k < g1.nk(); ++k)
+        for (int j = 0; j < g1.nj(); ++j)
+            for (int i = 0; i < g1.ni(); ++i) {
+                const std::size_t q = g1.cellIndex(i, j, k);
+                uNew[q] = uStar[q] - dt * gradP[q];
+                pNew[q] = p[L(i, j, k)];
+            }
+
+    // --- Blow-up check before anything is committed: first offending cell in index order.
+    std::vector<double> absFluxSum;
+    {
+        FaceField a = F;
+        for (int d = 0; d < 3; ++d)
+            for (std::size_t f = 0; f < a[d].size(); ++f) a[d][f] = 0.0;
+        // |F - dV/dt| summed over each cell's faces.
+        std::vector<double> sum(N, 0.0);
+#pragma omp parallel for collapse(2) schedule(static)
+        for (int k = 0; k < g1.nk(); ++k)
+            for (int j = 0; j < g1.nj(); ++j)
+                for (int i = 0; i < g1.ni(); ++i) {
+                    double total = 0.0;
+                    for (int d = 0; d < 3; ++d)
+                        for (int e = 0; e < 2; ++e) {
+                            std::array<int, 3> q{i, j, k};
+                            q[d] += e;
+                            const std::size_t f = g1.faceIndex(d, q[0], q[1], q[2]);
+                            total += std::abs(F[d][f] - (next ? swept[d][f] / dt : 0.0));
+                        }
+                    sum[g1.cellIndex(i, j, k)] = dt * total / (2.0 * g1.volumes()[g1.cellIndex(i, j, k)]);
+                }
+        absFluxSum = std::move(sum);
+    }
+    std::vector<double> div;
+    faceBalance(g1, F, div);
+    long bad = long(N);
+#pragma omp parallel for schedule(static) reduction(min : bad)
+    for (long q = 0; q < long(N); ++q)
+        if (!uNew[std::size_t(q)].allFinite() || !std::isfinite(pNew[std::size_t(q)]) ||
+            !(absFluxSum[std::size_t(q)] <= model_.scheme.blowUpCourant))
+            bad = std::min(bad, q);
+    if (bad < long(N)) {
+        const std::size_t q = std::size_t(bad);
+        const GridIndex at{int(q % g1.ni()), int((q / g1.ni()) % g1.nj()), int(q / (std::size_t(g1.ni()) * g1.nj()))};
+        if (!uNew[q].allFinite()) throw FlowBlowUp(s.step + 1, at, "velocity", uNew[q].norm());
+        if (!std::isfinite(pNew[q])) throw FlowBlowUp(s.step + 1, at, "pressure", pNew[q]);
+        throw FlowBlowUp(s.step + 1, at, "Courant number", absFluxSum[q]);
+    }
+    for (std::size_t q = 0; q < N; ++q) {
+        report.maxCourant = std::max(report.maxCourant, absFluxSum[q]);
+        report.maxDivergence = std::max(report.maxDivergence, std::abs(div[q]) / g1.volumes()[q]);
+    }
+
+    // --- Commit.
+    s.velocity = std::move(uNew);
+    s.pressure = std::move(pNew);
+    s.faceFlux = std::move(F);
+    s.previousIncrement = std::move(increment);
+    s.previousTimeStep = dt;
+    s.time = t1;
+    ++s.step;
+    if (next) {
+        s.grid = next->grid;
+        s.bodies = next->bodies;
+        c.current = std::move(nextLevel);
+    }
+    return report;
+}
+
+}  // namespace sailtank

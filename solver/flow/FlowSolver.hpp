@@ -1,0 +1,78 @@
+#pragma once
+// The flow solver of WISDAM-VII type: momentum and mass conservation in control volumes that
+// deform in time (Eqs. 1-2, ALE), cell-centred finite volumes on a structured curvilinear grid,
+// MAC-type time marching: explicit momentum predictor, Poisson equation for the kinematic
+// pressure, projection of the momentum-interpolated face fluxes and the cell velocities.
+//
+//   FlowSolver solver(model);
+//   FlowState state = makeFlowState(model, grid, u0);
+//   while (...) { fill state.eddyViscosity; solver.step(state, solver.stableTimeStep(state)); }
+#include <memory>
+#include <stdexcept>
+#include <string>
+
+#include "solver/flow/FlowModel.hpp"
+#include "solver/flow/FlowState.hpp"
+#include "solver/flow/PressureSolver.hpp"
+
+namespace sailtank {
+
+// The grid and body motion at the end of a step (t + dt) of a moving-grid computation.
+struct GridMotion {
+    StructuredGrid grid;
+    std::vector<RigidBodyMotion> bodies;
+};
+
+struct StepReport {
+    double timeStep = 0.0;
+    double maxCourant = 0.0;     // dt sum_f |F_f - dV_f/dt| / (2 V), after the step
+    double maxDivergence = 0.0;  // max |sum_f F_f| / V after the projection
+    double predictedDivergence = 0.0;  // the same for the predicted fluxes F* before it
+    PressureSolveReport pressure;
+};
+
+// A diverged step: names the step, the cell and the quantity; the state is left as it was
+// before the step (the last good state).
+class FlowBlowUp : public std::runtime_error {
+public:
+    FlowBlowUp(long step, GridIndex cell, std::string quantity, double value);
+    long step;
+    GridIndex cell;
+    std::string quantity;
+    double value;
+};
+
+class FlowSolver {
+public:
+    explicit FlowSolver(FlowModel model);
+    ~FlowSolver();
+    FlowSolver(const FlowSolver&) = delete;
+    FlowSolver& operator=(const FlowSolver&) = delete;
+
+    const FlowModel& model() const { return model_; }
+
+    // The time step of the Courant and viscous limits of SchemeOptions for the state's fluxes.
+    double stableTimeStep(const FlowState& state) const;
+    // One step on a fixed grid with fixed body motion.
+    StepReport step(FlowState& state, double dt);
+    // One step to a new grid (same topology) and body motion at t + dt.
+    StepReport step(FlowState& state, double dt, const GridMotion& next);
+
+    // sum_f F_f / V per cell of the state (the continuity residual).
+    std::vector<double> divergence(const FlowState& state) const;
+    // The cell velocities' Courant numbers dt sum_f |F_f| / (2 V).
+    double maxCourant(const FlowState& state, double dt) const;
+    // Replace the pressure solver (benchmarks compare hypre and Eigen).
+    void setPressureSolver(std::unique_ptr<PressureSolver> solver);
+    const PressureSolver& pressureSolver() const { return *pressureSolver_; }
+
+private:
+    struct Cache;
+    StepReport advance(FlowState& state, double dt, const GridMotion* next);
+
+    FlowModel model_;
+    std::unique_ptr<PressureSolver> pressureSolver_;
+    std::unique_ptr<Cache> cache_;
+};
+
+}  // namespace sailtank

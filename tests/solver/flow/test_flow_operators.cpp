@@ -1,0 +1,343 @@
+// Verification of the flow solver's discrete operators on distorted curvilinear grids:
+// free-stream preservation on a moving, deforming grid (geometric conservation), manufactured
+// solutions for convection, diffusion, pressure gradient and the pressure equation (observed
+// order), the compact pressure operator (no checkerboard null space) and the projection.
+#include <gtest/gtest.h>
+
+#include <random>
+
+#include "FlowTestGrids.hpp"
+#include "solver/flow/FlowOperators.hpp"
+#include "solver/flow/FlowSolver.hpp"
+#include "solver/flow/PressureEquation.hpp"
+
+using namespace sailtank;
+using namespace sailtank::flowtest;
+
+namespace {
+
+const std::array<bool, 3> kNotPeriodic{false, false, false};
+
+// d f_c / d x_a by a fourth-order central difference of the analytic field (h = 1e-4): the
+// "exact" derivatives of the manufactured solutions, accurate to ~1e-11.
+template <class F>
+Mat3 jacobianOf(const F& f, const Vec3& x) {
+    const double h = 1e-4;
+    Mat3 J;  // J(c, a) = d f_c / d x_a
+    for (int a = 0; a < 3; ++a) {
+        Vec3 e = Vec3::Zero();
+        e[a] = h;
+        J.col(a) = (8.0 * (f(x + e) - f(x - e)) - (f(x + 2 * e) - f(x - 2 * e))) / (12.0 * h);
+    }
+    return J;
+}
+
+Vec3 manufacturedVelocity(const Vec3& x) {
+    return Vec3(std::sin(2 * x.x()) * std::cos(1.5 * x.y()) + 0.3 * x.z(), std::cos(x.x() + x.z()) * std::sin(2 * x.y()),
+                0.5 + std::sin(1.7 * x.z() - x.y()) * std::cos(x.x()));
+}
+
+double manufacturedPressure(const Vec3& x) {
+    return std::cos(2.1 * x.x() + 0.4) * std::sin(1.8 * x.y() + 0.2) * std::cosh(0.9 * x.z());
+}
+
+// Padded field with every defined dummy set to the exact value at its centre.
+template <class T, class F>
+std::vector<T> exactPadded(const FiniteVolumeMetrics& m, const F& f) {
+    std::vector<T> out(m.layout().count());
+    for (std::size_t p = 0; p < out.size(); ++p) {
+        const Vec3& x = m.paddedCentres()[p];
+        if constexpr (std::is_same_v<T, double>) out[p] = x.allFinite() ? f(x) : std::nan("");
+        else out[p] = x.allFinite() ? Vec3(f(x)) : Vec3::Constant(std::nan(""));
+    }
+    return out;
+}
+
+bool inCore(const StructuredGrid& g, int i, int j, int k, int layers) {
+    return i >= layers && j >= layers && k >= layers && i < g.ni() - layers && j < g.nj() - layers && k < g.nk() - layers;
+}
+
+void printOrders(const char* what, const std::vector<int>& n, const std::vector<double>& e, double required) {
+    std::printf("%s\n  %6s %14s %8s\n", what, "N", "max error", "order");
+    for (std::size_t q = 0; q < n.size(); ++q) {
+        if (q == 0) std::printf("  %6d %14.6e %8s\n", n[q], e[q], "-");
+        else std::printf("  %6d %14.6e %8.3f\n", n[q], e[q], observedOrder(e[q - 1], e[q]));
+    }
+    const double order = observedOrder(e[e.size() - 2], e.back());
+    std::printf("  finest observed order %.3f (required >= %.2f)\n", order, required);
+    EXPECT_GE(order, required) << what;
+}
+
+}  // namespace
+
+TEST(FlowOperators, FreeStreamPreservedOnMovingDeformingGrid) {
+    const int n = 10;
+    const Vec3 U(1.0, 0.3, -0.2);
+    // The grid translates, its interior breathes and shears: a moving, deforming, distorted grid.
+    auto gridAt = [&](double t) {
+        return mappedGrid(n, n, n, [&](double a, double b, double c) {
+            const double bump = 0.05 * std::sin(3.0 * t) * std::sin(kPi * a) * std::sin(kPi * b) * std::sin(kPi * c);
+            return Vec3(distortedUnitCube(a, b, c) + Vec3(0.4 * t + bump, 0.1 * t - bump, 0.6 * bump));
+        });
+    };
+    FlowModel model;
+    model.ni = model.nj = model.nk = n;
+    model.reynolds = 100.0;
+    for (int s = 0; s < 6; ++s) model.patches.push_back(patch(GridSide(s), std::make_shared<Inflow>(U)));
+    FlowSolver solver(model);
+    FlowState state = makeFlowState(model, gridAt(0.0), [&](const Vec3&) { return U; });
+    const double dt = 0.02;
+    double worstU = 0.0, worstP = 0.0;
+    for (int step = 0; step < 8; ++step) {
+        GridMotion next{gridAt(state.time + dt), {}};
+        solver.step(state, dt, next);
+        for (const Vec3& u : state.velocity) worstU = std::max(worstU, (u - U).cwiseAbs().maxCoeff());
+        for (double p : state.pressure) worstP = std::max(worstP, std::abs(p));
+    }
+    std::printf("free stream on a moving, deforming grid (%d^3, 8 steps): max |u - U| = %.3e, max |P| = %.3e\n", n,
+                worstU, worstP);
+    EXPECT_LT(worstU, 1e-12);
+    EXPECT_LT(worstP, 1e-10);
+}
+
+TEST(FlowOperators, ConvectionSecondOrderOnDistortedGrid) {
+    // The operator is second order (midpoint flux quadrature, face values from cell values at
+    // node-averaged centres); its order approaches 2 from below on this grid (1.99 from 48^3 to
+    // 96^3), so the 32 -> 64 pair is asserted at 1.9.
+    std::vector<int> ns{16, 32, 64};
+    std::vector<double> errors;
+    for (int n : ns) {
+        const StructuredGrid g = mappedGrid(n, n, n, [](double a, double b, double c) { return distortedUnitCube(a, b, c); });
+        const FiniteVolumeMetrics m(g, kNotPeriodic);
+        const auto u = exactPadded<Vec3>(m, manufacturedVelocity);
+        FaceField F = makeFaceField(g);
+        forEachFace(m, [&](int d, int i, int j, int k, bool) {
+            F[d][g.faceIndex(d, i, j, k)] = manufacturedVelocity(g.faceCentre(d, i, j, k)).dot(g.faceArea(d, i, j, k));
+        });
+        FaceVectorField uf = makeFaceVectorField(g);
+        upwindFaceValues(m, u, F, 1.0, uf);
+        for (int d = 0; d < 3; ++d)
+            for (std::size_t f = 0; f < uf[d].size(); ++f) uf[d][f] *= F[d][f];
+        std::vector<Vec3> div;
+        faceBalance(g, uf, div);
+        double worst = 0.0;
+        for (int k = 0; k < n; ++k)
+            for (int j = 0; j < n; ++j)
+                for (int i = 0; i < n; ++i) {
+                    if (!inCore(g, i, j, k, 2)) continue;
+                    const Vec3& x = g.centre(i, j, k);
+                    const Mat3 J = jacobianOf(manufacturedVelocity, x);
+                    const Vec3 uu = manufacturedVelocity(x);
+                    const Vec3 exact = J * uu + uu * J.trace();  // div(u u) = (u.grad)u + u div u
+                    const std::size_t c = g.cellIndex(i, j, k);
+                    worst = std::max(worst, (div[c] / g.volumes()[c] - exact).cwiseAbs().maxCoeff());
+                }
+        errors.push_back(worst);
+    }
+    printOrders("convection div(u u), third-order upwind, distorted grid (cells 2 from the boundary)", ns, errors, 1.9);
+}
+
+TEST(FlowOperators, DiffusionSecondOrderOnDistortedGrid) {
+    std::vector<int> ns{12, 24, 48};
+    std::vector<double> errors;
+    const double nu = 0.7;
+    for (int n : ns) {
+        const StructuredGrid g = mappedGrid(n, n, n, [](double a, double b, double c) { return distortedUnitCube(a, b, c); });
+        const FiniteVolumeMetrics m(g, kNotPeriodic);
+        const auto u = exactPadded<Vec3>(m, manufacturedVelocity);
+        FaceField nuF = makeFaceField(g);
+        for (auto& v : nuF) std::fill(v.begin(), v.end(), nu);
+        FaceVectorField q = makeFaceVectorField(g);
+        viscousFluxes(m, u, nuF, nullptr, q);
+        std::vector<Vec3> div;
+        faceBalance(g, q, div);
+        double worst = 0.0;
+        for (int k = 0; k < n; ++k)
+            for (int j = 0; j < n; ++j)
+                for (int i = 0; i < n; ++i) {
+                    if (!inCore(g, i, j, k, 1)) continue;
+                    const Vec3& x = g.centre(i, j, k);
+                    // Laplacian by central differences of the exact Jacobian.
+                    Vec3 lap = Vec3::Zero();
+                    const double h = 1e-3;
+                    for (int a = 0; a < 3; ++a) {
+                        Vec3 e = Vec3::Zero();
+                        e[a] = h;
+                        lap += (jacobianOf(manufacturedVelocity, x + e).col(a) - jacobianOf(manufacturedVelocity, x - e).col(a)) /
+                               (2 * h);
+                    }
+                    const std::size_t c = g.cellIndex(i, j, k);
+                    worst = std::max(worst, (div[c] / g.volumes()[c] - nu * lap).cwiseAbs().maxCoeff());
+                }
+        errors.push_back(worst);
+    }
+    printOrders("diffusion nu lap(u), distorted grid (cells 1 from the boundary)", ns, errors, 1.8);
+}
+
+TEST(FlowOperators, PressureGradientSecondOrderOnDistortedGrid) {
+    std::vector<int> ns{12, 24, 48};
+    std::vector<double> errors;
+    for (int n : ns) {
+        const StructuredGrid g = mappedGrid(n, n, n, [](double a, double b, double c) { return distortedUnitCube(a, b, c); });
+        const FiniteVolumeMetrics m(g, kNotPeriodic);
+        const auto p = exactPadded<double>(m, manufacturedPressure);
+        std::vector<Vec3> grad;
+        cellGradient(m, p, grad);
+        double worst = 0.0;
+        for (std::size_t c = 0; c < g.cellCount(); ++c) {
+            const Vec3& x = g.centres()[c];
+            const Vec3 exact = jacobianOf([](const Vec3& y) { return Vec3::Constant(manufacturedPressure(y)); }, x).row(0);
+            worst = std::max(worst, (grad[c] - exact).cwiseAbs().maxCoeff());
+        }
+        errors.push_back(worst);
+    }
+    printOrders("pressure gradient grad(P), distorted grid (all cells)", ns, errors, 1.8);
+}
+
+TEST(FlowOperators, PressureEquationSecondOrderWithDirichletAndNeumannSides) {
+    std::vector<int> ns{8, 16, 32};
+    std::vector<double> errors;
+    std::vector<int> iterations;
+    auto gradP = [](const Vec3& x) -> Vec3 {
+        return jacobianOf([](const Vec3& y) { return Vec3::Constant(manufacturedPressure(y)); }, x).row(0);
+    };
+    for (int n : ns) {
+        const StructuredGrid g = mappedGrid(n, n, n, [](double a, double b, double c) { return distortedUnitCube(a, b, c); });
+        const FiniteVolumeMetrics m(g, kNotPeriodic);
+        const auto& L = m.layout();
+        // i sides Dirichlet (P_g = 2 P_b - P_1), j and k sides Neumann (fixed flux grad P . S).
+        auto faceAt = [&](int d, int s, int a, int b) {
+            const auto f = boundaryFaceIndex(L, d, s, a, b);
+            return std::pair<Vec3, Vec3>(g.faceCentre(d, f[0], f[1], f[2]),
+                                         (s == 0 ? -1.0 : 1.0) * g.faceArea(d, f[0], f[1], f[2]));
+        };
+        const PressureGhostMaps maps = buildGhostMaps<double, double>(
+            L, kNotPeriodic,
+            [&](int d, int s, const std::array<int, 3>& cell, int a, int b, GhostLink<double, double>& link) {
+                const auto [xf, S] = faceAt(d, s, a, b);
+                const Vec3 nrm = S.normalized();
+                if (d == 0) {
+                    addPressureGhostTerms(m, d, s, cell, -1.0, 2.0 * manufacturedPressure(xf), nrm, link);
+                    return;
+                }
+                std::array<int, 3> ghost = cell;
+                ghost[d] += s == 0 ? -1 : 1;
+                const double dist = (m.paddedCentres()[L(ghost)] - m.paddedCentres()[L(cell)]).dot(nrm);
+                addPressureGhostTerms(m, d, s, cell, 1.0, gradP(xf).dot(nrm) * dist, nrm, link);
+            },
+            [](int, int, int, int) { return 0.0; });
+        std::array<std::vector<char>, 3> mask;
+        for (int d = 0; d < 3; ++d) mask[d].assign(g.faceCount(d), 1);
+        std::vector<double> source(g.cellCount());
+        for (int k = 0; k < n; ++k)
+            for (int j = 0; j < n; ++j)
+                for (int i = 0; i < n; ++i) {
+                    const Vec3& x = g.centre(i, j, k);
+                    double lap = 0.0;
+                    const double h = 1e-3;
+                    for (int a = 0; a < 3; ++a) {
+                        Vec3 e = Vec3::Zero();
+                        e[a] = h;
+                        lap += (gradP(x + e)[a] - gradP(x - e)[a]) / (2 * h);
+                    }
+                    source[g.cellIndex(i, j, k)] = g.volume(i, j, k) * lap;
+                }
+        for (int d = 1; d < 3; ++d)
+            for (int s = 0; s < 2; ++s)
+                for (int b = 0; b < n; ++b)
+                    for (int a = 0; a < n; ++a) {
+                        const auto f = boundaryFaceIndex(L, d, s, a, b);
+                        mask[d][g.faceIndex(d, f[0], f[1], f[2])] = 0;
+                        const auto [xf, S] = faceAt(d, s, a, b);
+                        std::array<int, 3> cell = f;
+                        if (s == 1) cell[d] -= 1;
+                        source[g.cellIndex(cell[0], cell[1], cell[2])] -= gradP(xf).dot(S);
+                    }
+        const PressureEquation eq(m, maps, mask, false);
+        HyprePressureSolver solver(1e-12, 200);
+        solver.setMatrix(eq.matrix(), eq.symmetric());
+        std::vector<double> p(L.count(), 0.0);
+        const auto report = eq.solve(source, maps, solver, p);
+        EXPECT_TRUE(report.converged);
+        iterations.push_back(report.iterations);
+        double worst = 0.0;
+        for (int k = 0; k < n; ++k)
+            for (int j = 0; j < n; ++j)
+                for (int i = 0; i < n; ++i)
+                    worst = std::max(worst, std::abs(p[L(i, j, k)] - manufacturedPressure(g.centre(i, j, k))));
+        errors.push_back(worst);
+        std::printf("  pressure equation N=%d: %s, symmetric %d, %d iterations, residual %.2e\n", n, solver.name(),
+                    int(eq.symmetric()), report.iterations, report.relativeResidual);
+    }
+    printOrders("pressure equation lap(P) = f, Dirichlet i-sides, Neumann j/k-sides, distorted grid", ns, errors, 1.8);
+    // O(N) cost: BoomerAMG iteration counts stay flat as N grows 64-fold.
+    EXPECT_LE(iterations.back(), iterations.front() + 6);
+}
+
+TEST(FlowOperators, CompactPressureOperatorHasNoCheckerboardNullSpace) {
+    // A checkerboard P = (-1)^(i+j+k) is invisible to a wide (centred) gradient; the compact
+    // face gradient of the pressure equation must see it at full strength.
+    const int n = 12;
+    const StructuredGrid g = mappedGrid(n, n, n, [](double a, double b, double c) { return distortedUnitCube(a, b, c); });
+    const FiniteVolumeMetrics m(g, {true, true, true});
+    const PressureGhostMaps maps = buildGhostMaps<double, double>(
+        m.layout(), {true, true, true}, [&](int, int, const std::array<int, 3>& cell, int, int, GhostLink<double, double>& link) { link.add(m.layout()(cell), 1.0); },
+        [](int, int, int, int) { return 0.0; });
+    std::array<std::vector<char>, 3> mask;
+    for (int d = 0; d < 3; ++d) mask[d].assign(g.faceCount(d), 1);
+    const PressureEquation eq(m, maps, mask, false);
+    Eigen::VectorXd chess(Eigen::Index(g.cellCount())), smooth(Eigen::Index(g.cellCount()));
+    std::vector<double> chessPadded(m.layout().count(), 0.0);
+    for (int k = 0; k < n; ++k)
+        for (int j = 0; j < n; ++j)
+            for (int i = 0; i < n; ++i) {
+                chess[Eigen::Index(g.cellIndex(i, j, k))] = ((i + j + k) % 2 == 0) ? 1.0 : -1.0;
+                chessPadded[m.layout()(i, j, k)] = chess[Eigen::Index(g.cellIndex(i, j, k))];
+                smooth[Eigen::Index(g.cellIndex(i, j, k))] = std::sin(2 * kPi * i / n);
+            }
+    maps.apply(chessPadded);
+    std::vector<Vec3> wide;
+    cellGradient(m, chessPadded, wide);
+    double wideMax = 0.0;
+    for (const Vec3& v : wide) wideMax = std::max(wideMax, v.norm());
+    const double compact = (eq.matrix() * chess).norm() / chess.norm();
+    const double smoothRatio = (eq.matrix() * smooth).norm() / smooth.norm();
+    std::printf("checkerboard: |A chess|/|chess| = %.3f (smooth mode %.4f), max |wide grad(chess)| = %.2e\n", compact,
+                smoothRatio, wideMax);
+    double rowSum = 0.0;  // |A|_inf, the largest amplification any mode can get
+    for (int r = 0; r < eq.matrix().outerSize(); ++r) {
+        double sum = 0.0;
+        for (SparseRowMatrix::InnerIterator it(eq.matrix(), r); it; ++it) sum += std::abs(it.value());
+        rowSum = std::max(rowSum, sum);
+    }
+    std::printf("  |A|_inf = %.3f: the checkerboard gets %.0f%% of it\n", rowSum, 100.0 * compact / rowSum);
+    EXPECT_GT(compact, 20.0 * smoothRatio);
+    EXPECT_GT(compact, 0.25 * rowSum);
+}
+
+TEST(FlowOperators, ProjectionLeavesDivergenceBelowSolverTolerance) {
+    const int n = 12;
+    FlowModel model;
+    model.ni = model.nj = model.nk = n;
+    model.reynolds = 50.0;
+    model.scheme.pressureTolerance = 1e-10;
+    for (int s = 0; s < 6; ++s) model.patches.push_back(patch(GridSide(s), std::make_shared<NoSlipWall>()));
+    model.patches[3] = patch(GridSide::jMax, std::make_shared<PrescribedPressure>(0.0));
+    FlowSolver solver(model);
+    std::mt19937 rng(7);
+    std::uniform_real_distribution<double> uni(-1.0, 1.0);
+    FlowState state = makeFlowState(model, mappedGrid(n, n, n, [](double a, double b, double c) { return distortedUnitCube(a, b, c); }),
+                                    [](const Vec3& x) { return manufacturedVelocity(x); });
+    for (Vec3& u : state.velocity) u += 0.3 * Vec3(uni(rng), uni(rng), uni(rng));
+    for (int step = 0; step < 3; ++step) {
+        const StepReport r = solver.step(state, 0.01);
+        std::printf("projection step %d: max div F* = %.3e -> max div F = %.3e (%d iterations, residual %.2e)\n", step,
+                    r.predictedDivergence, r.maxDivergence, r.pressure.iterations, r.pressure.relativeResidual);
+        EXPECT_TRUE(r.pressure.converged);
+        EXPECT_LT(r.maxDivergence, 20.0 * model.scheme.pressureTolerance * r.predictedDivergence);
+        const auto div = solver.divergence(state);
+        double worst = 0.0;
+        for (double d : div) worst = std::max(worst, std::abs(d));
+        EXPECT_NEAR(worst, r.maxDivergence, 1e-15);
+    }
+}
