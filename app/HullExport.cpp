@@ -15,6 +15,23 @@
 
 namespace sailtank {
 
+namespace {
+
+// theta of the girth points of the section at xs: an eighth of them on each half of the deck, the
+// rest on the shell, so that both sheers (the deck edges) are vertices.
+std::vector<double> girthAngles(const HullSurface& hull, double xs, int girthPoints) {
+    const int deck = std::max(2, girthPoints / 8);
+    const int shell = girthPoints - 2 * deck;
+    const double port = hull.portSheerTheta(xs), starboard = hull.starboardSheerTheta(xs);
+    std::vector<double> theta;
+    for (int k = 0; k < deck; ++k) theta.push_back(kThetaDeckStart + (port - kThetaDeckStart) * k / deck);
+    for (int k = 0; k < shell; ++k) theta.push_back(port + (starboard - port) * k / shell);
+    for (int k = 0; k < deck; ++k) theta.push_back(starboard + (kThetaDeckEnd - starboard) * k / deck);
+    return theta;
+}
+
+}  // namespace
+
 SurfaceTriangulation triangulateHull(const PlacedHull& placed, int stations, int girthPoints) {
     const HullSurface& hull = *placed.hull;
     const double xs0 = hull.xsMin(), xs1 = hull.xsMax();
@@ -25,9 +42,9 @@ SurfaceTriangulation triangulateHull(const PlacedHull& placed, int stations, int
     std::vector<bool> pole(stations, false);
     for (int i = 0; i < stations; ++i) {
         const double xs = xs0 + (xs1 - xs0) * i / (stations - 1);
+        const std::vector<double> theta = girthAngles(hull, xs, girthPoints);
         double rMax = 0.0;
-        for (int j = 0; j < girthPoints; ++j)
-            rMax = std::max(rMax, hull.radius(xs, kThetaDeckStart + 2.0 * kPi * j / girthPoints));
+        for (double th : theta) rMax = std::max(rMax, hull.radius(xs, th));
         pole[i] = rMax <= poleTolerance;
         if (pole[i]) {
             t.points.push_back(placed.attitude.toGround(Vec3(xs, 0.0, hull.axisHeight(xs))));
@@ -36,7 +53,7 @@ SurfaceTriangulation triangulateHull(const PlacedHull& placed, int stations, int
         }
         for (int j = 0; j < girthPoints; ++j) {
             index[i][j] = static_cast<int>(t.points.size());
-            t.points.push_back(placed.point(xs, kThetaDeckStart + 2.0 * kPi * j / girthPoints));
+            t.points.push_back(placed.point(xs, theta[j]));
         }
     }
     // d/dXs x d/dtheta points outward for the parametrisation of Eq. 22.

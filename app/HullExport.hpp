@@ -15,10 +15,10 @@ struct SurfaceTriangulation {
     std::vector<std::array<int, 3>> triangles;  // counter-clockwise seen from outside
 };
 
-// A closed triangulation of the hull (shell and deck) on `stations` x `girthPoints` parameter
-// points of Eq. 22, in the coordinates the placed hull's attitude gives (ground frame). An end
-// section of zero radius becomes one pole vertex; one of finite radius (a transom) is closed by a
-// fan from its axis point.
+// A closed triangulation of the hull (shell and deck, the sheers on vertices) on `stations` x
+// `girthPoints` parameter points of Eq. 22, in the coordinates the placed hull's attitude gives
+// (ground frame). An end section of zero radius becomes one pole vertex; one of finite radius
+// (a transom) is closed by a fan from its axis point.
 SurfaceTriangulation triangulateHull(const PlacedHull& hull, int stations, int girthPoints);
 
 enum class SurfaceFileFormat { VtkPolyData, Stl };

@@ -16,6 +16,8 @@
 
 #include "CliRunner.hpp"
 #include "app/SessionFile.hpp"
+#include "app/SessionHull.hpp"
+#include "solver/geometry/Hydrostatics.hpp"
 #include "solver/core/Attitude.hpp"
 
 namespace fs = std::filesystem;
@@ -213,7 +215,7 @@ TEST(CliHull, ExportedHullIsClosedAndPlacedAtTheAttitude) {
         const Attitude a = Attitude::fromHeelTrimSinkage(degToRad(heel), degToRad(trim), sinkage);
         const Vec3 expectedCentroid = a.toGround(hullCentroid);
         std::printf("%s: %zu triangles\n", ext, m.triangles.size());
-        expectRelative("enclosed volume", volume, below + above, 2e-3);
+        expectRelative("enclosed volume", volume, below + above, 1e-3);
         std::printf("  centroid (%.5f, %.5f, %.5f), expected (%.5f, %.5f, %.5f)\n", centroid.x(), centroid.y(),
                     centroid.z(), expectedCentroid.x(), expectedCentroid.y(), expectedCentroid.z());
         EXPECT_LT((centroid - expectedCentroid).norm(), 1e-3 * L);
@@ -231,6 +233,28 @@ TEST(CliHull, ExportedHullIsClosedAndPlacedAtTheAttitude) {
                 upright.triangles.size(), edges.size(), unmatched);
     EXPECT_EQ(unmatched, 0);
     EXPECT_GT(enclosed(upright).first, 0.0);  // outward normals give a positive volume
+}
+
+TEST(CliHull, ExportedIaccHullEnclosesTheHullVolume) {
+    // A hull file with a transom, heeled and drifting: the file encloses the volume the geometry
+    // integrates for the whole closed hull, and its waterline is where the attitude puts it.
+    const fs::path session = kSessions / "iacc-heel21-leeway2.json";
+    const fs::path out = scratch("cli-export-iacc") / "iacc.vtp";
+    const auto r = runCli("export-hull '" + session.string() + "' --out '" + out.string() + "'");
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+    const Session s = loadSession(session).session;
+    const HullSurface hull = sessionHullSurface(s, session);
+    const Mesh m = readVtp(out);
+    const auto [volume, centroid] = enclosed(m);
+    std::printf("IACC heel 21.3, leeway 2: %zu triangles\n", m.triangles.size());
+    expectRelative("enclosed volume", volume, Hydrostatics(hull).totalVolume(), 2e-3);
+    // Every vertex is the attitude's image of a hull point: the mesh's lowest point is the keel
+    // line's, below the still water by about the draft.
+    double zMin = 0.0;
+    for (const Vec3& p : m.points) zMin = std::min(zMin, p.z());
+    std::printf("  deepest point z = %.4f m\n", zMin);
+    EXPECT_LT(zMin, -0.5);
+    EXPECT_GT(zMin, -1.5);
 }
 
 TEST(CliHull, EveryExampleSessionValidates) {
