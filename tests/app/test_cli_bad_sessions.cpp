@@ -99,6 +99,16 @@ TEST(CliBadSessions, MissingFileAndBadUsageExitWith2) {
     }
 }
 
+TEST(CliBadSessions, UnknownFieldsAreWarningsOnStderr) {
+    const fs::path file = fs::path(SAILTANK_SOURCE_DIR) / "tests" / "app" / "data" / "unknown-fields.json";
+    const auto r = runCli("validate '" + file.string() + "'");
+    std::printf("exit %d, stderr:\n%s", r.exitCode, r.err.c_str());
+    EXPECT_EQ(r.exitCode, 0);
+    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 3);
+    EXPECT_NE(r.err.find(file.string() + ": warning: /skipper: unknown field, ignored"), std::string::npos);
+    EXPECT_NE(r.out.find("valid (format_version 2, 3 warning(s))"), std::string::npos) << r.out;
+}
+
 TEST(CliBadSessions, VersionAndHelp) {
     const auto v = runCli("--version");
     EXPECT_EQ(v.exitCode, 0);
