@@ -384,7 +384,7 @@ void MainWindow::loadDocumentIntoUi() {
 void MainWindow::updateScene() {
     sceneHull_ = session_.hull;
     try {
-        view_->scene().setData(sessionSceneData(session_));
+        view_->scene().setData(sessionSceneData(session_, file_));
         view_->scene().setCaption(session_.description);
     } catch (const std::exception& e) {
         view_->scene().setData({});

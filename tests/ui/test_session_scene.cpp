@@ -70,7 +70,7 @@ TEST(SessionScene, HeeledMeshIsTheUprightOneRotatedStarboardDown) {
 }
 
 TEST(SessionScene, SessionGivesHullAndFlatWaterAroundIt) {
-    const TankSceneData data = sessionSceneData(testsession::heeledWigley());
+    const TankSceneData data = sessionSceneData(testsession::heeledWigley(), "wigley.json");
     ASSERT_TRUE(data.hull && data.freeSurface);
     EXPECT_FALSE(data.section.has_value());
     double xMin = 1e9, xMax = -1e9, hMax = 0.0;

@@ -114,7 +114,7 @@ TankSceneData loadScene(RenderOptions& o) {
     if (!o.field) o.field = sceneField(session.view.field);
     if (!o.range && session.view.colour_range)
         o.range = ColourRange{(*session.view.colour_range)[0], (*session.view.colour_range)[1]};
-    return sessionSceneData(session);
+    return sessionSceneData(session, o.input);
 }
 
 }  // namespace

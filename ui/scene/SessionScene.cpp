@@ -2,6 +2,8 @@
 
 #include <stdexcept>
 
+#include "app/SessionHull.hpp"
+
 namespace sailtank {
 
 SurfaceMesh hullSurfaceMesh(const PlacedHull& placed, int stations, int girth) {
@@ -68,12 +70,8 @@ std::optional<SceneField> sceneField(ViewField field) {
     return std::nullopt;
 }
 
-TankSceneData sessionSceneData(const Session& session) {
-    const auto* wigley = std::get_if<WigleyHull>(&session.hull.shape);
-    if (wigley == nullptr)
-        throw std::runtime_error("hull files are drawn once app/SessionHull is merged");
-    const HullSurface hull = HullSurface::wigley(wigley->length_m, wigley->beam_m,
-                                                 wigley->draft_m, wigley->freeboard());
+TankSceneData sessionSceneData(const Session& session, const std::filesystem::path& sessionFile) {
+    const HullSurface hull = sessionHullSurface(session, sessionFile);
     const PlacedHull placed{&hull, toAttitude(session.hull.attitude)};
     TankSceneData data;
     data.hull = hullSurfaceMesh(placed);

@@ -1,6 +1,9 @@
 #pragma once
 // The scene of a session before any flow is computed: its hull, placed at the session's
 // attitude, on a flat free surface (h = 0).
+#include <filesystem>
+#include <optional>
+
 #include "app/Session.hpp"
 #include "solver/geometry/HullSurface.hpp"
 #include "ui/scene/SceneData.hpp"
@@ -20,7 +23,8 @@ SurfaceMesh flatFreeSurfaceMesh(double xMin, double xMax, double yMin, double yM
 CameraView sceneView(CameraPreset preset);
 std::optional<SceneField> sceneField(ViewField field);
 
-// Throws (SessionError for a hull file that cannot be read) when the hull cannot be built.
-TankSceneData sessionSceneData(const Session& session);
+// `sessionFile` locates a relative hull file (app/SessionHull). Throws SessionError for a hull
+// file that cannot be read.
+TankSceneData sessionSceneData(const Session& session, const std::filesystem::path& sessionFile);
 
 }  // namespace sailtank
