@@ -141,14 +141,15 @@ TEST(RunController, PostedChangesReachTheStepperBetweenSteps) {
 TEST(RunController, RequestStopReturnsWhileAStepIsUnderWay) {
     Recorder r;
     RunController c(r.callbacks());
-    std::atomic<bool> gate{false};
+    std::atomic<bool> gate{false}, entered{false};
     c.start(
         [&](RunSample&) {
+            entered = true;
             while (!gate) std::this_thread::sleep_for(1ms);
             return true;
         },
         0);
-    ASSERT_TRUE(r.waitFor(State::Running));
+    while (!entered) std::this_thread::sleep_for(1ms);
     c.requestStop();  // must not block on the step waiting at the gate
     EXPECT_EQ(r.sampleCount(), 0u);
     gate = true;
