@@ -95,7 +95,7 @@ struct SurfaceLayer {
         actor->GetProperty()->SetColor(r, g, b);
         // Some ambient light: a low camera sees the free surface at a grazing angle, where the
         // headlight alone leaves it nearly black.
-        actor->GetProperty()->SetAmbient(0.35);
+        actor->GetProperty()->SetAmbient(0.45);
         actor->GetProperty()->SetDiffuse(0.7);
         actor->GetProperty()->SetSpecular(0.1);
         actor->VisibilityOff();
@@ -161,7 +161,7 @@ std::string sceneFieldTitle(SceneField field) { return info(field).title; }
 struct TankScene::Pipeline {
     vtkNew<vtkRenderer> renderer;
     SurfaceLayer hull{0.86, 0.84, 0.78};
-    SurfaceLayer freeSurface{0.62, 0.74, 0.86};
+    SurfaceLayer freeSurface{0.74, 0.84, 0.94};
     SurfaceLayer section{0.8, 0.8, 0.8};
     ContourLayer hullContours{1.0};
     ContourLayer wavesPositive{2.5};  // crests bold, troughs thin (Fig. 12)
@@ -337,7 +337,16 @@ void TankScene::setContourLevels(int levelsPerSign) {
     updateColouring();
 }
 
-void TankScene::setCaption(const std::string& text) { p_->caption->SetInput(text.c_str()); }
+void TankScene::setCaption(const std::string& text) {
+    // One line that fits a small view: a long session description is cut at a word.
+    constexpr std::size_t kMaxCaption = 90;
+    std::string line = text.substr(0, text.find('\n'));
+    if (line.size() > kMaxCaption) {
+        const std::size_t cut = line.rfind(' ', kMaxCaption);
+        line = line.substr(0, cut == std::string::npos ? kMaxCaption : cut) + " ...";
+    }
+    p_->caption->SetInput(line.c_str());
+}
 
 void TankScene::updateColouring() {
     Pipeline& p = *p_;
