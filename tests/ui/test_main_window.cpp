@@ -54,6 +54,16 @@ private slots:
         QVERIFY(dir_.isValid());
     }
 
+    void fieldLabelsCarryTheUnitOfTheKey() {
+        QCOMPARE(SessionForm::fieldLabel("length_m"), QString("length [m]"));
+        QCOMPARE(SessionForm::fieldLabel("true_wind_angle_deg"), QString("true wind angle [deg]"));
+        QCOMPARE(SessionForm::fieldLabel("rudder_rate_limit_deg_per_s"),
+                 QString("rudder rate limit [deg/s]"));
+        QCOMPARE(SessionForm::fieldLabel("area_m2"), QString("area [m²]"));
+        QCOMPARE(SessionForm::fieldLabel("max_steps"), QString("max steps"));
+        QCOMPARE(SessionForm::fieldLabel("gp"), QString("gp"));
+    }
+
     void editSaveReopenKeepsTheValues() {
         const QString file = writeSession("edit.json");
         MainWindow w;
