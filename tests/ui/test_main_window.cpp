@@ -11,6 +11,11 @@
 #include <QTemporaryDir>
 #include <QTest>
 #include <QTimer>
+#include <QVector3D>
+#include <QWheelEvent>
+
+#include <vtkCamera.h>
+#include <vtkRenderer.h>
 
 #include <atomic>
 #include <cmath>
@@ -188,6 +193,48 @@ private slots:
               image.height(), distinct, (image.width() / 7 + 1) * (image.height() / 7 + 1));
         QVERIFY(distinct > 500);
         QVERIFY(qGray(image.pixel(image.width() / 2, image.height() / 2)) > 60);
+    }
+
+    void mouseAndKeysMoveTheCamera() {
+        MainWindow w;
+        w.resize(1200, 800);
+        w.show();
+        QVERIFY(w.openSession(writeSession("camera.json")));
+        QVERIFY(QTest::qWaitForWindowExposed(&w));
+        TankView* view = w.tankView();
+        vtkCamera* camera = view->scene().renderer()->GetActiveCamera();
+        auto position = [camera] {
+            double p[3];
+            camera->GetPosition(p);
+            return QVector3D(float(p[0]), float(p[1]), float(p[2]));
+        };
+        // Left drag rotates: the camera moves round the focal point at the same distance.
+        const QVector3D before = position();
+        const double distance = camera->GetDistance();
+        const QPoint centre = view->rect().center();
+        QTest::mousePress(view, Qt::LeftButton, Qt::NoModifier, centre);
+        for (int i = 1; i <= 10; ++i) {
+            QMouseEvent move(QEvent::MouseMove, QPointF(centre + QPoint(12 * i, 0)),
+                             view->mapToGlobal(QPointF(centre + QPoint(12 * i, 0))), Qt::NoButton,
+                             Qt::LeftButton, Qt::NoModifier);
+            QApplication::sendEvent(view, &move);
+        }
+        QTest::mouseRelease(view, Qt::LeftButton, Qt::NoModifier, centre + QPoint(120, 0));
+        qInfo("drag: camera moved %.3f m, distance %.3f -> %.3f m", (position() - before).length(),
+              distance, camera->GetDistance());
+        QVERIFY((position() - before).length() > 0.1 * distance);
+        QVERIFY(std::abs(camera->GetDistance() - distance) < 1e-6 * distance);
+        // The wheel zooms in.
+        QWheelEvent wheel(QPointF(centre), view->mapToGlobal(QPointF(centre)), QPoint(),
+                          QPoint(0, 120), Qt::NoButton, Qt::NoModifier, Qt::NoScrollPhase, false);
+        QApplication::sendEvent(view, &wheel);
+        QVERIFY(camera->GetDistance() < distance);
+        // Key 4 is the plan view: looking straight down.
+        QTest::keyClick(view, Qt::Key_4);
+        QCOMPARE(view->view(), CameraView::Plan);
+        double direction[3];
+        camera->GetDirectionOfProjection(direction);
+        QVERIFY(direction[2] < -0.999);
     }
 
     void runPauseStepResumeStopDriveTheStepperAndThePlot() {
