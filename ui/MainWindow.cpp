@@ -421,13 +421,16 @@ void MainWindow::updateLiveControls() {
 
 void MainWindow::liveControlChanged() {
     if (updatingLive_) return;
-    form_->setValue(kGpPointer, gp_->value());
-    form_->setValue(kGdPointer, gd_->value());
-    form_->setValue(kTargetHeadingPointer, targetHeading_->value());
-    form_->setValue(kWindAnglePointer, windAngle_->value());
+    // Only the fields the session has: a disabled control stands for an absent section.
+    auto write = [this](QDoubleSpinBox* box, const char* pointer) {
+        if (box->isEnabled()) form_->setValue(pointer, box->value());
+    };
+    write(gp_, kGpPointer);
+    write(gd_, kGdPointer);
+    write(targetHeading_, kTargetHeadingPointer);
+    write(windAngle_, kWindAnglePointer);
     const nlohmann::ordered_json::json_pointer kn(kWindSpeedKnotsPointer);
-    form_->setValue(form_->document().contains(kn) ? kWindSpeedKnotsPointer : kWindSpeedMpsPointer,
-                    windSpeed_->value());
+    write(windSpeed_, form_->document().contains(kn) ? kWindSpeedKnotsPointer : kWindSpeedMpsPointer);
     revalidate();
     setModified(true);
     if (applyControls_ && !invalidReason_) {

@@ -104,6 +104,19 @@ private slots:
         QVERIFY(QSettings().value("recentFiles").toStringList().first().endsWith("edited.json"));
     }
 
+    void liveControlsOfAnAbsentSectionAreOffAndLeaveItAbsent() {
+        Session s = testsession::heeledWigley();
+        s.autopilot.reset();
+        saveSession(s, path("noautopilot.json").toStdString());
+        MainWindow w;
+        QVERIFY(w.openSession(path("noautopilot.json")));
+        QVERIFY(!w.findChild<QDoubleSpinBox*>("liveGp")->isEnabled());
+        w.findChild<QDoubleSpinBox*>("liveTrueWindAngle")->setValue(60.0);
+        QVERIFY(w.isValid());
+        QVERIFY(!w.session().autopilot.has_value());
+        QCOMPARE(w.session().wind->true_wind_angle_deg, 60.0);
+    }
+
     void typingIntoAPanelIsValidatedAsYouType() {
         MainWindow w;
         w.show();
