@@ -356,6 +356,7 @@ void MainWindow::revalidate() {
         invalidReason_.reset();
         form_->showError({}, {});
         if (!sceneHull_ || !(*sceneHull_ == session_.hull)) updateScene();
+        if (!sceneView_ || !(*sceneView_ == session_.view)) applyViewSpec();
     } catch (const SessionError& e) {
         invalidReason_ = QString::fromStdString(e.what());
         form_->showError(e.location(), QString::fromStdString(e.expected()));
@@ -369,14 +370,16 @@ void MainWindow::revalidate() {
 void MainWindow::loadDocumentIntoUi() {
     updateLiveControls();
     updateScene();
+    applyViewSpec();
+}
+
+void MainWindow::applyViewSpec() {
     // The session's view section: camera, coloured field and a fixed colour range.
+    sceneView_ = session_.view;
     TankScene& scene = view_->scene();
     if (const auto field = sceneField(session_.view.field)) {
         scene.setColouredField(*field);
-        const auto& range = session_.view.colour_range;
-        scene.setColourRange(*field, range && (*range)[1] > (*range)[0]
-                                         ? std::optional(ColourRange{(*range)[0], (*range)[1]})
-                                         : std::nullopt);
+        scene.setColourRange(*field, sceneColourRange(session_.view));
     }
     view_->setView(sceneView(session_.view.camera));
 }

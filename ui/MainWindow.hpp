@@ -74,6 +74,7 @@ private:
     void revalidate();  // the form's document through the session reader
     void loadDocumentIntoUi();
     void updateScene();
+    void applyViewSpec();
     void updateLiveControls();
     void liveControlChanged();
     LiveControls liveControls() const;
@@ -88,6 +89,7 @@ private:
     bool modified_ = false;
     std::optional<QString> invalidReason_;
     std::optional<HullSpec> sceneHull_;  // the hull the 3-D view shows: rebuilt when it changes
+    std::optional<ViewSpec> sceneView_;  // the view section last applied to the 3-D view
     SimulationFactory factory_;
     std::function<void(const LiveControls&)> applyControls_;
     bool updatingLive_ = false;

@@ -117,6 +117,21 @@ private slots:
         QCOMPARE(w.session().wind->true_wind_angle_deg, 60.0);
     }
 
+    void editingTheViewSectionMovesTheCamera() {
+        MainWindow w;
+        w.show();
+        QVERIFY(w.openSession(writeSession("viewsection.json")));
+        QLineEdit* camera = w.sessionForm()->editor("/view/camera");
+        QVERIFY(camera != nullptr);
+        camera->selectAll();
+        QTest::keyClicks(camera, "top");
+        QVERIFY(w.isValid());
+        QCOMPARE(w.tankView()->view(), CameraView::Plan);
+        camera->selectAll();
+        QTest::keyClicks(camera, "below");
+        QCOMPARE(w.tankView()->view(), CameraView::Underwater);
+    }
+
     void typingIntoAPanelIsValidatedAsYouType() {
         MainWindow w;
         w.show();

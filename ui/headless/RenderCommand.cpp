@@ -112,8 +112,7 @@ TankSceneData loadScene(RenderOptions& o) {
     const Session session = loadSession(o.input).session;
     if (!o.view) o.view = sceneView(session.view.camera);
     if (!o.field) o.field = sceneField(session.view.field);
-    if (!o.range && session.view.colour_range)
-        o.range = ColourRange{(*session.view.colour_range)[0], (*session.view.colour_range)[1]};
+    if (!o.range) o.range = sceneColourRange(session.view);
     return sessionSceneData(session, o.input);
 }
 

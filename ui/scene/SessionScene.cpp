@@ -70,6 +70,12 @@ std::optional<SceneField> sceneField(ViewField field) {
     return std::nullopt;
 }
 
+std::optional<ColourRange> sceneColourRange(const ViewSpec& view) {
+    if (!view.colour_range || !((*view.colour_range)[1] > (*view.colour_range)[0]))
+        return std::nullopt;
+    return ColourRange{(*view.colour_range)[0], (*view.colour_range)[1]};
+}
+
 TankSceneData sessionSceneData(const Session& session, const std::filesystem::path& sessionFile) {
     const HullSurface hull = sessionHullSurface(session, sessionFile);
     const PlacedHull placed{&hull, toAttitude(session.hull.attitude)};

@@ -22,6 +22,7 @@ SurfaceMesh flatFreeSurfaceMesh(double xMin, double xMax, double yMin, double yM
 // (eddy viscosity is not drawn yet). "perspective" is the three-quarter bow view.
 CameraView sceneView(CameraPreset preset);
 std::optional<SceneField> sceneField(ViewField field);
+std::optional<ColourRange> sceneColourRange(const ViewSpec& view);  // nullopt: automatic
 
 // `sessionFile` locates a relative hull file (app/SessionHull). Throws SessionError for a hull
 // file that cannot be read.
