@@ -28,10 +28,11 @@ struct HullFileRef {
     bool operator==(const HullFileRef& other) const { return path == other.path; }
 };
 
+// The defaults are the usual 4 m model: L/B = 10, B/T = 1.6.
 struct WigleyHull {
-    double length_m = 0.0;
-    double beam_m = 0.0;
-    double draft_m = 0.0;
+    double length_m = 4.0;
+    double beam_m = 0.4;
+    double draft_m = 0.25;
     std::optional<double> freeboard_m;  // wall-sided topsides above z = 0; absent: the draft
     double freeboard() const { return freeboard_m.value_or(draft_m); }
     bool operator==(const WigleyHull&) const = default;
@@ -47,8 +48,8 @@ struct HullAttitude {
 };
 
 struct HullSpec {
-    std::variant<HullFileRef, WigleyHull> shape;
-    double reference_length_m = 0.0;  // L of Fn = U/sqrt(gL) and Re = UL/nu
+    std::variant<HullFileRef, WigleyHull> shape = WigleyHull{};
+    double reference_length_m = 4.0;  // L of Fn = U/sqrt(gL) and Re = UL/nu
     HullAttitude attitude;
     bool operator==(const HullSpec&) const = default;
 };
@@ -60,8 +61,8 @@ Attitude toAttitude(const HullAttitude& attitude);
 // ---- mass ----------------------------------------------------------------------------------
 
 struct MassSpec {
-    double mass_kg = 0.0;
-    Vec3 cg_m = Vec3::Zero();  // hull-fixed
+    double mass_kg = 182.22;                // the default Wigley model's rho 4LBT/9
+    Vec3 cg_m = Vec3(0.0, 0.0, -0.1);        // hull-fixed
     // At most one of the two; neither: kxx = 0.12 L, kyy = kzz = 0.25 L about the CG.
     std::optional<Vec3> radii_of_gyration_m;
     std::optional<Mat3> inertia_kgm2;  // about the CG, hull-fixed axes
@@ -198,7 +199,7 @@ struct DofSpec {
 
 struct ProcedureSpec {
     ProcedureType type = ProcedureType::Towing;
-    SpeedValue speed;                    // target (towing) or initial speed
+    SpeedValue speed{SpeedValue::Unit::FroudeNumber, 0.316};  // target (towing) or initial speed
     std::array<DofSpec, kDofCount> dofs; // indexed by Dof
     double speed_ramp_time_s = 10.0;     // acceleration from rest to `speed`
     double attitude_ramp_time_s = 0.0;   // leeway-heel test: time to reach the set attitude
@@ -263,6 +264,8 @@ struct ViewSpec {
 
 // ---- the session ---------------------------------------------------------------------------
 
+// A default-constructed Session is a valid new session: the 4 m Wigley model, floating at its
+// design waterline, towed at Fn 0.316 (resources/sessions/wigley-fn0316.json without its view).
 struct Session {
     std::string description;
     HullSpec hull;

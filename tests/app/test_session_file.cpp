@@ -221,6 +221,18 @@ TEST(SessionFile, DefaultsOfAMinimalSession) {
     EXPECT_EQ(defaultDofModes(ProcedureType::Acceleration)[static_cast<int>(Dof::Pitch)], DofMode::Fixed);
 }
 
+TEST(SessionModel, ADefaultSessionIsAValidNewSession) {
+    const Session fresh;
+    std::vector<std::string> warnings;
+    const Session back = sessionFromJson(sessionToJson(fresh), "new", warnings);
+    EXPECT_TRUE(warnings.empty());
+    EXPECT_TRUE(back == fresh);
+    const auto& w = std::get<WigleyHull>(fresh.hull.shape);
+    const double displacement = 1025.0 * 4.0 * w.length_m * w.beam_m * w.draft_m / 9.0;
+    std::printf("default Wigley: mass %.2f kg, rho 4LBT/9 = %.3f kg\n", fresh.mass.mass_kg, displacement);
+    EXPECT_NEAR(fresh.mass.mass_kg, displacement, 0.01);
+}
+
 TEST(SessionModel, FoilSpeedAndHistoryFormulas) {
     FoilSpec f;
     f.span_m = 3.0;
