@@ -24,9 +24,11 @@ std::vector<double> girthAngles(const HullSurface& hull, double xs, int girthPoi
     const int shell = girthPoints - 2 * deck;
     const double port = hull.portSheerTheta(xs), starboard = hull.starboardSheerTheta(xs);
     std::vector<double> theta;
-    for (int k = 0; k < deck; ++k) theta.push_back(kThetaDeckStart + (port - kThetaDeckStart) * k / deck);
+    for (int k = 0; k < deck; ++k)
+        theta.push_back(kThetaDeckStart + (port - kThetaDeckStart) * k / deck);
     for (int k = 0; k < shell; ++k) theta.push_back(port + (starboard - port) * k / shell);
-    for (int k = 0; k < deck; ++k) theta.push_back(starboard + (kThetaDeckEnd - starboard) * k / deck);
+    for (int k = 0; k < deck; ++k)
+        theta.push_back(starboard + (kThetaDeckEnd - starboard) * k / deck);
     return theta;
 }
 
@@ -75,8 +77,10 @@ SurfaceTriangulation triangulateHull(const PlacedHull& placed, int stations, int
         const int centre = static_cast<int>(t.points.size()) - 1;
         for (int j = 0; j < girthPoints; ++j) {
             const int jn = (j + 1) % girthPoints;
-            if (end == 0) add(centre, index[end][j], index[end][jn]);
-            else add(centre, index[end][jn], index[end][j]);
+            if (end == 0)
+                add(centre, index[end][j], index[end][jn]);
+            else
+                add(centre, index[end][jn], index[end][j]);
         }
     }
     return t;
@@ -84,7 +88,8 @@ SurfaceTriangulation triangulateHull(const PlacedHull& placed, int stations, int
 
 std::optional<SurfaceFileFormat> surfaceFileFormat(const std::filesystem::path& file) {
     std::string ext = file.extension().string();
-    std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return std::tolower(c); });
+    std::transform(ext.begin(), ext.end(), ext.begin(),
+                   [](unsigned char c) { return std::tolower(c); });
     if (ext == ".vtp") return SurfaceFileFormat::VtkPolyData;
     if (ext == ".stl") return SurfaceFileFormat::Stl;
     return std::nullopt;
@@ -110,11 +115,12 @@ void writeVtp(const SurfaceTriangulation& s, const std::filesystem::path& file) 
     writer->SetFileName(file.c_str());
     writer->SetInputData(poly);
     writer->SetDataModeToBinary();
-    if (writer->Write() != 1) throw std::runtime_error("cannot write " + file.string() + " (VTK XML writer failed)");
+    if (writer->Write() != 1)
+        throw std::runtime_error("cannot write " + file.string() + " (VTK XML writer failed)");
 }
 
-void writeStl(const SurfaceTriangulation& s, const std::filesystem::path& file, const std::string& name,
-              std::ofstream& out) {
+void writeStl(const SurfaceTriangulation& s, const std::filesystem::path& file,
+              const std::string& name, std::ofstream& out) {
     out.precision(9);
     out << "solid " << name << "\n";
     for (const auto& tri : s.triangles) {
@@ -123,12 +129,14 @@ void writeStl(const SurfaceTriangulation& s, const std::filesystem::path& file, 
         const Vec3& c = s.points[tri[2]];
         const Vec3 n = (b - a).cross(c - a).normalized();
         out << "  facet normal " << n.x() << " " << n.y() << " " << n.z() << "\n    outer loop\n";
-        for (const Vec3* p : {&a, &b, &c}) out << "      vertex " << p->x() << " " << p->y() << " " << p->z() << "\n";
+        for (const Vec3* p : {&a, &b, &c})
+            out << "      vertex " << p->x() << " " << p->y() << " " << p->z() << "\n";
         out << "    endloop\n  endfacet\n";
     }
     out << "endsolid " << name << "\n";
     out.flush();
-    if (!out) throw std::runtime_error("cannot write " + file.string() + ": " + std::strerror(errno));
+    if (!out)
+        throw std::runtime_error("cannot write " + file.string() + ": " + std::strerror(errno));
 }
 
 }  // namespace
@@ -137,7 +145,8 @@ void writeSurface(const SurfaceTriangulation& surface, const std::filesystem::pa
                   SurfaceFileFormat format, const std::string& name) {
     // Opening it first gives the system's reason for a path that cannot be written.
     std::ofstream out(file, std::ios::binary | std::ios::trunc);
-    if (!out) throw std::runtime_error("cannot write " + file.string() + ": " + std::strerror(errno));
+    if (!out)
+        throw std::runtime_error("cannot write " + file.string() + ": " + std::strerror(errno));
     if (format == SurfaceFileFormat::Stl) {
         writeStl(surface, file, name, out);
         return;

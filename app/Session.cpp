@@ -41,13 +41,15 @@ double ForcedHistory::at(double t_s) const {
 std::array<DofMode, kDofCount> defaultDofModes(ProcedureType type) {
     using M = DofMode;
     switch (type) {
-        case ProcedureType::Towing: return {M::Fixed, M::Fixed, M::Fixed, M::Fixed, M::Fixed, M::Fixed};
+        case ProcedureType::Towing:
+            return {M::Fixed, M::Fixed, M::Fixed, M::Fixed, M::Fixed, M::Fixed};
         case ProcedureType::Acceleration:
         case ProcedureType::ForcedMotion:
             return {M::Fixed, M::Fixed, M::Free, M::Fixed, M::Fixed, M::Fixed};
         case ProcedureType::LeewayHeel:
             return {M::Fixed, M::Fixed, M::Free, M::Fixed, M::Free, M::Fixed};
-        case ProcedureType::FreeRunning: return {M::Free, M::Free, M::Free, M::Free, M::Free, M::Free};
+        case ProcedureType::FreeRunning:
+            return {M::Free, M::Free, M::Free, M::Free, M::Free, M::Free};
     }
     return {};
 }

@@ -22,8 +22,8 @@ constexpr int kSessionFormatVersion = 2;
 // ---- hull ----------------------------------------------------------------------------------
 
 struct HullFileRef {
-    std::string path;                 // as written in the session (relative or absolute)
-    std::filesystem::path resolved;   // where it was found on load; not saved
+    std::string path;                // as written in the session (relative or absolute)
+    std::filesystem::path resolved;  // where it was found on load; not saved
     // Two sessions are the same when they name the same file; where it was found is context.
     bool operator==(const HullFileRef& other) const { return path == other.path; }
 };
@@ -61,8 +61,8 @@ Attitude toAttitude(const HullAttitude& attitude);
 // ---- mass ----------------------------------------------------------------------------------
 
 struct MassSpec {
-    double mass_kg = 182.22;                // the default Wigley model's rho 4LBT/9
-    Vec3 cg_m = Vec3(0.0, 0.0, -0.1);        // hull-fixed
+    double mass_kg = 182.22;           // the default Wigley model's rho 4LBT/9
+    Vec3 cg_m = Vec3(0.0, 0.0, -0.1);  // hull-fixed
     // At most one of the two; neither: kxx = 0.12 L, kyy = kzz = 0.25 L about the CG.
     std::optional<Vec3> radii_of_gyration_m;
     std::optional<Mat3> inertia_kgm2;  // about the CG, hull-fixed axes
@@ -80,16 +80,16 @@ struct FoilSpec {
     double span_m = 0.0;
     double root_chord_m = 0.0;
     double tip_chord_m = 0.0;
-    double sweep_deg = 0.0;            // quarter-chord sweep, tip aft positive
-    double thickness_ratio = 0.12;     // t/c
+    double sweep_deg = 0.0;         // quarter-chord sweep, tip aft positive
+    double thickness_ratio = 0.12;  // t/c
     std::string section = "NACA0012";
-    Vec3 position_m = Vec3::Zero();    // hull-fixed root quarter-chord point
-    double rake_deg = 0.0;             // tip aft positive
-    double deflection_deg = 0.0;       // initial angle (rudder, trim tab), trailing edge to port +
+    Vec3 position_m = Vec3::Zero();  // hull-fixed root quarter-chord point
+    double rake_deg = 0.0;           // tip aft positive
+    double deflection_deg = 0.0;     // initial angle (rudder, trim tab), trailing edge to port +
     double lift_curve_slope_per_rad = 2.0 * kPi;  // dC_L/dalpha of the section (Eq. 22)
-    std::optional<double> three_d_factor;          // C_3D of Eq. 22; absent: lambda/(lambda + 2)
+    std::optional<double> three_d_factor;         // C_3D of Eq. 22; absent: lambda/(lambda + 2)
     double stall_angle_deg = 15.0;
-    double cd0 = 0.008;                // C_D0 of Eq. 22, on the planform area
+    double cd0 = 0.008;  // C_D0 of Eq. 22, on the planform area
 
     double area_m2() const { return 0.5 * (root_chord_m + tip_chord_m) * span_m; }
     double aspectRatio() const { return span_m * span_m / area_m2(); }
@@ -178,7 +178,9 @@ enum class ProcedureType { Towing, Acceleration, FreeRunning, ForcedMotion, Leew
 enum class DofMode { Fixed, Free, Forced, Damped };
 enum class Dof { Surge, Sway, Heave, Roll, Pitch, Yaw };
 constexpr int kDofCount = 6;
-constexpr bool isRotation(Dof dof) { return dof == Dof::Roll || dof == Dof::Pitch || dof == Dof::Yaw; }
+constexpr bool isRotation(Dof dof) {
+    return dof == Dof::Roll || dof == Dof::Pitch || dof == Dof::Yaw;
+}
 
 // A prescribed motion: piecewise linear in time, held at the last value after the last time.
 // Values in m (surge, sway, heave) or deg (roll, pitch, yaw) from the initial attitude.
@@ -200,10 +202,10 @@ struct DofSpec {
 struct ProcedureSpec {
     ProcedureType type = ProcedureType::Towing;
     SpeedValue speed{SpeedValue::Unit::FroudeNumber, 0.316};  // target (towing) or initial speed
-    std::array<DofSpec, kDofCount> dofs; // indexed by Dof
-    double speed_ramp_time_s = 10.0;     // acceleration from rest to `speed`
-    double attitude_ramp_time_s = 0.0;   // leeway-heel test: time to reach the set attitude
-    std::optional<double> duration_s;    // absent: until steady (numerics) or max_steps
+    std::array<DofSpec, kDofCount> dofs;                      // indexed by Dof
+    double speed_ramp_time_s = 10.0;                          // acceleration from rest to `speed`
+    double attitude_ramp_time_s = 0.0;  // leeway-heel test: time to reach the set attitude
+    std::optional<double> duration_s;   // absent: until steady (numerics) or max_steps
     const DofSpec& dof(Dof d) const { return dofs[static_cast<int>(d)]; }
     DofSpec& dof(Dof d) { return dofs[static_cast<int>(d)]; }
     bool operator==(const ProcedureSpec&) const = default;

@@ -41,7 +41,8 @@ std::string parseReason(const std::string& what) {
 }
 
 // The first value that the writer cannot represent, as a pointer and the reason.
-bool findUnwritable(const Json& v, const std::string& pointer, std::string& where, std::string& why) {
+bool findUnwritable(const Json& v, const std::string& pointer, std::string& where,
+                    std::string& why) {
     if (v.is_number_float() && !std::isfinite(v.get<double>())) {
         where = pointer;
         why = "expected a finite number, got " + std::to_string(v.get<double>());
@@ -58,7 +59,9 @@ bool findUnwritable(const Json& v, const std::string& pointer, std::string& wher
     }
     if (v.is_object()) {
         for (const auto& item : v.items())
-            if (findUnwritable(item.value(), pointer + "/" + jsonPointerToken(item.key()), where, why)) return true;
+            if (findUnwritable(item.value(), pointer + "/" + jsonPointerToken(item.key()), where,
+                               why))
+                return true;
     }
     if (v.is_array()) {
         for (std::size_t i = 0; i < v.size(); ++i)
@@ -75,7 +78,8 @@ bool findUnwritable(const Json& v, const std::string& pointer, std::string& wher
 
 LoadedSession loadSession(const std::filesystem::path& file) {
     std::ifstream in(file, std::ios::binary);
-    if (!in) throw SessionError(file.string(), "", std::string("cannot open: ") + std::strerror(errno));
+    if (!in)
+        throw SessionError(file.string(), "", std::string("cannot open: ") + std::strerror(errno));
     std::stringstream buffer;
     buffer << in.rdbuf();
     const std::string text = buffer.str();
@@ -83,7 +87,8 @@ LoadedSession loadSession(const std::filesystem::path& file) {
     try {
         document = Json::parse(text);
     } catch (const Json::parse_error& e) {
-        throw SessionError(file.string(), lineColumn(text, e.byte), "malformed JSON: " + parseReason(e.what()));
+        throw SessionError(file.string(), lineColumn(text, e.byte),
+                           "malformed JSON: " + parseReason(e.what()));
     }
     LoadedSession loaded;
     loaded.session = sessionFromJson(document, file, loaded.warnings);
@@ -103,7 +108,9 @@ void saveSession(const Session& session, const std::filesystem::path& file) {
     const std::filesystem::path dir = file.parent_path().empty() ? "." : file.parent_path();
     std::string tmp = (dir / ("." + file.filename().string() + ".tmp-XXXXXX")).string();
     const int fd = ::mkstemp(tmp.data());
-    if (fd < 0) failSave(file, "cannot create a temporary file in " + dir.string() + ": " + std::strerror(errno));
+    if (fd < 0)
+        failSave(file,
+                 "cannot create a temporary file in " + dir.string() + ": " + std::strerror(errno));
     const auto abandon = [&](const std::string& what) {
         const std::string reason = what + ": " + std::strerror(errno);
         ::close(fd);

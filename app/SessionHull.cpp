@@ -12,8 +12,9 @@ HullSurface sessionHullSurface(const Session& session, const std::filesystem::pa
     try {
         return loadHullFile(file.resolved.string());
     } catch (const std::exception& e) {
-        throw SessionError(sessionFile.string(), "/hull/file",
-                           "expected a readable hull file; " + file.resolved.string() + ": " + e.what());
+        throw SessionError(
+            sessionFile.string(), "/hull/file",
+            "expected a readable hull file; " + file.resolved.string() + ": " + e.what());
     }
 }
 

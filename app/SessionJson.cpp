@@ -62,7 +62,9 @@ struct Range {
     }
 };
 
-Range anyNumber(std::string unit) { return Range{-kInf, kInf, false, false, std::move(unit)}; }
+Range anyNumber(std::string unit) {
+    return Range{-kInf, kInf, false, false, std::move(unit)};
+}
 Range positive(std::string unit, double hi = kInf) {
     return Range{0.0, hi, true, false, std::move(unit)};
 }
@@ -110,16 +112,22 @@ private:
 };
 
 double toNumber(const Json& v, const std::string& pointer, const Range& range, ReadContext& ctx) {
-    if (!v.is_number()) ctx.fail(pointer, "expected " + range.describe() + ", got " + describeValue(v));
+    if (!v.is_number())
+        ctx.fail(pointer, "expected " + range.describe() + ", got " + describeValue(v));
     const double x = v.get<double>();
     if (!range.contains(x))
         ctx.fail(pointer, "expected " + range.describe() + ", got " + formatNumber(x));
     return x;
 }
 
+std::string integerRange(int lo, int hi) {
+    return "an integer in [" + std::to_string(lo) + ", " + std::to_string(hi) + "]";
+}
+
 int toInteger(const Json& v, const std::string& pointer, int lo, int hi, ReadContext& ctx) {
-    const std::string expected = "an integer in [" + std::to_string(lo) + ", " + std::to_string(hi) + "]";
-    if (!v.is_number_integer()) ctx.fail(pointer, "expected " + expected + ", got " + describeValue(v));
+    const std::string expected = integerRange(lo, hi);
+    if (!v.is_number_integer())
+        ctx.fail(pointer, "expected " + expected + ", got " + describeValue(v));
     const auto n = v.get<long long>();
     if (n < lo || n > hi) ctx.fail(pointer, "expected " + expected + ", got " + std::to_string(n));
     return static_cast<int>(n);
@@ -172,8 +180,7 @@ public:
         return has(key) ? toInteger(field(key), at(key), lo, hi, ctx_) : fallback;
     }
     int integer(const std::string& key, int lo, int hi) {
-        const std::string expected = "an integer in [" + std::to_string(lo) + ", " + std::to_string(hi) + "]";
-        return toInteger(required(key, expected), at(key), lo, hi, ctx_);
+        return toInteger(required(key, integerRange(lo, hi)), at(key), lo, hi, ctx_);
     }
     std::string text(const std::string& key, const std::string& fallback, bool allowEmpty) {
         if (!has(key)) return fallback;
@@ -201,7 +208,8 @@ public:
         const std::string expected =
             "an array of at least " + std::to_string(minCount) + " numbers [" + range.unit + "]";
         const Json& v = required(key, expected);
-        if (!v.is_array() || v.size() < minCount) fail(key, "expected " + expected + ", got " + describeValue(v));
+        if (!v.is_array() || v.size() < minCount)
+            fail(key, "expected " + expected + ", got " + describeValue(v));
         std::vector<double> out;
         for (std::size_t i = 0; i < v.size(); ++i)
             out.push_back(toNumber(v[i], at(key) + "/" + std::to_string(i), range, ctx_));
@@ -251,9 +259,11 @@ private:
     std::string pointerOrRoot() const { return pointer_.empty() ? "/" : pointer_; }
     Vec3 toVector3(const Json& v, const std::string& pointer, const Range& range,
                    const std::string& expected) {
-        if (!v.is_array() || v.size() != 3) ctx_.fail(pointer, "expected " + expected + ", got " + describeValue(v));
+        if (!v.is_array() || v.size() != 3)
+            ctx_.fail(pointer, "expected " + expected + ", got " + describeValue(v));
         Vec3 out;
-        for (int i = 0; i < 3; ++i) out[i] = toNumber(v[i], pointer + "/" + std::to_string(i), range, ctx_);
+        for (int i = 0; i < 3; ++i)
+            out[i] = toNumber(v[i], pointer + "/" + std::to_string(i), range, ctx_);
         return out;
     }
 
@@ -263,7 +273,9 @@ private:
     std::set<std::string> used_;
 };
 
-Json toJson(const Vec3& v) { return Json::array({v.x(), v.y(), v.z()}); }
+Json toJson(const Vec3& v) {
+    return Json::array({v.x(), v.y(), v.z()});
+}
 
 // ---- speeds: one of several keys, each with its unit -------------------------------------------
 
@@ -304,7 +316,8 @@ void writeSpeed(Json& j, const SpeedValue& speed, const std::vector<SpeedKey>& k
 
 std::string lowercaseExtension(const std::filesystem::path& p) {
     std::string ext = p.extension().string();
-    std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return std::tolower(c); });
+    std::transform(ext.begin(), ext.end(), ext.begin(),
+                   [](unsigned char c) { return std::tolower(c); });
     return ext;
 }
 
@@ -321,12 +334,14 @@ HullFileRef readHullFile(ObjectReader& hull) {
         searched = name.parent_path().string();
     } else {
         for (const auto& dir : hullSearchDirectories(hull.context().file())) {
-            if (ref.resolved.empty() && std::filesystem::is_regular_file(dir / name)) ref.resolved = (dir / name).lexically_normal();
+            if (ref.resolved.empty() && std::filesystem::is_regular_file(dir / name))
+                ref.resolved = (dir / name).lexically_normal();
             searched += (searched.empty() ? "" : ", ") + dir.string();
         }
     }
     if (ref.resolved.empty())
-        hull.fail("file", "expected an existing hull file; \"" + ref.path + "\" is not in " + searched);
+        hull.fail("file",
+                  "expected an existing hull file; \"" + ref.path + "\" is not in " + searched);
     return ref;
 }
 
@@ -385,14 +400,17 @@ Mat3 readInertia(ObjectReader& o) {
     const std::string key = "inertia_kgm2";
     const std::string expected = "a symmetric positive-definite 3x3 array of arrays [kg m^2]";
     const Json& v = o.field(key);
-    if (!v.is_array() || v.size() != 3) o.fail(key, "expected " + expected + ", got " + describeValue(v));
+    if (!v.is_array() || v.size() != 3)
+        o.fail(key, "expected " + expected + ", got " + describeValue(v));
     Mat3 m;
     for (int r = 0; r < 3; ++r) {
         const std::string row = o.at(key) + "/" + std::to_string(r);
         if (!v[r].is_array() || v[r].size() != 3)
-            o.context().fail(row, "expected an array of 3 numbers [kg m^2], got " + describeValue(v[r]));
+            o.context().fail(row,
+                             "expected an array of 3 numbers [kg m^2], got " + describeValue(v[r]));
         for (int c = 0; c < 3; ++c)
-            m(r, c) = toNumber(v[r][c], row + "/" + std::to_string(c), anyNumber("kg m^2"), o.context());
+            m(r, c) =
+                toNumber(v[r][c], row + "/" + std::to_string(c), anyNumber("kg m^2"), o.context());
     }
     const double scale = m.cwiseAbs().maxCoeff();
     const bool symmetric = (m - m.transpose()).cwiseAbs().maxCoeff() <= 1e-12 * scale;
@@ -560,8 +578,8 @@ AutopilotSpec readAutopilot(ObjectReader& o) {
     a.gp = o.number("gp", nonNegative("-"));
     a.gd = o.number("gd", nonNegative("-"));
     a.rudder_limit_deg = o.number("rudder_limit_deg", a.rudder_limit_deg, positive("deg", 60.0));
-    a.rudder_rate_limit_deg_per_s =
-        o.number("rudder_rate_limit_deg_per_s", a.rudder_rate_limit_deg_per_s, positive("deg/s", 100.0));
+    a.rudder_rate_limit_deg_per_s = o.number(
+        "rudder_rate_limit_deg_per_s", a.rudder_rate_limit_deg_per_s, positive("deg/s", 100.0));
     a.start_time_s = o.number("start_time_s", a.start_time_s, nonNegative("s"));
     o.finish();
     return a;
@@ -592,11 +610,16 @@ const NameTable<DofMode>& dofModeNames() {
                                          {"damped", DofMode::Damped}};
     return t;
 }
-const std::array<std::string, kDofCount> kDofNames = {"surge", "sway", "heave", "roll", "pitch", "yaw"};
+const std::array<std::string, kDofCount> kDofNames = {"surge", "sway",  "heave",
+                                                      "roll",  "pitch", "yaw"};
 
 // Unit-suffixed keys of a degree of freedom: translations in m, rotations in deg.
-std::string dampingKey(Dof d) { return isRotation(d) ? "damping_n_m_s_per_rad" : "damping_n_s_per_m"; }
-std::string forcedValueKey(Dof d) { return isRotation(d) ? "value_deg" : "value_m"; }
+std::string dampingKey(Dof d) {
+    return isRotation(d) ? "damping_n_m_s_per_rad" : "damping_n_s_per_m";
+}
+std::string forcedValueKey(Dof d) {
+    return isRotation(d) ? "value_deg" : "value_m";
+}
 
 ForcedHistory readForced(ObjectReader& o, Dof d) {
     ForcedHistory h;
@@ -609,8 +632,9 @@ ForcedHistory readForced(ObjectReader& o, Dof d) {
     for (std::size_t i = 1; i < h.time_s.size(); ++i)
         if (h.time_s[i] <= h.time_s[i - 1])
             o.context().fail(o.at("time_s") + "/" + std::to_string(i),
-                             "expected times increasing strictly, got " + formatNumber(h.time_s[i]) +
-                                 " after " + formatNumber(h.time_s[i - 1]));
+                             "expected times increasing strictly, got " +
+                                 formatNumber(h.time_s[i]) + " after " +
+                                 formatNumber(h.time_s[i - 1]));
     o.finish();
     return h;
 }
@@ -638,21 +662,26 @@ ProcedureSpec readProcedure(ObjectReader& o) {
     p.type = o.choice("type", procedureNames(), std::optional<ProcedureType>());
     p.speed = readSpeed(o, procedureSpeedKeys());
     p.speed_ramp_time_s = o.number("speed_ramp_time_s", p.speed_ramp_time_s, nonNegative("s"));
-    p.attitude_ramp_time_s = o.number("attitude_ramp_time_s", p.attitude_ramp_time_s, nonNegative("s"));
+    p.attitude_ramp_time_s =
+        o.number("attitude_ramp_time_s", p.attitude_ramp_time_s, nonNegative("s"));
     p.duration_s = o.optionalNumber("duration_s", positive("s"));
     const auto modes = defaultDofModes(p.type);
     std::optional<ObjectReader> dofs = o.optionalObject("dofs");
     for (int i = 0; i < kDofCount; ++i) {
         const Dof d = static_cast<Dof>(i);
         std::optional<ObjectReader> dof = dofs ? dofs->optionalObject(kDofNames[i]) : std::nullopt;
-        if (dof) p.dofs[i] = readDof(*dof, d, modes[i]);
-        else p.dofs[i].mode = modes[i];
+        if (dof)
+            p.dofs[i] = readDof(*dof, d, modes[i]);
+        else
+            p.dofs[i].mode = modes[i];
     }
     if (dofs) dofs->finish();
     if (p.type == ProcedureType::ForcedMotion &&
-        std::none_of(p.dofs.begin(), p.dofs.end(), [](const DofSpec& s) { return s.mode == DofMode::Forced; }))
-        o.fail("dofs", "expected at least one degree of freedom with mode forced for a forced_motion "
-                       "procedure");
+        std::none_of(p.dofs.begin(), p.dofs.end(),
+                     [](const DofSpec& s) { return s.mode == DofMode::Forced; }))
+        o.fail("dofs",
+               "expected at least one degree of freedom with mode forced for a forced_motion "
+               "procedure");
     o.finish();
     return p;
 }
@@ -702,15 +731,19 @@ NumericsSpec readNumerics(ObjectReader& o) {
         g->finish();
     }
     if (const auto step = o.oneOf({"time_step_s", "cfl"}, false)) {
-        n.time_step = *step == "cfl" ? TimeStepSpec{TimeStepSpec::Kind::Cfl, o.number("cfl", positive("-", 10.0))}
-                                     : TimeStepSpec{TimeStepSpec::Kind::Fixed, o.number("time_step_s", positive("s"))};
+        n.time_step =
+            *step == "cfl"
+                ? TimeStepSpec{TimeStepSpec::Kind::Cfl, o.number("cfl", positive("-", 10.0))}
+                : TimeStepSpec{TimeStepSpec::Kind::Fixed, o.number("time_step_s", positive("s"))};
     }
     n.reynolds_number = o.number("reynolds_number", n.reynolds_number, closed(1e2, 1e10, "-"));
-    n.turbulence_model = o.choice("turbulence_model", turbulenceNames(), std::optional(n.turbulence_model));
+    n.turbulence_model =
+        o.choice("turbulence_model", turbulenceNames(), std::optional(n.turbulence_model));
     if (auto s = o.optionalObject("steady_state")) {
         n.steady_state.force_tolerance =
             s->number("force_tolerance", n.steady_state.force_tolerance, positive("-", 1.0));
-        n.steady_state.window_steps = s->integer("window_steps", n.steady_state.window_steps, 1, 1000000);
+        n.steady_state.window_steps =
+            s->integer("window_steps", n.steady_state.window_steps, 1, 1000000);
         s->finish();
     }
     n.max_steps = o.integer("max_steps", n.max_steps, 1, 1000000000);
@@ -759,7 +792,8 @@ ViewSpec readView(ObjectReader& o) {
     if (o.has("colour_range")) {
         const auto r = o.numbers("colour_range", anyNumber("field unit"), 2);
         if (r.size() != 2 || !(r[0] < r[1]))
-            o.fail("colour_range", "expected [min, max] with min < max, got " + describeValue(o.field("colour_range")));
+            o.fail("colour_range", "expected [min, max] with min < max, got " +
+                                       describeValue(o.field("colour_range")));
         v.colour_range = std::array<double, 2>{r[0], r[1]};
     }
     o.finish();
@@ -769,7 +803,8 @@ Json writeView(const ViewSpec& v) {
     Json j;
     j["camera"] = nameOf(v.camera, cameraNames());
     j["field"] = nameOf(v.field, fieldNames());
-    if (v.colour_range) j["colour_range"] = Json::array({(*v.colour_range)[0], (*v.colour_range)[1]});
+    if (v.colour_range)
+        j["colour_range"] = Json::array({(*v.colour_range)[0], (*v.colour_range)[1]});
     return j;
 }
 
@@ -783,7 +818,7 @@ void upgradeFrom1(Json& doc) {
     Json upgraded = Json::object();
     for (auto& [key, value] : wind.items()) {
         const std::string name = key == "speed_knots" ? "true_wind_speed_kn"
-                               : key == "angle_deg"   ? "true_wind_angle_deg"
+                                 : key == "angle_deg" ? "true_wind_angle_deg"
                                                       : key;
         upgraded[name] = value;
     }
@@ -791,9 +826,11 @@ void upgradeFrom1(Json& doc) {
 }
 
 Json upgradeToCurrent(const Json& document, ReadContext& ctx) {
-    if (!document.is_object()) ctx.fail("/", "expected a JSON object, got " + describeValue(document));
-    const std::string expected = "an integer in [1, " + std::to_string(kSessionFormatVersion) + "]";
-    if (!document.contains("format_version")) ctx.fail("/format_version", "missing; expected " + expected);
+    if (!document.is_object())
+        ctx.fail("/", "expected a JSON object, got " + describeValue(document));
+    const std::string expected = integerRange(1, kSessionFormatVersion);
+    if (!document.contains("format_version"))
+        ctx.fail("/format_version", "missing; expected " + expected);
     const int version = toInteger(document["format_version"], "/format_version", 1,
                                   std::max(kSessionFormatVersion, 1000000), ctx);
     if (version > kSessionFormatVersion)
@@ -813,7 +850,8 @@ Json upgradeToCurrent(const Json& document, ReadContext& ctx) {
 
 std::vector<std::filesystem::path> hullSearchDirectories(const std::filesystem::path& sessionFile) {
     std::vector<std::filesystem::path> dirs;
-    dirs.push_back(sessionFile.parent_path().empty() ? std::filesystem::path(".") : sessionFile.parent_path());
+    dirs.push_back(sessionFile.parent_path().empty() ? std::filesystem::path(".")
+                                                     : sessionFile.parent_path());
     if (const char* env = std::getenv("SAILTANK_HULLS_DIR"); env && *env) dirs.emplace_back(env);
     dirs.emplace_back(SAILTANK_HULLS_DIR);
     return dirs;
@@ -841,7 +879,8 @@ Session sessionFromJson(const Json& document, const std::filesystem::path& file,
     if (auto ap = top.optionalObject("autopilot")) {
         s.autopilot = readAutopilot(*ap);
         if (!s.appendages.rudder)
-            ctx.fail("/autopilot", "expected a rudder to steer with in /appendages/rudder, got none");
+            ctx.fail("/autopilot",
+                     "expected a rudder to steer with in /appendages/rudder, got none");
     }
     {
         ObjectReader procedure = top.object("procedure", "type and a speed");
@@ -851,7 +890,8 @@ Session sessionFromJson(const Json& document, const std::filesystem::path& file,
     if (auto v = top.optionalObject("view")) s.view = readView(*v);
     if (top.has("restart")) {
         const Json& r = top.field("restart");
-        if (!r.is_object()) ctx.fail("/restart", "expected an object (a saved run state), got " + describeValue(r));
+        if (!r.is_object())
+            ctx.fail("/restart", "expected an object (a saved run state), got " + describeValue(r));
         s.restart = r;
     }
     top.finish();

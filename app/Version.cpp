@@ -1,5 +1,7 @@
 #include "app/Version.hpp"
 
 namespace sailtank {
-std::string versionString() { return std::string("sailtank ") + SAILTANK_VERSION; }
+std::string versionString() {
+    return std::string("sailtank ") + SAILTANK_VERSION;
+}
 }  // namespace sailtank

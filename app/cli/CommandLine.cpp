@@ -32,8 +32,9 @@ std::optional<int> ParsedArguments::integer(const std::string& name, int lo, int
     const auto x = number(name);
     if (!x) return std::nullopt;
     if (*x != std::floor(*x) || *x < lo || *x > hi)
-        throw UsageError(command_ + ": " + name + ": expected an integer in [" + std::to_string(lo) +
-                         ", " + std::to_string(hi) + "], got '" + *text(name) + "'");
+        throw UsageError(command_ + ": " + name + ": expected an integer in [" +
+                         std::to_string(lo) + ", " + std::to_string(hi) + "], got '" + *text(name) +
+                         "'");
     return static_cast<int>(*x);
 }
 
@@ -56,7 +57,8 @@ ParsedArguments parseArguments(const Command& command, const std::vector<std::st
             if (!spec) throw UsageError(command.name + ": unknown option " + name);
             if (!spec->valueName.empty() && !inlineValue) {
                 if (i + 1 >= args.size())
-                    throw UsageError(command.name + ": " + name + ": expected a value " + spec->valueName);
+                    throw UsageError(command.name + ": " + name + ": expected a value " +
+                                     spec->valueName);
                 value = args[++i];
             } else if (spec->valueName.empty() && inlineValue) {
                 throw UsageError(command.name + ": " + name + " takes no value");
@@ -69,8 +71,9 @@ ParsedArguments parseArguments(const Command& command, const std::vector<std::st
     if (positionals.size() != command.positionals.size()) {
         std::string expected;
         for (const auto& p : command.positionals) expected += " " + p;
-        throw UsageError(command.name + ": expected" + (expected.empty() ? " no arguments" : expected) +
-                         ", got " + std::to_string(positionals.size()) + " argument(s)");
+        throw UsageError(command.name + ": expected" +
+                         (expected.empty() ? " no arguments" : expected) + ", got " +
+                         std::to_string(positionals.size()) + " argument(s)");
     }
     return ParsedArguments(command.name, std::move(positionals), std::move(options));
 }
@@ -141,8 +144,8 @@ int runCli(const std::vector<std::string>& args, std::ostream& out, std::ostream
         return kExitBadInput;
     }
     const std::vector<std::string> rest(args.begin() + (helpCommand ? 2 : 1), args.end());
-    const bool wantsHelp = std::any_of(rest.begin(), rest.end(),
-                                       [](const std::string& a) { return a == "--help" || a == "-h"; });
+    const bool wantsHelp = std::any_of(
+        rest.begin(), rest.end(), [](const std::string& a) { return a == "--help" || a == "-h"; });
     if (helpCommand || wantsHelp) {
         out << commandHelp(*command);
         return kExitOk;
@@ -151,7 +154,8 @@ int runCli(const std::vector<std::string>& args, std::ostream& out, std::ostream
         Streams streams{out, err};
         return command->run(parseArguments(*command, rest), streams);
     } catch (const UsageError& e) {
-        err << "sailtank-cli " << e.what() << "\n" << "see 'sailtank-cli " << name << " --help'\n";
+        err << "sailtank-cli " << e.what() << "\n"
+            << "see 'sailtank-cli " << name << " --help'\n";
         return kExitBadInput;
     } catch (const SessionError& e) {
         err << e.what() << "\n";

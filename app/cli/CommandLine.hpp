@@ -35,7 +35,9 @@ class ParsedArguments {
 public:
     ParsedArguments(std::string command, std::vector<std::string> positionals,
                     std::map<std::string, std::string> options)
-        : command_(std::move(command)), positionals_(std::move(positionals)), options_(std::move(options)) {}
+        : command_(std::move(command)),
+          positionals_(std::move(positionals)),
+          options_(std::move(options)) {}
 
     const std::string& positional(std::size_t i) const { return positionals_.at(i); }
     bool flag(const std::string& name) const { return options_.count(name) > 0; }
@@ -60,7 +62,7 @@ struct Command {
     std::string summary;                   // one line for the command list
     std::vector<std::string> positionals;  // required, in order (e.g. "SESSION")
     std::vector<OptionSpec> options;
-    std::string details;                   // more lines for `COMMAND --help`
+    std::string details;  // more lines for `COMMAND --help`
     int (*run)(const ParsedArguments&, Streams&);
 };
 

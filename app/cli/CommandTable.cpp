@@ -3,9 +3,9 @@
 namespace sailtank::cli {
 
 const std::vector<const Command*>& commandTable() {
-    static const std::vector<const Command*> table = {
-        &validateCommand(), &hydrostaticsCommand(), &equilibriumCommand(), &exportHullCommand(),
-        &upgradeCommand()};
+    static const std::vector<const Command*> table = {&validateCommand(), &hydrostaticsCommand(),
+                                                      &equilibriumCommand(), &exportHullCommand(),
+                                                      &upgradeCommand()};
     return table;
 }
 

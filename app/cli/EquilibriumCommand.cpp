@@ -36,10 +36,11 @@ int runEquilibrium(const ParsedArguments& args, Streams& io) {
         j["converged"] = r.converged;
         io.out << j.dump(2) << "\n";
     } else {
-        io.out << "equilibrium of " << file << " (" << s.mass.mass_kg << " kg): sinkage " << r.sinkage_m
-               << " m, trim " << radToDeg(r.trim_rad) << " deg, heel " << radToDeg(r.heel_rad) << " deg"
-               << (heldHeel_rad ? " (held)" : "") << ", " << (r.converged ? "converged" : "NOT converged")
-               << " in " << r.iterations << " iterations\n";
+        io.out << "equilibrium of " << file << " (" << s.mass.mass_kg << " kg): sinkage "
+               << r.sinkage_m << " m, trim " << radToDeg(r.trim_rad) << " deg, heel "
+               << radToDeg(r.heel_rad) << " deg" << (heldHeel_rad ? " (held)" : "") << ", "
+               << (r.converged ? "converged" : "NOT converged") << " in " << r.iterations
+               << " iterations\n";
     }
     if (!r.converged) throw ComputationError("no equilibrium found: " + r.message);
     return kExitOk;
@@ -55,7 +56,8 @@ const Command& equilibriumCommand() {
         {{"--heel", "DEG", "hold the heel at DEG (default: the session's heel)"},
          {"--free-heel", "", "solve for the heel as well"},
          {"--json", "", "print a JSON object: sinkage_m, trim_deg, heel_deg, converged"}},
-        "Newton iteration on buoyancy = weight and zero moments about the CG, in a flat free surface.\n"
+        "Newton iteration on buoyancy = weight and zero moments about the CG, in a flat free "
+        "surface.\n"
         "Exit code 1 when it does not converge.",
         runEquilibrium};
     return command;

@@ -16,7 +16,9 @@ int runExportHull(const ParsedArguments& args, Streams& io) {
     if (!out) throw UsageError("export-hull: --out FILE is required (FILE.vtp or FILE.stl)");
     const std::filesystem::path outPath(*out);
     const auto format = surfaceFileFormat(outPath);
-    if (!format) throw UsageError("export-hull: --out: expected a .vtp or .stl file name, got '" + *out + "'");
+    if (!format)
+        throw UsageError("export-hull: --out: expected a .vtp or .stl file name, got '" + *out +
+                         "'");
     const int stations = args.integer("--stations", 3, 4001).value_or(161);
     const int girth = args.integer("--girth", 8, 4001).value_or(120);
     const LoadedSession loaded = loadSessionArgument(args, io);
@@ -38,7 +40,8 @@ int runExportHull(const ParsedArguments& args, Streams& io) {
 }
 
 std::vector<OptionSpec> options() {
-    std::vector<OptionSpec> o = {{"--out", "FILE", "output file, .vtp (VTK XML poly data) or .stl (ASCII)"}};
+    std::vector<OptionSpec> o = {
+        {"--out", "FILE", "output file, .vtp (VTK XML poly data) or .stl (ASCII)"}};
     for (const auto& a : attitudeOptions()) o.push_back(a);
     o.push_back({"--stations", "N", "stations along the hull (default 161)"});
     o.push_back({"--girth", "N", "points round each section (default 120)"});
@@ -53,7 +56,8 @@ const Command& exportHullCommand() {
         "write the hull surface, triangulated in ground coordinates at the session's attitude",
         {"SESSION"},
         options(),
-        "Ground frame: x along the tank, y to port, z up, z = 0 the still water; the hull placed by\n"
+        "Ground frame: x along the tank, y to port, z up, z = 0 the still water; the hull placed "
+        "by\n"
         "heel, trim, sinkage and leeway (heading = leeway). A closed, outward-oriented surface.",
         runExportHull};
     return command;

@@ -36,7 +36,8 @@ int runHydrostatics(const ParsedArguments& args, Streams& io) {
     if (!(r.volume_m3 > 0.0)) {
         std::ostringstream m;
         m << "the hull is clear of the water at heel " << attitude.heel_deg << " deg, trim "
-          << attitude.trim_deg << " deg, sinkage " << attitude.sinkage_m << " m: nothing is immersed";
+          << attitude.trim_deg << " deg, sinkage " << attitude.sinkage_m
+          << " m: nothing is immersed";
         throw ComputationError(m.str());
     }
     const Particular table[] = {
@@ -51,7 +52,8 @@ int runHydrostatics(const ParsedArguments& args, Streams& io) {
         {"gm_t_m", "transverse GM", "m", r.gmTransverse_m},
         {"gm_l_m", "longitudinal GM", "m", r.gmLongitudinal_m}};
     for (const auto& p : table)
-        if (!std::isfinite(p.value)) throw ComputationError(std::string("hydrostatics gave a non-finite ") + p.key);
+        if (!std::isfinite(p.value))
+            throw ComputationError(std::string("hydrostatics gave a non-finite ") + p.key);
     if (args.flag("--json")) {
         nlohmann::ordered_json j;
         for (const auto& p : table) j[p.key] = p.value;
@@ -59,7 +61,8 @@ int runHydrostatics(const ParsedArguments& args, Streams& io) {
         return kExitOk;
     }
     io.out << "hydrostatics of " << file << " (" << hull.name() << ") at heel " << attitude.heel_deg
-           << " deg, trim " << attitude.trim_deg << " deg, sinkage " << attitude.sinkage_m << " m\n";
+           << " deg, trim " << attitude.trim_deg << " deg, sinkage " << attitude.sinkage_m
+           << " m\n";
     for (const auto& p : table)
         io.out << "  " << std::left << std::setw(22) << p.label << std::right << std::setw(14)
                << std::setprecision(6) << p.value << " " << p.unit << "\n";

@@ -17,13 +17,13 @@ int runValidate(const ParsedArguments& args, Streams& io) {
     ReferenceScales scales;
     scales.length_m = s.hull.reference_length_m;
     scales.speed_mps = s.procedure.speed.metresPerSecond(scales.length_m, scales.constants.gravity);
-    io.out << file << ": valid (format_version " << kSessionFormatVersion << ", " << loaded.warnings.size()
-           << " warning(s))\n"
-           << "  hull " << hull.name() << ", L = " << scales.length_m << " m, mass " << s.mass.mass_kg
-           << " kg\n"
+    io.out << file << ": valid (format_version " << kSessionFormatVersion << ", "
+           << loaded.warnings.size() << " warning(s))\n"
+           << "  hull " << hull.name() << ", L = " << scales.length_m << " m, mass "
+           << s.mass.mass_kg << " kg\n"
            << "  speed " << scales.speed_mps << " m/s, Fn = " << scales.froudeNumber()
-           << ", full-scale Re = " << scales.reynoldsNumber() << ", simulation Re = "
-           << s.numerics.reynolds_number << "\n";
+           << ", full-scale Re = " << scales.reynoldsNumber()
+           << ", simulation Re = " << s.numerics.reynolds_number << "\n";
     return kExitOk;
 }
 

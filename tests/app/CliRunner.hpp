@@ -27,9 +27,11 @@ inline std::string slurp(const std::filesystem::path& p) {
 // `arguments` is passed to the shell as written; quote paths with spaces.
 inline CliResult runCli(const std::string& arguments) {
     static int counter = 0;
-    const std::filesystem::path dir = std::filesystem::path(SAILTANK_TEST_OUTPUT_DIR) / "app" / "cli-runs";
+    const std::filesystem::path dir =
+        std::filesystem::path(SAILTANK_TEST_OUTPUT_DIR) / "app" / "cli-runs";
     std::filesystem::create_directories(dir);
-    const std::string stem = (dir / ("run-" + std::to_string(::getpid()) + "-" + std::to_string(counter++))).string();
+    const std::string stem =
+        (dir / ("run-" + std::to_string(::getpid()) + "-" + std::to_string(counter++))).string();
     const std::string command = std::string("'") + SAILTANK_CLI + "' " + arguments + " >'" + stem +
                                 ".out' 2>'" + stem + ".err'";
     const int status = std::system(command.c_str());

@@ -28,24 +28,35 @@ const BadSession kCases[] = {
     {"not-an-object.json", "/", "expected a JSON object, got array"},
     {"negative-mass.json", "/mass/mass_kg", "expected a number in (0, 1e+09] [kg], got -5"},
     {"mass-wrong-type.json", "/mass/mass_kg", "got string \"heavy\""},
-    {"missing-hull-section.json", "/hull", "missing section; expected an object with file or wigley"},
+    {"missing-hull-section.json", "/hull",
+     "missing section; expected an object with file or wigley"},
     {"missing-format-version.json", "/format_version", "missing; expected an integer in [1, 2]"},
     {"newer-format-version.json", "/format_version", "this build reads up to 2), got 7"},
-    {"unknown-hull-file.json", "/hull/file", "expected an existing hull file; \"no-such-hull.hull\" is not in"},
+    {"unknown-hull-file.json", "/hull/file",
+     "expected an existing hull file; \"no-such-hull.hull\" is not in"},
     {"hull-file-unreadable.json", "/hull/file", "expected a readable hull file; "},
     {"hull-file-extension.json", "/hull/file", "expected a .hull or .stl file, got \"boat.obj\""},
     {"hull-file-and-wigley.json", "/hull", "expected only one of file, wigley"},
     {"procedure-type-unknown.json", "/procedure/type",
-     "expected one of towing | acceleration | free_running | forced_motion | leeway_heel, got string \"sailing\""},
+     "expected one of towing | acceleration | free_running | forced_motion | leeway_heel, got "
+     "string \"sailing\""},
     {"cg-two-components.json", "/mass/cg_m", "expected an array of 3 numbers [x, y, z] [m]"},
-    {"heel-out-of-range.json", "/hull/attitude/heel_deg", "expected a number in [-180, 180] [deg], got 200"},
-    {"forced-dof-without-history.json", "/procedure/dofs/roll/forced", "missing section; expected an object with time_s and value_deg"},
-    {"forced-times-not-increasing.json", "/procedure/dofs/roll/forced/time_s/2", "expected times increasing strictly, got 1 after 2"},
-    {"wind-two-speeds.json", "/wind", "expected only one of true_wind_speed_kn, true_wind_speed_mps"},
-    {"autopilot-without-rudder.json", "/autopilot", "expected a rudder to steer with in /appendages/rudder"},
-    {"grid-cells-not-integer.json", "/numerics/grid/cells", "expected an integer in [1000, 100000000], got number 45000.5"},
-    {"inertia-not-positive-definite.json", "/mass/inertia_kgm2", "expected a symmetric positive-definite 3x3"},
-    {"speed-missing.json", "/procedure", "missing; expected one of froude_number, speed_kn, speed_mps"},
+    {"heel-out-of-range.json", "/hull/attitude/heel_deg",
+     "expected a number in [-180, 180] [deg], got 200"},
+    {"forced-dof-without-history.json", "/procedure/dofs/roll/forced",
+     "missing section; expected an object with time_s and value_deg"},
+    {"forced-times-not-increasing.json", "/procedure/dofs/roll/forced/time_s/2",
+     "expected times increasing strictly, got 1 after 2"},
+    {"wind-two-speeds.json", "/wind",
+     "expected only one of true_wind_speed_kn, true_wind_speed_mps"},
+    {"autopilot-without-rudder.json", "/autopilot",
+     "expected a rudder to steer with in /appendages/rudder"},
+    {"grid-cells-not-integer.json", "/numerics/grid/cells",
+     "expected an integer in [1000, 100000000], got number 45000.5"},
+    {"inertia-not-positive-definite.json", "/mass/inertia_kgm2",
+     "expected a symmetric positive-definite 3x3"},
+    {"speed-missing.json", "/procedure",
+     "missing; expected one of froude_number, speed_kn, speed_mps"},
 };
 
 }  // namespace
@@ -67,16 +78,19 @@ TEST(CliBadSessions, EachNamesFileFieldAndExpectation) {
     }
     // Every file in the folder has its case here.
     for (const auto& e : fs::directory_iterator(kBad))
-        EXPECT_TRUE(covered.count(e.path().filename().string())) << "no expectation for " << e.path();
+        EXPECT_TRUE(covered.count(e.path().filename().string()))
+            << "no expectation for " << e.path();
     EXPECT_GE(covered.size(), 10u);
 }
 
 TEST(CliBadSessions, MissingFileAndBadUsageExitWith2) {
     const auto missing = runCli("validate /no/such/session.json");
     EXPECT_EQ(missing.exitCode, 2);
-    EXPECT_NE(missing.err.find("/no/such/session.json: cannot open: No such file or directory"), std::string::npos)
+    EXPECT_NE(missing.err.find("/no/such/session.json: cannot open: No such file or directory"),
+              std::string::npos)
         << missing.err;
-    const std::string good = (fs::path(SAILTANK_SOURCE_DIR) / "resources/sessions/wigley-fn0316.json").string();
+    const std::string good =
+        (fs::path(SAILTANK_SOURCE_DIR) / "resources/sessions/wigley-fn0316.json").string();
     struct Usage {
         std::string args;
         std::string fragment;
@@ -85,11 +99,13 @@ TEST(CliBadSessions, MissingFileAndBadUsageExitWith2) {
         {"", "usage: sailtank-cli COMMAND"},
         {"sail-away", "unknown command 'sail-away'"},
         {"validate", "validate: expected SESSION, got 0 argument(s)"},
-        {"hydrostatics '" + good + "' --heel abc", "hydrostatics: --heel: expected a number, got 'abc'"},
+        {"hydrostatics '" + good + "' --heel abc",
+         "hydrostatics: --heel: expected a number, got 'abc'"},
         {"hydrostatics '" + good + "' --colour red", "hydrostatics: unknown option --colour"},
         {"export-hull '" + good + "'", "export-hull: --out FILE is required"},
         {"export-hull '" + good + "' --out hull.obj", "expected a .vtp or .stl file name"},
-        {"equilibrium '" + good + "' --heel 5 --free-heel", "--heel and --free-heel exclude each other"},
+        {"equilibrium '" + good + "' --heel 5 --free-heel",
+         "--heel and --free-heel exclude each other"},
     };
     for (const auto& u : usage) {
         const auto r = runCli(u.args);
@@ -100,12 +116,14 @@ TEST(CliBadSessions, MissingFileAndBadUsageExitWith2) {
 }
 
 TEST(CliBadSessions, UnknownFieldsAreWarningsOnStderr) {
-    const fs::path file = fs::path(SAILTANK_SOURCE_DIR) / "tests" / "app" / "data" / "unknown-fields.json";
+    const fs::path file =
+        fs::path(SAILTANK_SOURCE_DIR) / "tests" / "app" / "data" / "unknown-fields.json";
     const auto r = runCli("validate '" + file.string() + "'");
     std::printf("exit %d, stderr:\n%s", r.exitCode, r.err.c_str());
     EXPECT_EQ(r.exitCode, 0);
     EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 3);
-    EXPECT_NE(r.err.find(file.string() + ": warning: /skipper: unknown field, ignored"), std::string::npos);
+    EXPECT_NE(r.err.find(file.string() + ": warning: /skipper: unknown field, ignored"),
+              std::string::npos);
     EXPECT_NE(r.out.find("valid (format_version 2, 3 warning(s))"), std::string::npos) << r.out;
 }
 
@@ -119,7 +137,8 @@ TEST(CliBadSessions, VersionAndHelp) {
         EXPECT_NE(h.out.find(std::string("  ") + c), std::string::npos) << c;
     const auto ch = runCli("hydrostatics --help");
     EXPECT_EQ(ch.exitCode, 0);
-    EXPECT_NE(ch.out.find("usage: sailtank-cli hydrostatics SESSION [--heel DEG] [--trim DEG] [--sinkage M] [--json]"),
+    EXPECT_NE(ch.out.find("usage: sailtank-cli hydrostatics SESSION [--heel DEG] [--trim DEG] "
+                          "[--sinkage M] [--json]"),
               std::string::npos)
         << ch.out;
     EXPECT_EQ(runCli("help export-hull").out, runCli("export-hull --help").out);

@@ -58,8 +58,8 @@ double wigleyWettedArea() {
 
 void expectRelative(const char* what, double value, double exact, double tolerance) {
     const double error = std::abs(value - exact) / std::abs(exact);
-    std::printf("  %-20s %14.8g  exact %14.8g  rel. error %.2e  (tolerance %.1e)\n", what, value, exact,
-                error, tolerance);
+    std::printf("  %-20s %14.8g  exact %14.8g  rel. error %.2e  (tolerance %.1e)\n", what, value,
+                exact, error, tolerance);
     EXPECT_LE(error, tolerance) << what;
 }
 
@@ -85,7 +85,8 @@ Mesh readVtp(const fs::path& file) {
     const vtkIdType* ids;
     while (polys->GetNextCell(n, ids)) {
         EXPECT_EQ(n, 3);
-        m.triangles.push_back({static_cast<long>(ids[0]), static_cast<long>(ids[1]), static_cast<long>(ids[2])});
+        m.triangles.push_back(
+            {static_cast<long>(ids[0]), static_cast<long>(ids[1]), static_cast<long>(ids[2])});
     }
     return m;
 }
@@ -130,9 +131,9 @@ TEST(CliHull, HydrostaticsJsonOfTheWigleySession) {
     const auto j = nlohmann::ordered_json::parse(r.out);
     std::vector<std::string> keys;
     for (const auto& item : j.items()) keys.push_back(item.key());
-    const std::vector<std::string> expected = {"volume_m3", "displacement_kg", "lcb_m", "vcb_m",
-                                               "waterplane_area_m2", "wetted_area_m2", "lwl_m",
-                                               "bwl_m", "gm_t_m", "gm_l_m"};
+    const std::vector<std::string> expected = {
+        "volume_m3",      "displacement_kg", "lcb_m", "vcb_m",  "waterplane_area_m2",
+        "wetted_area_m2", "lwl_m",           "bwl_m", "gm_t_m", "gm_l_m"};
     EXPECT_EQ(keys, expected);
     // Closed forms: V = 4LBT/9, VCB = -3T/8, A_wp = 2LB/3, BM_T = 3B^2/(35T), BM_L = 3L^2/(40T).
     const double V = 4.0 * L * B * T / 9.0;
@@ -156,7 +157,8 @@ TEST(CliHull, HydrostaticsJsonOfTheWigleySession) {
     EXPECT_NE(table.out.find("displaced volume"), std::string::npos) << table.out;
     const auto sunk = runCli("hydrostatics '" + kWigley + "' --sinkage 0.05 --json");
     ASSERT_EQ(sunk.exitCode, 0) << sunk.err;
-    expectRelative("volume, sinkage 0.05", nlohmann::json::parse(sunk.out)["volume_m3"].get<double>(),
+    expectRelative("volume, sinkage 0.05",
+                   nlohmann::json::parse(sunk.out)["volume_m3"].get<double>(),
                    V + 2.0 * L * B / 3.0 * 0.05, 2e-3);
     // Lifted clear of the water: nothing to compute, exit code 1.
     const auto clear = runCli("hydrostatics '" + kWigley + "' --sinkage -1 --json");
@@ -172,9 +174,9 @@ TEST(CliHull, WigleyFloatsAtItsDesignWaterline) {
         const auto r = runCli("equilibrium '" + kWigley + "' --json" + heel);
         ASSERT_EQ(r.exitCode, 0) << r.err;
         const auto j = nlohmann::ordered_json::parse(r.out);
-        std::printf("equilibrium%s: sinkage %.3e m, trim %.3e deg, heel %.3e deg, converged %d\n", heel,
-                    j["sinkage_m"].get<double>(), j["trim_deg"].get<double>(), j["heel_deg"].get<double>(),
-                    j["converged"].get<bool>() ? 1 : 0);
+        std::printf("equilibrium%s: sinkage %.3e m, trim %.3e deg, heel %.3e deg, converged %d\n",
+                    heel, j["sinkage_m"].get<double>(), j["trim_deg"].get<double>(),
+                    j["heel_deg"].get<double>(), j["converged"].get<bool>() ? 1 : 0);
         EXPECT_EQ(j.size(), 4u);
         EXPECT_TRUE(j["converged"].get<bool>());
         EXPECT_NEAR(j["sinkage_m"].get<double>(), 0.0, 2e-3 * T);
@@ -198,26 +200,30 @@ TEST(CliHull, ExportedHullIsClosedAndPlacedAtTheAttitude) {
     std::ostringstream attitude;
     attitude << " --heel " << heel << " --trim " << trim << " --sinkage " << sinkage;
     const Mesh upright = [&] {
-        const auto r = runCli("export-hull '" + kWigley + "' --out '" + (dir / "upright.vtp").string() + "'");
+        const auto r =
+            runCli("export-hull '" + kWigley + "' --out '" + (dir / "upright.vtp").string() + "'");
         EXPECT_EQ(r.exitCode, 0) << r.err;
         return readVtp(dir / "upright.vtp");
     }();
     for (const char* ext : {".vtp", ".stl"}) {
         const fs::path out = dir / (std::string("heeled") + ext);
-        const auto r = runCli("export-hull '" + kWigley + "' --out '" + out.string() + "'" + attitude.str());
+        const auto r =
+            runCli("export-hull '" + kWigley + "' --out '" + out.string() + "'" + attitude.str());
         ASSERT_EQ(r.exitCode, 0) << r.err;
         std::printf("%s", r.out.c_str());
         const Mesh m = ext == std::string(".vtp") ? readVtp(out) : readStl(out);
         const auto [volume, centroid] = enclosed(m);
         // The closed Wigley hull: 4LBT/9 below the waterline, 2LBF/3 in the wall-sided topsides.
         const double below = 4.0 * L * B * T / 9.0, above = 2.0 * L * B * F / 3.0;
-        const Vec3 hullCentroid(0.0, 0.0, (below * (-3.0 * T / 8.0) + above * F / 2.0) / (below + above));
+        const Vec3 hullCentroid(0.0, 0.0,
+                                (below * (-3.0 * T / 8.0) + above * F / 2.0) / (below + above));
         const Attitude a = Attitude::fromHeelTrimSinkage(degToRad(heel), degToRad(trim), sinkage);
         const Vec3 expectedCentroid = a.toGround(hullCentroid);
         std::printf("%s: %zu triangles\n", ext, m.triangles.size());
         expectRelative("enclosed volume", volume, below + above, 1e-3);
-        std::printf("  centroid (%.5f, %.5f, %.5f), expected (%.5f, %.5f, %.5f)\n", centroid.x(), centroid.y(),
-                    centroid.z(), expectedCentroid.x(), expectedCentroid.y(), expectedCentroid.z());
+        std::printf("  centroid (%.5f, %.5f, %.5f), expected (%.5f, %.5f, %.5f)\n", centroid.x(),
+                    centroid.y(), centroid.z(), expectedCentroid.x(), expectedCentroid.y(),
+                    expectedCentroid.z());
         EXPECT_LT((centroid - expectedCentroid).norm(), 1e-3 * L);
         EXPECT_EQ(m.triangles.size(), upright.triangles.size());
     }
@@ -227,7 +233,8 @@ TEST(CliHull, ExportedHullIsClosedAndPlacedAtTheAttitude) {
         for (int e = 0; e < 3; ++e) ++edges[{t[e], t[(e + 1) % 3]}];
     int unmatched = 0;
     for (const auto& [edge, count] : edges)
-        if (count != 1 || edges.count({edge.second, edge.first}) == 0 || edges.at({edge.second, edge.first}) != 1)
+        if (count != 1 || edges.count({edge.second, edge.first}) == 0 ||
+            edges.at({edge.second, edge.first}) != 1)
             ++unmatched;
     std::printf("upright: %zu triangles, %zu directed edges, %d without a single reverse partner\n",
                 upright.triangles.size(), edges.size(), unmatched);
@@ -295,19 +302,23 @@ TEST(CliHull, WigleyHullFileFromTheHullsFolderMatchesTheClosedForm) {
     const auto r = runCli("hydrostatics '" + (dir / "wigley-file.json").string() + "' --json");
     ASSERT_EQ(r.exitCode, 0) << r.err;
     std::printf("hulls/wigley.hull through a session:\n");
-    expectRelative("volume_m3", nlohmann::json::parse(r.out)["volume_m3"].get<double>(), 4.0 * L * B * T / 9.0, 2e-3);
+    expectRelative("volume_m3", nlohmann::json::parse(r.out)["volume_m3"].get<double>(),
+                   4.0 * L * B * T / 9.0, 2e-3);
 }
 
 TEST(CliHull, IaccExamplesStartAtTheirFreeFloatingEquilibrium) {
-    for (const char* name : {"iacc-upright-9kn", "iacc-heel21-leeway2", "iacc-course-change-case1"}) {
+    for (const char* name :
+         {"iacc-upright-9kn", "iacc-heel21-leeway2", "iacc-course-change-case1"}) {
         const fs::path file = kSessions / (std::string(name) + ".json");
         const Session s = loadSession(file).session;
         const auto r = runCli("equilibrium '" + file.string() + "' --json");
         ASSERT_EQ(r.exitCode, 0) << r.err;
         const auto j = nlohmann::json::parse(r.out);
-        std::printf("%-26s heel %5.1f deg: equilibrium sinkage %8.4f m trim %7.3f deg; session %8.4f m %7.3f deg\n",
-                    name, s.hull.attitude.heel_deg, j["sinkage_m"].get<double>(), j["trim_deg"].get<double>(),
-                    s.hull.attitude.sinkage_m, s.hull.attitude.trim_deg);
+        std::printf(
+            "%-26s heel %5.1f deg: equilibrium sinkage %8.4f m trim %7.3f deg; session %8.4f m "
+            "%7.3f deg\n",
+            name, s.hull.attitude.heel_deg, j["sinkage_m"].get<double>(),
+            j["trim_deg"].get<double>(), s.hull.attitude.sinkage_m, s.hull.attitude.trim_deg);
         EXPECT_NEAR(j["sinkage_m"].get<double>(), s.hull.attitude.sinkage_m, 1e-3);
         EXPECT_NEAR(j["trim_deg"].get<double>(), s.hull.attitude.trim_deg, 1e-2);
     }

@@ -90,7 +90,8 @@ TEST(SessionFile, ExampleSessionsMatchThePaperCases) {
     const Session case2 = loadSession(kSessions / "iacc-course-change-case2.json").session;
     const double L = upright.hull.reference_length_m;
     const double U = upright.procedure.speed.metresPerSecond(L, g);
-    std::printf("IACC L = %.2f m, Fn 0.35 -> U = %.4f m/s = %.3f kn (paper: 9.0 kn)\n", L, U, mpsToKnots(U));
+    std::printf("IACC L = %.2f m, Fn 0.35 -> U = %.4f m/s = %.3f kn (paper: 9.0 kn)\n", L, U,
+                mpsToKnots(U));
     EXPECT_NEAR(mpsToKnots(U), 9.0, 0.05);
     const double Uw = wigley.procedure.speed.metresPerSecond(wigley.hull.reference_length_m, g);
     EXPECT_NEAR(Uw / std::sqrt(g * wigley.hull.reference_length_m), 0.316, 1e-12);
@@ -108,7 +109,8 @@ TEST(SessionFile, ExampleSessionsMatchThePaperCases) {
         EXPECT_EQ(std::abs(s->autopilot->target_heading_deg), 4.0);
         EXPECT_EQ(s->autopilot->gd, 3.0);
         EXPECT_NEAR(mpsToKnots(s->procedure.speed.metresPerSecond(L, g)), 9.0, 1e-12);
-        for (Dof d : {Dof::Pitch, Dof::Roll, Dof::Heave}) EXPECT_EQ(s->procedure.dof(d).mode, DofMode::Fixed);
+        for (Dof d : {Dof::Pitch, Dof::Roll, Dof::Heave})
+            EXPECT_EQ(s->procedure.dof(d).mode, DofMode::Fixed);
     }
     EXPECT_EQ(case1.autopilot->gp, 3.75);
     EXPECT_EQ(case2.autopilot->gp, 1.88);
@@ -118,7 +120,8 @@ TEST(SessionFile, UpgradesFormatVersion1) {
     const LoadedSession v1 = loadSession(kData / "v1-wigley-wind.json");
     const LoadedSession v2 = loadSession(kData / "v2-wigley-wind.json");
     ASSERT_EQ(v1.warnings.size(), 1u);
-    EXPECT_NE(v1.warnings[0].find("/format_version: upgraded from format_version 1"), std::string::npos)
+    EXPECT_NE(v1.warnings[0].find("/format_version: upgraded from format_version 1"),
+              std::string::npos)
         << v1.warnings[0];
     EXPECT_TRUE(v2.warnings.empty());
     ASSERT_TRUE(v1.session.wind.has_value());
@@ -186,12 +189,14 @@ TEST(SessionFile, UnknownFieldsWarnWithTheirPointer) {
     for (const auto& w : loaded.warnings) std::printf("%s\n", w.c_str());
     ASSERT_EQ(loaded.warnings.size(), 3u);
     const auto has = [&](const std::string& fragment) {
-        return std::any_of(loaded.warnings.begin(), loaded.warnings.end(),
-                           [&](const std::string& w) { return w.find(fragment) != std::string::npos; });
+        return std::any_of(
+            loaded.warnings.begin(), loaded.warnings.end(),
+            [&](const std::string& w) { return w.find(fragment) != std::string::npos; });
     };
     EXPECT_TRUE(has("/hull/wigley/colour: unknown field"));
     EXPECT_TRUE(has("/skipper: unknown field"));
-    EXPECT_TRUE(has("/procedure/dofs/heave/damping_n_s_per_m: ignored: used only when mode is damped"));
+    EXPECT_TRUE(
+        has("/procedure/dofs/heave/damping_n_s_per_m: ignored: used only when mode is damped"));
     EXPECT_TRUE(has("unknown-fields.json: warning:"));
     EXPECT_EQ(loaded.session.procedure.dof(Dof::Heave).mode, DofMode::Free);
     EXPECT_EQ(loaded.session.procedure.dof(Dof::Heave).damping, 0.0);
@@ -216,9 +221,12 @@ TEST(SessionFile, DefaultsOfAMinimalSession) {
     EXPECT_NEAR(I(1, 1), 182.22 * 1.0, 1e-9);
     EXPECT_EQ(I(0, 1), 0.0);
     // Procedure bindings of the paper.
-    EXPECT_EQ(defaultDofModes(ProcedureType::LeewayHeel)[static_cast<int>(Dof::Pitch)], DofMode::Free);
-    EXPECT_EQ(defaultDofModes(ProcedureType::Acceleration)[static_cast<int>(Dof::Heave)], DofMode::Free);
-    EXPECT_EQ(defaultDofModes(ProcedureType::Acceleration)[static_cast<int>(Dof::Pitch)], DofMode::Fixed);
+    EXPECT_EQ(defaultDofModes(ProcedureType::LeewayHeel)[static_cast<int>(Dof::Pitch)],
+              DofMode::Free);
+    EXPECT_EQ(defaultDofModes(ProcedureType::Acceleration)[static_cast<int>(Dof::Heave)],
+              DofMode::Free);
+    EXPECT_EQ(defaultDofModes(ProcedureType::Acceleration)[static_cast<int>(Dof::Pitch)],
+              DofMode::Fixed);
 }
 
 TEST(SessionModel, ADefaultSessionIsAValidNewSession) {
@@ -229,7 +237,8 @@ TEST(SessionModel, ADefaultSessionIsAValidNewSession) {
     EXPECT_TRUE(back == fresh);
     const auto& w = std::get<WigleyHull>(fresh.hull.shape);
     const double displacement = 1025.0 * 4.0 * w.length_m * w.beam_m * w.draft_m / 9.0;
-    std::printf("default Wigley: mass %.2f kg, rho 4LBT/9 = %.3f kg\n", fresh.mass.mass_kg, displacement);
+    std::printf("default Wigley: mass %.2f kg, rho 4LBT/9 = %.3f kg\n", fresh.mass.mass_kg,
+                displacement);
     EXPECT_NEAR(fresh.mass.mass_kg, displacement, 0.01);
 }
 
@@ -243,8 +252,10 @@ TEST(SessionModel, FoilSpeedAndHistoryFormulas) {
     EXPECT_NEAR(f.threeDFactor(), 0.6, 1e-15);  // lifting line lambda / (lambda + 2)
     f.three_d_factor = 0.7;
     EXPECT_EQ(f.threeDFactor(), 0.7);
-    EXPECT_NEAR((SpeedValue{SpeedValue::Unit::Knots, 9.0}.metresPerSecond(1.0, 9.81)), 9.0 * 1852.0 / 3600.0, 1e-12);
-    EXPECT_NEAR((SpeedValue{SpeedValue::Unit::FroudeNumber, 0.5}.metresPerSecond(4.0, 9.0)), 3.0, 1e-15);
+    EXPECT_NEAR((SpeedValue{SpeedValue::Unit::Knots, 9.0}.metresPerSecond(1.0, 9.81)),
+                9.0 * 1852.0 / 3600.0, 1e-12);
+    EXPECT_NEAR((SpeedValue{SpeedValue::Unit::FroudeNumber, 0.5}.metresPerSecond(4.0, 9.0)), 3.0,
+                1e-15);
     const ForcedHistory h{{0.0, 2.0, 4.0}, {0.0, 10.0, 0.0}};
     EXPECT_EQ(h.at(-1.0), 0.0);
     EXPECT_NEAR(h.at(1.0), 5.0, 1e-15);
@@ -263,8 +274,9 @@ TEST(SessionFile, HullFilesAreFoundNextToTheSessionOrInTheHullsFolder) {
     std::ofstream(other / "elsewhere.stl") << "solid x\nendsolid x\n";
     const auto writeSession = [&](const std::string& hullFile) {
         const fs::path file = dir / "s.json";
-        std::ofstream(file) << R"({"format_version": 2, "hull": {"file": ")" << hullFile
-                            << R"(", "reference_length_m": 10.0}, "mass": {"mass_kg": 1000.0, "cg_m": [0, 0, 0]},
+        std::ofstream(file)
+            << R"({"format_version": 2, "hull": {"file": ")" << hullFile
+            << R"(", "reference_length_m": 10.0}, "mass": {"mass_kg": 1000.0, "cg_m": [0, 0, 0]},
                                "procedure": {"type": "towing", "speed_mps": 2.0}})";
         return file;
     };
@@ -309,17 +321,23 @@ TEST(SessionFile, EveryMutationLoadsOrGivesASessionError) {
     const fs::path source = kSessions / "iacc-course-change-case1.json";
     const std::string text = readFile(source);
     const Json original = Json::parse(text);
-    const Json replacements[] = {Json(nullptr), Json("text"), Json(-1.0), Json(1e300), Json(0),
-                                 Json::array({1, 2}), Json::object({{"x", 1}}), Json(true)};
+    const Json replacements[] = {Json(nullptr),
+                                 Json("text"),
+                                 Json(-1.0),
+                                 Json(1e300),
+                                 Json(0),
+                                 Json::array({1, 2}),
+                                 Json::object({{"x", 1}}),
+                                 Json(true)};
     std::vector<Json::json_pointer> leaves;
-    const std::function<void(const Json&, const Json::json_pointer&)> walk = [&](const Json& v,
-                                                                                const Json::json_pointer& p) {
-        leaves.push_back(p);
-        if (v.is_object())
-            for (const auto& item : v.items()) walk(item.value(), p / item.key());
-        if (v.is_array())
-            for (std::size_t i = 0; i < v.size(); ++i) walk(v[i], p / i);
-    };
+    const std::function<void(const Json&, const Json::json_pointer&)> walk =
+        [&](const Json& v, const Json::json_pointer& p) {
+            leaves.push_back(p);
+            if (v.is_object())
+                for (const auto& item : v.items()) walk(item.value(), p / item.key());
+            if (v.is_array())
+                for (std::size_t i = 0; i < v.size(); ++i) walk(v[i], p / i);
+        };
     walk(original, Json::json_pointer());
     int loaded = 0, rejected = 0, other = 0;
     std::vector<std::string> warnings;
@@ -352,8 +370,9 @@ TEST(SessionFile, EveryMutationLoadsOrGivesASessionError) {
             ADD_FAILURE() << "cut at " << n << ": " << e.what();
         }
     }
-    std::printf("%zu fields x %zu wrong values and %zu truncations: %d loaded, %d SessionError, %d other\n",
-                leaves.size(), std::size(replacements), text.size() / 7 + 1, loaded, rejected, other);
+    std::printf(
+        "%zu fields x %zu wrong values and %zu truncations: %d loaded, %d SessionError, %d other\n",
+        leaves.size(), std::size(replacements), text.size() / 7 + 1, loaded, rejected, other);
     EXPECT_EQ(other, 0);
     EXPECT_GT(rejected, loaded);
 }
