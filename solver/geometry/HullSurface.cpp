@@ -79,11 +79,14 @@ PeriodicStencil periodicQuadratic(double theta) {
     return s;
 }
 
-double interpolate(const std::vector<double>& nodes, const std::vector<double>& values, double x) {
-    const Stencil s = blendedQuadratic(nodes, x);
+double weighted(const Stencil& s, const std::vector<double>& values) {
     double v = 0.0;
     for (int k = 0; k < s.count; ++k) v += s.w[k] * values[s.first + k];
     return v;
+}
+
+double interpolate(const std::vector<double>& nodes, const std::vector<double>& values, double x) {
+    return weighted(blendedQuadratic(nodes, x), values);
 }
 
 // Parameters of the analytic Wigley hull.
@@ -140,12 +143,10 @@ struct HullSurface::Data {
 
 namespace {
 
-double tableRadius(const HullSurface::Data& d, double xs, double theta) {
-    const Stencil sx = blendedQuadratic(d.xs, xs);
+double tableRadius(const HullSurface::Data& d, const Stencil& sx, double theta) {
     const PeriodicStencil st = periodicQuadratic(theta);
     const double tw = wrapTheta(theta);
-    const bool onDeck = tw < interpolate(d.xs, d.portSheer, xs) ||
-                        tw > interpolate(d.xs, d.starboardSheer, xs);
+    const bool onDeck = tw < weighted(sx, d.portSheer) || tw > weighted(sx, d.starboardSheer);
     const std::vector<double>& table = onDeck ? d.rDeck : d.rShell;
     double v = 0.0;
     for (int a = 0; a < sx.count; ++a) {
@@ -343,13 +344,22 @@ double HullSurface::axisHeight(double xs) const {
 
 double HullSurface::radius(double xs, double theta) const {
     xs = std::clamp(xs, xsMin(), xsMax());
-    return data_->analytic ? data_->wigley.radius(xs, theta) : tableRadius(*data_, xs, theta);
+    return data_->analytic ? data_->wigley.radius(xs, theta)
+                           : tableRadius(*data_, blendedQuadratic(data_->xs, xs), theta);
 }
 
 Vec3 HullSurface::point(double xs, double theta) const {
     xs = std::clamp(xs, xsMin(), xsMax());
-    const double r = radius(xs, theta);
-    return Vec3(xs, r * std::cos(theta), axisHeight(xs) - r * std::sin(theta));
+    double r, za;
+    if (data_->analytic) {
+        r = data_->wigley.radius(xs, theta);
+        za = data_->wigley.axis();
+    } else {
+        const Stencil sx = blendedQuadratic(data_->xs, xs);  // one stencil for r and Za
+        r = tableRadius(*data_, sx, theta);
+        za = weighted(sx, data_->za);
+    }
+    return Vec3(xs, r * std::cos(theta), za - r * std::sin(theta));
 }
 
 Vec3 HullSurface::normal(double xs, double theta) const {

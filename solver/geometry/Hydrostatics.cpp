@@ -15,7 +15,7 @@ namespace {
 
 constexpr int kSubCells = 8;         // sub-cell clipping of wetted quads cut by the waterplane
 constexpr int kTipBisections = 32;   // ends of the wetted range along the axis
-constexpr int kCrossingBisections = 32;  // waterline crossing between two girth points
+constexpr int kCrossingIterations = 30;  // waterline crossing between two girth points
 
 // The heading-aligned horizontal axes: hydrostatic levers are measured along and across the boat.
 struct Horizontal {
@@ -37,6 +37,29 @@ double wetTriangleArea(const Vec3* p, const double* d) {
     double area = 0.0;
     for (int k = 1; k + 1 < n; ++k) area += 0.5 * (out[k] - out[0]).cross(out[k + 1] - out[0]).norm();
     return area;
+}
+
+// Root of f in [a, b] with f(a), f(b) of opposite signs: regula falsi with the Illinois
+// modification (superlinear, and never leaves the bracket).
+template <class F>
+double illinoisRoot(F&& f, double a, double b, double fa, double fb, int iterations, double tol) {
+    int side = 0;
+    double t = a;
+    for (int it = 0; it < iterations && std::abs(b - a) > tol; ++it) {
+        t = (a * fb - b * fa) / (fb - fa);
+        const double ft = f(t);
+        if (ft == 0.0) break;
+        if ((ft < 0.0) == (fa < 0.0)) {
+            a = t, fa = ft;
+            if (side == -1) fb *= 0.5;
+            side = -1;
+        } else {
+            b = t, fb = ft;
+            if (side == 1) fa *= 0.5;
+            side = 1;
+        }
+    }
+    return t;
 }
 
 // Simpson weights on n (odd) equally spaced points over [a, b].
@@ -98,16 +121,14 @@ std::pair<double, double> Hydrostatics::wettedRange(const Attitude& attitude) co
     return {xa, xf};
 }
 
-Vec3 Hydrostatics::waterlineCrossing(const Attitude& attitude, double xs, int k, bool kWet) const {
+Vec3 Hydrostatics::waterlineCrossing(const Attitude& attitude, double xs, int k, double dk,
+                                     double dj) const {
     // The section's crossing of z = 0 between girth points k and k + 1, on the surface itself
     // (not the chord), so that the waterplane and the clipped section end on the true waterline.
-    double wet = girthTheta(k), dry = girthTheta(k + 1);
-    if (!kWet) std::swap(wet, dry);
-    for (int it = 0; it < kCrossingBisections; ++it) {
-        const double m = 0.5 * (wet + dry);
-        (attitude.toGround(hull_->point(xs, m)).z() < 0.0 ? wet : dry) = m;
-    }
-    return hull_->point(xs, 0.5 * (wet + dry));
+    const double t = illinoisRoot(
+        [&](double th) { return attitude.toGround(hull_->point(xs, th)).z(); }, girthTheta(k),
+        girthTheta(k + 1), dk, dj, kCrossingIterations, 1e-13);
+    return hull_->point(xs, t);
 }
 
 HydrostaticResult Hydrostatics::integrate(const Attitude& attitude, const Vec3& cg,
@@ -149,7 +170,7 @@ HydrostaticResult Hydrostatics::integrate(const Attitude& attitude, const Vec3& 
             const int j = k + 1;
             if (d[k] < 0.0) poly.emplace_back(p[k].y(), p[k].z());
             if ((d[k] < 0.0) != (d[j] < 0.0)) {
-                const Vec3 c = waterlineCrossing(attitude, xa + dx * i, k, d[k] < 0.0);
+                const Vec3 c = waterlineCrossing(attitude, xa + dx * i, k, d[k], d[j]);
                 poly.emplace_back(c.y(), c.z());
                 crossings.push_back(R * c + attitude.origin);
             }
@@ -300,12 +321,9 @@ EquilibriumResult Hydrostatics::balance(double mass_kg, const Vec3& cg, double h
     if (start) {
         u.head(2) = *start;
     } else {
-        // Close enough for Newton: the bracket to a millionth.
-        for (int it = 0; it < 20; ++it) {
-            const double s = 0.5 * (sLo + sHi);
-            (displaced(s, 0.0, heel0) < mass_kg ? sLo : sHi) = s;
-        }
-        u[0] = 0.5 * (sLo + sHi);
+        // Close enough for Newton: the floating sinkage at the start heel, to a millionth of L.
+        u[0] = illinoisRoot([&](double s) { return displaced(s, 0.0, heel0) - mass_kg; }, sLo, sHi,
+                            -mass_kg, displaced(sHi, 0.0, heel0) - mass_kg, 40, 1e-6 * span);
     }
     const int nu = freeHeel ? 3 : 2;
     auto residual = [&](const Eigen::Vector3d& v) {

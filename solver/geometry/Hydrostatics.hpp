@@ -62,7 +62,7 @@ private:
     HydrostaticResult integrate(const Attitude& attitude, const Vec3& cg, bool surfaceTerms) const;
     std::pair<double, double> wettedRange(const Attitude& attitude) const;
     bool stationWet(const Attitude& attitude, double xs) const;
-    Vec3 waterlineCrossing(const Attitude& attitude, double xs, int k, bool kWet) const;
+    Vec3 waterlineCrossing(const Attitude& attitude, double xs, int k, double dk, double dj) const;
     // Newton on (sinkage, trim[, heel]) from `start` (sinkage, trim), or from the upright float.
     EquilibriumResult balance(double mass_kg, const Vec3& cg, double heelingMoment_nm,
                               std::optional<double> fixedHeel_rad,
