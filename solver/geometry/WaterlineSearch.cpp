@@ -152,9 +152,10 @@ HullPoint WaterlineSearch::endPoint(double xsStart, int direction) const {
     // section stops moving.
     const HullSurface& hull = *hull_.hull;
     const double span = hull.xsMax() - hull.xsMin();
-    // The end section itself may be degenerate (stem line); its waterline is taken this close to it.
+    // The end section itself may be degenerate (a stem line, where r jumps in theta); its waterline
+    // is taken this close to it, where the angle still resolves the section to round-off.
     const double xsLast = (direction > 0 ? hull.xsMax() : hull.xsMin()) -
-                          direction * std::max(options_.tolerance, 1e-12 * span);
+                          direction * std::max(options_.tolerance, 1e-8 * span);
     double xs = xsStart;
     std::optional<HullPoint> lineCrossing;
     for (int it = 0; it < kMaxEndIterations; ++it) {

@@ -81,8 +81,8 @@ TEST(Hydrostatics, WigleyUprightAgainstClosedForms) {
     const double vExact = 4.0 / 9.0 * r.L * r.B * r.T, awExact = 2.0 / 3.0 * r.L * r.B;
     const double bmT = 3.0 * r.B * r.B / (35.0 * r.T), bmL = 3.0 * r.L * r.L / (40.0 * r.T);
     const Vec3 cg(0.0, 0.0, 0.0);
-    std::printf("%8s %8s %12s %12s %12s %12s %12s %12s\n", "stations", "girth", "volume", "wetted",
-                "waterplane", "VCB", "BM_T", "BM_L");
+    std::printf("%8s %8s %12s %6s %12s %6s %12s %12s %12s %12s\n", "stations", "girth", "volume",
+                "order", "wetted", "order", "waterplane", "VCB", "BM_T", "BM_L");
     double prev[3] = {0, 0, 0};
     for (int level = 0; level < 3; ++level) {
         HydrostaticsOptions o;
@@ -91,12 +91,17 @@ TEST(Hydrostatics, WigleyUprightAgainstClosedForms) {
         const HydrostaticResult h = Hydrostatics(hull, o).compute(Attitude{}, cg);
         const double e[3] = {relErr(h.volume_m3, vExact), relErr(h.wettedArea_m2, sExact),
                              relErr(h.waterplaneArea_m2, awExact)};
-        std::printf("%8d %8d %12.3e %12.3e %12.3e %12.3e %12.3e %12.3e   (relative errors)\n",
-                    o.stations, o.girthPoints, e[0], e[1], e[2], relErr(h.vcb_m, -3.0 * r.T / 8.0),
-                    relErr(h.gmTransverse_m - h.vcb_m, bmT), relErr(h.gmLongitudinal_m - h.vcb_m, bmL));
+        const double orderV = level ? std::log2(prev[0] / e[0]) : 0.0;
+        const double orderS = level ? std::log2(prev[1] / e[1]) : 0.0;
+        std::printf("%8d %8d %12.3e %6.2f %12.3e %6.2f %12.3e %12.3e %12.3e %12.3e   (relative "
+                    "errors)\n", o.stations, o.girthPoints, e[0], orderV, e[1], orderS, e[2],
+                    relErr(h.vcb_m, -3.0 * r.T / 8.0), relErr(h.gmTransverse_m - h.vcb_m, bmT),
+                    relErr(h.gmLongitudinal_m - h.vcb_m, bmL));
         if (level) {
-            for (int q = 0; q < 3; ++q) EXPECT_LT(e[q], prev[q] + 1e-12);
+            EXPECT_GT(orderV, 1.7);  // inscribed girth polygons: second order
+            EXPECT_GT(orderS, 1.7);
         }
+        EXPECT_LT(e[2], 1e-12);  // the chord integrand is quadratic in x: Simpson is exact
         std::copy(e, e + 3, prev);
     }
     const HydrostaticResult h = Hydrostatics(hull).compute(Attitude{}, cg);
@@ -177,6 +182,21 @@ TEST(Hydrostatics, BoxBargeHeeledWaterplaneAndGZ) {
     }
     std::printf("worst GZ error up to 30 deg: %.3e\n", worst);
     EXPECT_NEAR(gz[0], 0.0, 1e-6);
+}
+
+TEST(Hydrostatics, SmallHeelRightingArmIsGMSinPhi) {
+    // GZ by volume integration at a small heel against GM from the waterplane inertia (two
+    // independent routes to the same stability): GZ = GM sin(phi) + O(phi^3).
+    const WigleyReference r;
+    const HullSurface hull = HullSurface::wigley(r.L, r.B, r.T, r.F);
+    const Hydrostatics hs(hull);
+    const Vec3 cg(0.0, 0.0, -0.03);
+    const HydrostaticResult up = hs.compute(Attitude{}, cg);
+    const double phi = degToRad(1.0);
+    const double gz = hs.gzCurve({phi}, up.displacement_kg, cg)[0];
+    std::printf("Wigley: GM_T %.7f m, GZ(1 deg)/sin(1 deg) %.7f m, relative difference %.2e\n",
+                up.gmTransverse_m, gz / std::sin(phi), relErr(gz / std::sin(phi), up.gmTransverse_m));
+    EXPECT_LT(relErr(gz / std::sin(phi), up.gmTransverse_m), 0.005);
 }
 
 TEST(Hydrostatics, WigleyRisesWhenLightened) {

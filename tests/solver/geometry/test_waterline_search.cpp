@@ -48,22 +48,26 @@ TEST(WaterlineSearch, WigleyHeeledInWavesLiesOnBothSurfaces) {
     struct Case {
         double heel_deg, trim_deg;
         bool waves;
+        double heading_deg;
     };
-    const Case cases[] = {{20, 0, true}, {0, 0, true},  {35, 0, true},
-                          {0, 3, true},  {0, -3, true}, {20, 2, false}, {-25, -2, true}};
-    std::printf("%6s %6s %6s %14s %14s %10s %10s %9s\n", "heel", "trim", "waves",
+    const Case cases[] = {{20, 0, true, 0},  {0, 0, true, 0},   {35, 0, true, 0},
+                          {0, 3, true, 0},   {0, -3, true, 0},  {20, 2, false, 0},
+                          {-25, -2, true, 0}, {20, 1, true, 15}};
+    std::printf("%6s %6s %6s %8s %14s %14s %10s %10s %9s\n", "heel", "trim", "waves", "heading",
                 "hull dist [L]", "|z-h| [L]", "FP Xs", "AP Xs", "time [ms]");
     for (const Case& c : cases) {
         PlacedHull placed{&hull, Attitude::fromHeelTrimSinkage(degToRad(c.heel_deg),
-                                                               degToRad(c.trim_deg), 0.0)};
+                                                               degToRad(c.trim_deg), 0.0,
+                                                               degToRad(c.heading_deg))};
         const FreeSurfaceHeight h = c.waves ? FreeSurfaceHeight(wavy) : FreeSurfaceHeight(flat);
         const auto t0 = std::chrono::steady_clock::now();
         const Waterlines w = WaterlineSearch(placed, h).search();
         const double ms =
             std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
         const Errors e = measure(w, placed, h, ref);
-        std::printf("%6.1f %6.1f %6d %14.3e %14.3e %10.6f %10.6f %9.1f\n", c.heel_deg, c.trim_deg,
-                    c.waves, e.surface, e.freeSurface, w.fore.xs, w.aft.xs, ms);
+        std::printf("%6.1f %6.1f %6d %8.1f %14.3e %14.3e %10.6f %10.6f %9.1f\n", c.heel_deg,
+                    c.trim_deg, c.waves, c.heading_deg, e.surface, e.freeSurface, w.fore.xs,
+                    w.aft.xs, ms);
         EXPECT_LT(e.surface, 1e-6 * ref.L);
         EXPECT_LT(e.freeSurface, 1e-6 * ref.L);
         // The Wigley's waterline ends on its stem and stern lines.
@@ -91,9 +95,10 @@ TEST(WaterlineSearch, UprightInCalmWaterFollowsTheDesignWaterline) {
     }
     std::printf("upright: worst |y - B/2 (1 - (2x/L)^2)| = %.3e m, FP (%.9f, %.2e, %.2e)\n", worst,
                 w.fore.x.x(), w.fore.x.y(), w.fore.x.z());
-    EXPECT_LT(worst, 1e-9);
-    EXPECT_LT((w.fore.x - Vec3(0.5, 0.0, 0.0)).norm(), 1e-9);
-    EXPECT_LT((w.aft.x - Vec3(-0.5, 0.0, 0.0)).norm(), 1e-9);
+    // FP and AP are taken 1e-8 L inside the stem and stern lines, where the angle resolves them.
+    EXPECT_LT(worst, 1e-8);
+    EXPECT_LT((w.fore.x - Vec3(0.5, 0.0, 0.0)).norm(), 2e-8);
+    EXPECT_LT((w.aft.x - Vec3(-0.5, 0.0, 0.0)).norm(), 2e-8);
 }
 
 TEST(WaterlineSearch, TabulatedWigleyInWaves) {
