@@ -82,6 +82,7 @@ WaterlineSearch::SectionWaterline WaterlineSearch::sectionWaterline(double xs) c
     theta.push_back(wrapTheta(hull.starboardSheerTheta(xs)));
     theta.push_back(kPi / 2.0);
     std::sort(theta.begin(), theta.end());
+    theta.erase(std::unique(theta.begin(), theta.end()), theta.end());  // the keel may repeat
     const int n = static_cast<int>(theta.size());
     std::vector<double> g(n);
     int wettest = 0;
@@ -113,22 +114,18 @@ WaterlineSearch::SectionWaterline WaterlineSearch::sectionWaterline(double xs) c
     s.anyWet = true;
     if (!s.anyDry) return s;
     // Walk from the wet angle both ways round to the first dry sample, then bisect (Fig. 8).
-    // Samples are visited in the unwrapped angle so that the bracket never jumps the seam.
+    // Angles are unwrapped about the wet angle, so that a bracket never jumps the seam.
     auto walk = [&](int dir) {
         int k = wettest;
-        double prev = s.thetaWet, offset = 0.0;
-        for (int step = 0; step <= n; ++step) {
-            int next = k + dir;
-            if (next < 0) next += n, offset -= kTwoPi;
-            if (next >= n) next -= n, offset += kTwoPi;
-            const double tn = theta[next] + offset;
-            if ((dir < 0 && tn >= prev) || (dir > 0 && tn <= prev)) {  // the refined wet angle
-                k = next;                                              // lies beyond this sample
-                continue;
-            }
-            if (g[next] >= 0.0) return bisect(xs, tn, xs, prev);
+        const double ahead = positiveAngle(dir * (theta[k] - s.thetaWet));
+        if (ahead == 0.0 || ahead > kPi) k = (k + dir + n) % n;  // the sample is behind the wet angle
+        double prev = s.thetaWet;
+        for (int step = 0; step < n; ++step, k = (k + dir + n) % n) {
+            double dist = positiveAngle(dir * (theta[k] - s.thetaWet));
+            if (dist == 0.0) dist = kTwoPi;  // back round to the wet angle's own sample (last)
+            const double tn = s.thetaWet + dir * dist;
+            if (g[k] >= 0.0) return bisect(xs, tn, xs, prev);
             prev = tn;
-            k = next;
         }
         return HullPoint{};  // not reached: a dry sample exists
     };
