@@ -252,6 +252,95 @@ HullSurface readStlHull(const std::string& path, const StlConversion& conversion
     }
 }
 
+namespace {
+
+// The section of a closed mesh at X = xs, from its port sheer round the keel to its starboard
+// sheer: the cut's segments, sampled by rays from the axis (midway between keel and deck) at
+// uniform angles and towards every vertex of the cut, so that its corners are kept.
+SectionPoints meshSection(const std::vector<Triangle>& mesh, double xs, int rayAngles) {
+    using Segment = std::pair<Eigen::Vector2d, Eigen::Vector2d>;
+    std::vector<Segment> segs;
+    double zLo = 1e300, zHi = -1e300;
+    for (const auto& t : mesh) {
+        Eigen::Vector2d ends[2];
+        int n = 0;
+        for (int a = 0; a < 3; ++a) {
+            const Vec3 &p = t[a], &q = t[(a + 1) % 3];
+            const double dp = p.x() - xs, dq = q.x() - xs;
+            if ((dp < 0.0) != (dq < 0.0) && n < 2) {
+                const Vec3 c = p + (q - p) * (dp / (dp - dq));
+                ends[n++] = Eigen::Vector2d(c.y(), c.z());
+            }
+        }
+        if (n != 2) continue;
+        segs.emplace_back(ends[0], ends[1]);
+        zLo = std::min({zLo, ends[0].y(), ends[1].y()});
+        zHi = std::max({zHi, ends[0].y(), ends[1].y()});
+    }
+    if (segs.empty()) {
+        std::ostringstream m;
+        m << "mesh has no cut at X = " << xs << " m (is it one closed hull?)";
+        throw std::runtime_error(m.str());
+    }
+    const Eigen::Vector2d a(0.0, 0.5 * (zLo + zHi));
+    auto thetaOf = [&](const Eigen::Vector2d& p) {
+        return wrapTheta(std::atan2(a.y() - p.y(), p.x() - a.x()));
+    };
+    // Angular bins: a ray only meets the segments whose angular extent seen from the axis
+    // covers its angle, so fine meshes cost O(segments), not O(segments^2).
+    constexpr int kBins = 1024;
+    auto bin = [](double th) {
+        return std::clamp(static_cast<int>((th - kThetaDeckStart) / (2.0 * kPi) * kBins), 0, kBins - 1);
+    };
+    std::vector<std::vector<int>> bins(kBins);
+    std::vector<double> angles;
+    for (int k = 0; k < rayAngles; ++k) angles.push_back(kThetaDeckStart + 2.0 * kPi * k / rayAngles);
+    for (size_t k = 0; k < segs.size(); ++k) {
+        double t0 = thetaOf(segs[k].first), t1 = thetaOf(segs[k].second);
+        angles.push_back(t0);
+        angles.push_back(t1);
+        double span = wrapTheta(t1 - t0 + kThetaDeckStart) - kThetaDeckStart;  // t0 -> t1, in [0, 2 pi)
+        if (span > kPi) std::swap(t0, t1), span = 2.0 * kPi - span;            // the shorter way
+        const int b0 = bin(t0), nb = std::min(kBins, static_cast<int>(span / (2.0 * kPi) * kBins) + 3);
+        for (int j = -1; j < nb; ++j) bins[(b0 + j + kBins) % kBins].push_back(static_cast<int>(k));
+    }
+    std::sort(angles.begin(), angles.end());
+    angles.erase(std::unique(angles.begin(), angles.end(),
+                             [](double u, double v) { return v - u < 1e-12; }),
+                 angles.end());
+    std::vector<Eigen::Vector2d> loop;
+    int misses = 0;
+    for (double th : angles) {
+        const Eigen::Vector2d d = rayDirection(th);
+        double r = -1.0;
+        for (int k : bins[bin(th)])
+            r = std::max(r, rayHitsSegment(a, d, segs[k].first, segs[k].second - segs[k].first));
+        if (r < 0.0) {
+            ++misses;
+            r = 0.0;
+        }
+        loop.push_back(a + r * d);
+    }
+    if (misses > static_cast<int>(angles.size()) / 20) {
+        std::ostringstream m;
+        m << "mesh cut at X = " << xs << " m is open: " << misses << " of " << angles.size()
+          << " rays from the axis meet no triangle (expected a closed hull)";
+        throw std::runtime_error(m.str());
+    }
+    // Sheers: from the deck centre outwards, the first edge steeper than 45 degrees.
+    const int m = static_cast<int>(loop.size());
+    auto steep = [](const Eigen::Vector2d& e) { return std::abs(e.y()) > std::abs(e.x()); };
+    int port = 0, stbd = m - 1;
+    while (port + 1 < m && !steep(loop[port + 1] - loop[port])) ++port;
+    while (stbd > 0 && !steep(loop[stbd] - loop[stbd - 1])) --stbd;
+    if (port >= stbd) port = 0, stbd = m - 1;  // no topsides found: a sliver; keep all of it
+    SectionPoints sec;
+    for (int k = port; k <= stbd; ++k) sec.points.emplace_back(xs, loop[k].x(), loop[k].y());
+    return sec;
+}
+
+}  // namespace
+
 HullSurface hullFromMesh(const std::vector<Triangle>& mesh, std::string name,
                          const StlConversion& conversion) {
     if (mesh.empty()) throw std::runtime_error("mesh has no triangles");
@@ -264,77 +353,20 @@ HullSurface hullFromMesh(const std::vector<Triangle>& mesh, std::string name,
     if (!(span > 0.0)) throw std::runtime_error("mesh has no length along X");
     // Cuts just inside the ends: a cut exactly through an end face would be degenerate.
     const double inset = 1e-6 * span;
-    std::vector<SectionPoints> sections;
-    std::vector<std::pair<Eigen::Vector2d, Eigen::Vector2d>> segs;
-    for (int i = 0; i < conversion.stations; ++i) {
-        const double xs = cosineStation(xMin + inset, xMax - inset, i, conversion.stations);
-        // The cut: one segment per triangle that straddles X = xs.
-        segs.clear();
-        double zLo = 1e300, zHi = -1e300;
-        for (const auto& t : mesh) {
-            Eigen::Vector2d ends[2];
-            int n = 0;
-            for (int a = 0; a < 3; ++a) {
-                const Vec3 &p = t[a], &q = t[(a + 1) % 3];
-                const double dp = p.x() - xs, dq = q.x() - xs;
-                if ((dp < 0.0) != (dq < 0.0) && n < 2) {
-                    const Vec3 c = p + (q - p) * (dp / (dp - dq));
-                    ends[n++] = Eigen::Vector2d(c.y(), c.z());
-                }
-            }
-            if (n != 2) continue;
-            segs.emplace_back(ends[0], ends[1]);
-            zLo = std::min({zLo, ends[0].y(), ends[1].y()});
-            zHi = std::max({zHi, ends[0].y(), ends[1].y()});
+    const int n = conversion.stations;
+    std::vector<SectionPoints> sections(n);
+    std::vector<std::string> errors(n);
+#pragma omp parallel for schedule(dynamic)
+    for (int i = 0; i < n; ++i) {
+        try {
+            sections[i] = meshSection(mesh, cosineStation(xMin + inset, xMax - inset, i, n),
+                                      conversion.rayAngles);
+        } catch (const std::exception& e) {
+            errors[i] = e.what();  // exceptions may not leave the parallel region
         }
-        if (segs.empty()) {
-            std::ostringstream m;
-            m << "mesh has no cut at X = " << xs << " m (is it one closed hull?)";
-            throw std::runtime_error(m.str());
-        }
-        // Rays from the axis, midway between keel and deck, at uniform angles and towards every
-        // vertex of the cut, so that its corners (sheer, chines, keel) are kept.
-        const Eigen::Vector2d a(0.0, 0.5 * (zLo + zHi));
-        std::vector<double> angles;
-        for (int k = 0; k < conversion.rayAngles; ++k)
-            angles.push_back(kThetaDeckStart + 2.0 * kPi * k / conversion.rayAngles);
-        auto thetaOf = [&](const Eigen::Vector2d& p) {
-            return wrapTheta(std::atan2(a.y() - p.y(), p.x() - a.x()));
-        };
-        for (const auto& s : segs) angles.push_back(thetaOf(s.first)), angles.push_back(thetaOf(s.second));
-        std::sort(angles.begin(), angles.end());
-        angles.erase(std::unique(angles.begin(), angles.end(),
-                                 [](double u, double v) { return v - u < 1e-12; }),
-                     angles.end());
-        std::vector<Eigen::Vector2d> loop;
-        int misses = 0;
-        for (double th : angles) {
-            const Eigen::Vector2d d = rayDirection(th);
-            double r = -1.0;
-            for (const auto& s : segs) r = std::max(r, rayHitsSegment(a, d, s.first, s.second - s.first));
-            if (r < 0.0) {
-                ++misses;
-                r = 0.0;
-            }
-            loop.push_back(a + r * d);
-        }
-        if (misses > static_cast<int>(angles.size()) / 20) {
-            std::ostringstream m;
-            m << "mesh cut at X = " << xs << " m is open: " << misses << " of " << angles.size()
-                << " rays from the axis meet no triangle (expected a closed hull)";
-            throw std::runtime_error(m.str());
-        }
-        // Sheers: from the deck centre outwards, the first edge steeper than 45 degrees.
-        const int m = static_cast<int>(loop.size());
-        auto steep = [](const Eigen::Vector2d& e) { return std::abs(e.y()) > std::abs(e.x()); };
-        int port = 0, stbd = m - 1;
-        while (port + 1 < m && !steep(loop[port + 1] - loop[port])) ++port;
-        while (stbd > 0 && !steep(loop[stbd] - loop[stbd - 1])) --stbd;
-        if (port >= stbd) port = 0, stbd = m - 1;  // no topsides found: a sliver; keep all of it
-        SectionPoints sec;
-        for (int k = port; k <= stbd; ++k) sec.points.emplace_back(xs, loop[k].x(), loop[k].y());
-        sections.push_back(std::move(sec));
     }
+    for (const std::string& e : errors)
+        if (!e.empty()) throw std::runtime_error(e);
     return HullSurface::fromSections(sections, std::move(name));
 }
 

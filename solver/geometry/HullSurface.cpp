@@ -109,17 +109,11 @@ struct WigleyShape {
             if (std::abs(std::cos(theta)) > 1e-14) return 0.0;
             return s > 0.0 ? f - za : za + t;
         }
-        // Deck Z = f.
-        if (s > 0.0) {
-            const double rd = (f - za) / s;
-            if (rd * c <= b) return rd;
-        }
-        // Wall |Y| = b for 0 <= Z <= f.
-        if (c > 0.0) {
-            const double rw = b / c;
-            const double z = za + rw * s;
-            if (z >= 0.0 && z <= f) return rw;
-        }
+        // Which face the ray meets follows from where it meets the wall plane |Y| = b: above
+        // the deck, the deck; below z = 0, the lens (so the corners are never missed by rounding).
+        const double zWall = c > 0.0 ? za + b / c * s : (s > 0.0 ? 1e300 : -1e300);
+        if (zWall >= f) return (f - za) / s;
+        if (zWall >= 0.0) return b / c;
         // Lens |Y| = b (1 - Z^2 / T^2): (b s^2/T^2) r^2 + (c + 2 b Za s / T^2) r - b (1 - Za^2/T^2) = 0.
         const double a = b * s * s / (t * t);
         const double bq = c + 2.0 * b * za * s / (t * t);

@@ -65,6 +65,17 @@ TEST(HullSurface, AnalyticWigleyPointsLieOnTheSurface) {
                 worstNormal);
     EXPECT_LT(worst, 1e-12);
     EXPECT_LT(worstNormal, 1e-6);
+    // Exactly at the sheer angles the rays meet the deck edge (a corner, where rounding must not
+    // throw the ray onto the wrong face).
+    double worstSheer = 0.0;
+    for (int i = 0; i <= 4000; ++i) {
+        const double xs = h.xsMin() + (h.xsMax() - h.xsMin()) * i / 4000.0;
+        const Vec3 p = h.point(xs, h.portSheerTheta(xs)), q = h.point(xs, h.starboardSheerTheta(xs));
+        worstSheer = std::max({worstSheer, (p - Vec3(xs, w.halfBeam(xs), w.F)).norm(),
+                               (q - Vec3(xs, -w.halfBeam(xs), w.F)).norm()});
+    }
+    std::printf("analytic Wigley: worst deck-edge point error at the sheer angles %.3e m\n", worstSheer);
+    EXPECT_LT(worstSheer, 1e-12);
     EXPECT_NEAR(h.portSheerTheta(0.0), std::atan2(h.axisHeight(0.0) - w.F, 0.5 * w.B), 1e-14);
     EXPECT_NEAR(h.starboardSheerTheta(0.0), kPi - h.portSheerTheta(0.0), 1e-14);
 }
