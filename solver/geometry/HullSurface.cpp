@@ -79,11 +79,14 @@ PeriodicStencil periodicQuadratic(double theta) {
     return s;
 }
 
-double interpolate(const std::vector<double>& nodes, const std::vector<double>& values, double x) {
-    const Stencil s = blendedQuadratic(nodes, x);
+double weighted(const Stencil& s, const std::vector<double>& values) {
     double v = 0.0;
     for (int k = 0; k < s.count; ++k) v += s.w[k] * values[s.first + k];
     return v;
+}
+
+double interpolate(const std::vector<double>& nodes, const std::vector<double>& values, double x) {
+    return weighted(blendedQuadratic(nodes, x), values);
 }
 
 // Parameters of the analytic Wigley hull.
@@ -106,17 +109,11 @@ struct WigleyShape {
             if (std::abs(std::cos(theta)) > 1e-14) return 0.0;
             return s > 0.0 ? f - za : za + t;
         }
-        // Deck Z = f.
-        if (s > 0.0) {
-            const double rd = (f - za) / s;
-            if (rd * c <= b) return rd;
-        }
-        // Wall |Y| = b for 0 <= Z <= f.
-        if (c > 0.0) {
-            const double rw = b / c;
-            const double z = za + rw * s;
-            if (z >= 0.0 && z <= f) return rw;
-        }
+        // Which face the ray meets follows from where it meets the wall plane |Y| = b: above
+        // the deck, the deck; below z = 0, the lens (so the corners are never missed by rounding).
+        const double zWall = c > 0.0 ? za + b / c * s : (s > 0.0 ? 1e300 : -1e300);
+        if (zWall >= f) return (f - za) / s;
+        if (zWall >= 0.0) return b / c;
         // Lens |Y| = b (1 - Z^2 / T^2): (b s^2/T^2) r^2 + (c + 2 b Za s / T^2) r - b (1 - Za^2/T^2) = 0.
         const double a = b * s * s / (t * t);
         const double bq = c + 2.0 * b * za * s / (t * t);
@@ -140,12 +137,10 @@ struct HullSurface::Data {
 
 namespace {
 
-double tableRadius(const HullSurface::Data& d, double xs, double theta) {
-    const Stencil sx = blendedQuadratic(d.xs, xs);
+double tableRadius(const HullSurface::Data& d, const Stencil& sx, double theta) {
     const PeriodicStencil st = periodicQuadratic(theta);
     const double tw = wrapTheta(theta);
-    const bool onDeck = tw < interpolate(d.xs, d.portSheer, xs) ||
-                        tw > interpolate(d.xs, d.starboardSheer, xs);
+    const bool onDeck = tw < weighted(sx, d.portSheer) || tw > weighted(sx, d.starboardSheer);
     const std::vector<double>& table = onDeck ? d.rDeck : d.rShell;
     double v = 0.0;
     for (int a = 0; a < sx.count; ++a) {
@@ -343,13 +338,22 @@ double HullSurface::axisHeight(double xs) const {
 
 double HullSurface::radius(double xs, double theta) const {
     xs = std::clamp(xs, xsMin(), xsMax());
-    return data_->analytic ? data_->wigley.radius(xs, theta) : tableRadius(*data_, xs, theta);
+    return data_->analytic ? data_->wigley.radius(xs, theta)
+                           : tableRadius(*data_, blendedQuadratic(data_->xs, xs), theta);
 }
 
 Vec3 HullSurface::point(double xs, double theta) const {
     xs = std::clamp(xs, xsMin(), xsMax());
-    const double r = radius(xs, theta);
-    return Vec3(xs, r * std::cos(theta), axisHeight(xs) - r * std::sin(theta));
+    double r, za;
+    if (data_->analytic) {
+        r = data_->wigley.radius(xs, theta);
+        za = data_->wigley.axis();
+    } else {
+        const Stencil sx = blendedQuadratic(data_->xs, xs);  // one stencil for r and Za
+        r = tableRadius(*data_, sx, theta);
+        za = weighted(sx, data_->za);
+    }
+    return Vec3(xs, r * std::cos(theta), za - r * std::sin(theta));
 }
 
 Vec3 HullSurface::normal(double xs, double theta) const {
