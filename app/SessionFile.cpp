@@ -7,6 +7,7 @@
 #include <cerrno>
 #include <cmath>
 #include <cstring>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 
@@ -77,6 +78,9 @@ bool findUnwritable(const Json& v, const std::string& pointer, std::string& wher
 }  // namespace
 
 LoadedSession loadSession(const std::filesystem::path& file) {
+    std::error_code ec;
+    if (std::filesystem::is_directory(file, ec))
+        throw SessionError(file.string(), "", "cannot open: a folder, expected a session file");
     std::ifstream in(file, std::ios::binary);
     if (!in)
         throw SessionError(file.string(), "", std::string("cannot open: ") + std::strerror(errno));

@@ -89,6 +89,9 @@ TEST(CliBadSessions, MissingFileAndBadUsageExitWith2) {
     EXPECT_NE(missing.err.find("/no/such/session.json: cannot open: No such file or directory"),
               std::string::npos)
         << missing.err;
+    const auto folder = runCli("validate '" + kBad.string() + "'");
+    EXPECT_EQ(folder.exitCode, 2);
+    EXPECT_NE(folder.err.find("cannot open: a folder"), std::string::npos) << folder.err;
     const std::string good =
         (fs::path(SAILTANK_SOURCE_DIR) / "resources/sessions/wigley-fn0316.json").string();
     struct Usage {
