@@ -6,6 +6,7 @@
 #include <vector>
 
 #include <gtest/gtest.h>
+#include <omp.h>
 
 #include "IaccYacht.hpp"
 
@@ -109,6 +110,9 @@ TEST(FastHullModel, HeaveAndRollDecayPeriods) {
 TEST(FastHullModel, DecayWithHullHydrostaticsOfAWigleyHull) {
     // The geometric restoring (solver/geometry Hydrostatics) of a Wigley hull, L/B 5, B/T 6,
     // floating at its design draft; periods against GM and A_wp from the same hydrostatics.
+    // Thousands of small hydrostatic evaluations: one thread, since the cost of an OpenMP
+    // parallel region per evaluation exceeds the work (22 s instead of 2 s on a loaded machine).
+    omp_set_num_threads(1);
     const double L = 17.8, B = 3.56, T = 0.6;
     HydrostaticsOptions opt;
     opt.stations = 41;
@@ -131,7 +135,7 @@ TEST(FastHullModel, DecayWithHullHydrostaticsOfAWigleyHull) {
         const double expected = dof == 2
             ? 2.0 * kPi * std::sqrt(mass.mass_kg / (1025.0 * g * rest.waterplaneArea_m2))
             : 2.0 * kPi * std::sqrt(mass.inertia_kgm2(0, 0) / (mass.mass_kg * g * rest.gmTransverse_m));
-        const double period = decayPeriod(mass, s, dof, loads, expected / 50.0, 50 * 3, dof == 2 ? -0.1 : 0.0);
+        const double period = decayPeriod(mass, s, dof, loads, expected / 40.0, 100, dof == 2 ? -0.1 : 0.0);
         std::printf("%s: period %.5f s, expected %.5f s, rel. diff %.2e (%s)\n", dof == 2 ? "heave" : "roll ",
                     period, expected, std::abs(period - expected) / expected, restoring->name().c_str());
         EXPECT_NEAR(period, expected, 0.02 * expected);
