@@ -25,14 +25,30 @@ void rigidBodyStep(benchmark::State& st) {
 }
 BENCHMARK(rigidBodyStep);
 
+// Buoyancy equal to the weight at the CG: isolates the cost of everything but the hydrostatics.
+class WeightBalancingBuoyancy final : public HydrostaticRestoring {
+public:
+    std::string name() const override { return "weight-balancing buoyancy (benchmark only)"; }
+    Wrench restoring(const RigidBodyState&, const MassProperties& m) const override {
+        return {Vec3(0.0, 0.0, m.mass_kg * PhysicalConstants{}.gravity), Vec3::Zero()};
+    }
+};
+
+// range(0) = 0: weight-balancing buoyancy; otherwise Hydrostatics with range(0) stations and
+// range(1) girth points.
 void coupledStep(benchmark::State& st) {
-    HydrostaticsOptions opt;
-    opt.stations = static_cast<int>(st.range(0));
-    opt.girthPoints = static_cast<int>(st.range(1));
-    auto restoring = std::make_shared<HullHydrostaticRestoring>(HullSurface::wigley(17.8, 3.56, 0.6, 1.0), opt);
     MassProperties mass;
     mass.centreOfGravity = Vec3(0.0, 0.0, -0.1);
-    mass.mass_kg = restoring->hydrostatics().compute(Attitude{}, mass.centreOfGravity).displacement_kg;
+    mass.mass_kg = 17300.0;
+    std::shared_ptr<const HydrostaticRestoring> restoring = std::make_shared<WeightBalancingBuoyancy>();
+    if (st.range(0) > 0) {
+        HydrostaticsOptions opt;
+        opt.stations = static_cast<int>(st.range(0));
+        opt.girthPoints = static_cast<int>(st.range(1));
+        auto geometric = std::make_shared<HullHydrostaticRestoring>(HullSurface::wigley(17.8, 3.56, 0.6, 1.0), opt);
+        mass.mass_kg = geometric->hydrostatics().compute(Attitude{}, mass.centreOfGravity).displacement_kg;
+        restoring = geometric;
+    }
     mass.inertia_kgm2 = Vec3(5e4, 3e5, 3e5).asDiagonal();
     CanoeBody hull;  // regression particulars of the same size (the cost does not depend on them)
     hull.lwl_m = 17.8;
@@ -63,7 +79,7 @@ void coupledStep(benchmark::State& st) {
         benchmark::DoNotOptimize(yacht.advance(copy, 0.01));
     }
 }
-BENCHMARK(coupledStep)->Args({41, 81})->Args({201, 241})->Unit(benchmark::kMillisecond);
+BENCHMARK(coupledStep)->Args({0, 0})->Args({41, 81})->Args({201, 241})->Unit(benchmark::kMillisecond);
 
 }  // namespace
 
