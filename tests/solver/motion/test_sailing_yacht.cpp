@@ -173,6 +173,37 @@ TEST(SailingYacht, ResumedRunMatchesUninterruptedBitForBit) {
     EXPECT_EQ(saved.stepCount, s.stepCount);
 }
 
+TEST(SailingYacht, ControlsChangeWhenAPhaseBegins) {
+    ProcedurePhase hold;
+    hold.name = "hold";
+    hold.duration_s = 1.0;
+    for (auto& d : hold.dofs) d = DofSetting::fixed();
+    ProcedurePhase change = hold;
+    change.name = "new wind and gains";
+    change.wind = Wind::fromTrueWindAngle(8.0, degToRad(60.0), 0.0);
+    change.gains = AutopilotGains{0.4, 2.5};
+    change.targetHeading_rad = degToRad(10.0);
+    change.rudder_rad = degToRad(5.0);
+    change.trimTab_rad = degToRad(-2.0);
+    SailingYacht yacht(iaccModel({{hold, change}}), iaccFastHull());
+    YachtState s;
+    s.body.position = Vec3(0.0, 0.0, -2.7);
+    HistoryRow row;
+    for (int n = 0; n < 150; ++n) row = yacht.advance(s, 0.01);
+    std::printf("%s: TWS %.3f m/s, TWA %.3f deg, rudder %.3f deg, tab %.3f deg, gains (%.2f, %.2f), "
+                "autopilot %s\n", row.phase.c_str(), row.trueWindSpeed_mps, radToDeg(row.trueWindAngle_rad),
+                radToDeg(row.rudder_rad), radToDeg(row.trimTab_rad), s.autopilot.gains.proportional_per_s,
+                s.autopilot.gains.derivative, s.autopilot.engaged ? "engaged" : "off");
+    EXPECT_EQ(row.phase, "new wind and gains");
+    EXPECT_NEAR(row.trueWindSpeed_mps, 8.0, 1e-12);
+    EXPECT_NEAR(row.trueWindAngle_rad, degToRad(60.0), 1e-12);
+    EXPECT_NEAR(row.rudder_rad, degToRad(5.0), 1e-12);  // autopilot off: the rudder stays
+    EXPECT_NEAR(row.trimTab_rad, degToRad(-2.0), 1e-12);
+    EXPECT_EQ(s.autopilot.gains.derivative, 2.5);
+    EXPECT_EQ(s.autopilot.targetHeading_rad, degToRad(10.0));
+    EXPECT_GT(row.apparentWindSpeed_mps, 0.0);
+}
+
 TEST(SailingYacht, BadInputNamesTheField) {
     YachtModel m = iaccModel(freeRunningProcedure());
     m.mass.mass_kg = -1.0;
