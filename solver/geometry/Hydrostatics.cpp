@@ -155,7 +155,7 @@ HydrostaticResult Hydrostatics::integrate(const Attitude& attitude, const Vec3& 
     // the waterplane normal in the hull frame.
     const double stripScale = 1.0 / std::sqrt(std::max(1e-12, 1.0 - R(2, 0) * R(2, 0)));
     const Vec3 chordDir = (R * Vec3::UnitX()).cross(Vec3::UnitZ());
-    double vol = 0.0, mX = 0.0, mY = 0.0, mZ = 0.0;
+    double vol = 0.0, mX = 0.0, mY = 0.0, mZ = 0.0, endFaces = 0.0;
     double aw = 0.0, ax = 0.0, ay = 0.0, axx = 0.0, ayy = 0.0;
     double xMin = 1e300, xMax = -1e300, yMin = 1e300, yMax = -1e300;
     std::vector<Eigen::Vector2d> poly;
@@ -186,6 +186,8 @@ HydrostaticResult Hydrostatics::integrate(const Attitude& attitude, const Vec3& 
             sz -= (u.y() + v.y()) * c / 6.0;
         }
         const double xs = xa + dx * i;
+        // An end section under water is an immersed end face (a transom): it is wetted too.
+        if ((i == 0 && xa <= hull_->xsMin()) || (i == ns - 1 && xf >= hull_->xsMax())) endFaces += a;
         vol += wx[i] * a;
         mX += wx[i] * a * xs;
         mY += wx[i] * sy;
@@ -222,7 +224,7 @@ HydrostaticResult Hydrostatics::integrate(const Attitude& attitude, const Vec3& 
 
     // Wetted area: quads of the station x girth grid; those the waterplane cuts are refined
     // into sub-cells whose triangles are clipped exactly.
-    double wetted = 0.0;
+    double wetted = endFaces;
     for (int i = 0; i + 1 < ns; ++i)
         for (int k = 0; k + 1 < ng; ++k) {
             const size_t c0 = static_cast<size_t>(i) * ng + k, c1 = c0 + ng;

@@ -17,8 +17,8 @@ struct HydrostaticResult {
     double vcb_m = 0.0;                     // hull-fixed Z of the centre of buoyancy
     double waterplaneArea_m2 = 0.0;
     Vec3 waterplaneCentroid = Vec3::Zero(); // ground frame, z = 0
-    double wettedArea_m2 = 0.0;             // the Eq. 22 surface below z = 0 (end faces, if a
-                                            // hull file has any, are not part of it)
+    double wettedArea_m2 = 0.0;             // the Eq. 22 surface below z = 0, with any
+                                            // immersed end face (transom) of the hull
     double lwl_m = 0.0;
     double bwl_m = 0.0;
     double gmTransverse_m = 0.0;            // BM_T + KB - KG, with the CG given to compute()

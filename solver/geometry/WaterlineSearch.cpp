@@ -143,7 +143,7 @@ std::optional<HullPoint> WaterlineSearch::sectionCrossing(double xs, bool port) 
     return port ? s.port : s.stbd;
 }
 
-HullPoint WaterlineSearch::endPoint(double xsStart, int direction) const {
+WaterlineSearch::EndPoint WaterlineSearch::endPoint(double xsStart, int direction) const {
     // Fig. 9: section waterline points L, R; their midpoint M on the hull; the waterline on the
     // line from M towards the end (constant theta); move the section there; repeat until the
     // section stops moving.
@@ -162,7 +162,7 @@ HullPoint WaterlineSearch::endPoint(double xsStart, int direction) const {
                                      " (the whole section is under the free surface)");
         if (!s.anyWet) {
             // Stepped exactly onto the tip: the last line crossing is the end point.
-            if (lineCrossing) return *lineCrossing;
+            if (lineCrossing) return {*lineCrossing, std::nullopt};
             throw std::runtime_error("waterline search: section " + at(xs) + " is dry");
         }
         double thetaM = 0.5 * (s.portTheta + s.stbdTheta);
@@ -174,10 +174,21 @@ HullPoint WaterlineSearch::endPoint(double xsStart, int direction) const {
             xsNext = lineCrossing->xs;
         }
         if (std::abs(xsNext - xs) <= 10.0 * options_.tolerance) {
-            // L, R and the end point have met: on the line, or on the end section.
-            const HullPoint end = lineCrossing ? *lineCrossing : s.port;
-            checkOnShell(end);
-            return end;
+            if (lineCrossing) {  // L, R and the end point have met on the line
+                checkOnShell(*lineCrossing);
+                return {*lineCrossing, std::nullopt};
+            }
+            // The waterline reaches the end section: L and R meet there (a stem line, which
+            // tabulated r(theta) widens to a sliver) or stay apart across an immersed end face
+            // (a transom).
+            checkOnShell(s.port);
+            checkOnShell(s.stbd);
+            if ((s.port.x - s.stbd.x).norm() <= 1e-3 * span) return {s.port, std::nullopt};
+            HullPoint mid;
+            mid.xs = xs;
+            mid.theta = wrapTheta(thetaM);
+            mid.x = hull_.point(mid.xs, mid.theta);
+            return {mid, std::pair{s.port, s.stbd}};
         }
         xs = xsNext;
     }
@@ -223,13 +234,18 @@ Waterlines WaterlineSearch::search() const {
         throw std::runtime_error("waterline search: deck edge immersed (sections entirely under water)");
 
     Waterlines w;
-    w.fore = endPoint(startXs, +1);
-    w.aft = endPoint(startXs, -1);
+    const EndPoint fore = endPoint(startXs, +1), aft = endPoint(startXs, -1);
+    w.fore = fore.point;
+    w.aft = aft.point;
+    w.foreOnEndFace = fore.faceCrossings.has_value();
+    w.aftOnEndFace = aft.faceCrossings.has_value();
     const int n = options_.stations;
     w.port.resize(n);
     w.starboard.resize(n);
-    w.port.front() = w.starboard.front() = w.fore;
-    w.port.back() = w.starboard.back() = w.aft;
+    w.port.front() = w.foreOnEndFace ? fore.faceCrossings->first : w.fore;
+    w.starboard.front() = w.foreOnEndFace ? fore.faceCrossings->second : w.fore;
+    w.port.back() = w.aftOnEndFace ? aft.faceCrossings->first : w.aft;
+    w.starboard.back() = w.aftOnEndFace ? aft.faceCrossings->second : w.aft;
     // Cosine spacing: stations crowd towards FP and AP where the waterline turns round the ends.
     for (int i = 1; i + 1 < n; ++i) {
         const double u = 0.5 * (1.0 - std::cos(kPi * i / (n - 1)));

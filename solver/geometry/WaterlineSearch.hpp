@@ -4,6 +4,7 @@
 // repeated bisection. All positions in the ground frame; the hull placed by its attitude.
 #include <functional>
 #include <optional>
+#include <utility>
 #include <vector>
 
 #include "solver/geometry/HullSurface.hpp"
@@ -24,6 +25,12 @@ struct Waterlines {
     HullPoint aft;                    // AP
     std::vector<HullPoint> port;      // from FP to AP, first = fore, last = aft
     std::vector<HullPoint> starboard; // from FP to AP, first = fore, last = aft
+    // An immersed end face (a transom under water): the waterlines reach the end of the hull
+    // axis apart and do not close at a point. Then the flag is set, port and starboard end on
+    // that end section's own crossings L and R (on the shell and the free surface), and fore /
+    // aft is the end section's point midway round its wet arc between them (under water).
+    bool foreOnEndFace = false;
+    bool aftOnEndFace = false;
 };
 
 struct WaterlineOptions {
@@ -51,7 +58,11 @@ private:
     struct SectionWaterline;
     SectionWaterline sectionWaterline(double xs) const;
     // Fig. 9 from a section with a waterline towards the bow (+1) or the stern (-1).
-    HullPoint endPoint(double xsStart, int direction) const;
+    struct EndPoint {
+        HullPoint point;
+        std::optional<std::pair<HullPoint, HullPoint>> faceCrossings;  // L, R on an end face
+    };
+    EndPoint endPoint(double xsStart, int direction) const;
     void checkOnShell(const HullPoint& p) const;
     double height(double xs, double theta) const;
 

@@ -159,6 +159,11 @@ TEST(Hydrostatics, BoxBargeHeeledWaterplaneAndGZ) {
     EXPECT_LT(relErr(h.volume_m3, L * B * T), 0.001);
     EXPECT_LT(relErr(h.waterplaneArea_m2, L * B / std::cos(phi)), 0.001);
     EXPECT_LT(relErr(h.bwl_m, B / std::cos(phi)), 0.001);
+    // Upright the wetted surface is bottom, sides and the two immersed end faces.
+    const double sBox = L * B + 2.0 * L * T + 2.0 * B * T;
+    const double s0 = hs.compute(Attitude{}, cg).wettedArea_m2;
+    std::printf("box upright: wetted %.5f m^2 (exact %.5f, end faces included)\n", s0, sBox);
+    EXPECT_LT(relErr(s0, sBox), 0.002);
 
     const double mass = 1025.0 * L * B * T;
     const double bm = B * B / (12.0 * T), gm = 0.5 * T + bm - kg;

@@ -122,8 +122,22 @@ TEST(ShippedHulls, IaccCanoeBodyIsInClass) {
 }
 
 TEST(ShippedHulls, CruiserRacerIsInClass) {
-    expectInClass("cruiser-racer.hull", shipped("cruiser-racer.hull"),
-                  {10.0, 3.0, 3.8, 0.4, 0.8, 4000.0, 9000.0});
+    const HullSurface h = shipped("cruiser-racer.hull");
+    expectInClass("cruiser-racer.hull", h, {10.0, 3.0, 3.8, 0.4, 0.8, 4000.0, 9000.0});
+    // Trimmed 3 deg by the stern the transom dips: the waterlines end apart on its corners.
+    const PlacedHull placed{&h, Attitude::fromHeelTrimSinkage(0.0, degToRad(-3.0), 0.0)};
+    const Waterlines w = WaterlineSearch(placed, [](double, double) { return 0.0; }).search();
+    const Vec3 p = w.port.back().x, s = w.starboard.back().x;
+    std::printf("  trim -3 deg: transom immersed %d, waterline ends (%.3f, %.3f, %.1e) and (%.3f, "
+                "%.3f, %.1e), AP under water at z %.3f m\n", w.aftOnEndFace, p.x(), p.y(), p.z(),
+                s.x(), s.y(), s.z(), w.aft.x.z());
+    EXPECT_TRUE(w.aftOnEndFace);
+    EXPECT_FALSE(w.foreOnEndFace);
+    EXPECT_NEAR(w.port.back().xs, h.xsMin(), 1e-6);
+    EXPECT_GT(p.y() - s.y(), 1.0);
+    EXPECT_NEAR(p.z(), 0.0, 1e-9);
+    EXPECT_NEAR(s.z(), 0.0, 1e-9);
+    EXPECT_LT(w.aft.x.z(), 0.0);
 }
 
 TEST(ShippedHulls, IaccWaterlineInWavesAtHeelAndTrim) {

@@ -154,6 +154,31 @@ TEST(WaterlineSearch, OverhangingEndsConvergeToTheTipOfTheWetArc) {
     }
 }
 
+// A box barge: its waterlines run into both flat end faces (immersed transoms) and stay apart.
+TEST(WaterlineSearch, ImmersedEndFacesKeepTheWaterlinesApart) {
+    const double L = 10.0, B = 2.0, T = 0.8, D = 2.0;
+    std::vector<SectionPoints> s;
+    for (int i = 0; i <= 10; ++i) {
+        SectionPoints p;
+        const double x = L * i / 10.0, zt = D - T;
+        p.points = {Vec3(x, 0.5 * B, zt), Vec3(x, 0.5 * B, -T), Vec3(x, -0.5 * B, -T),
+                    Vec3(x, -0.5 * B, zt)};
+        s.push_back(std::move(p));
+    }
+    const HullSurface hull = HullSurface::fromSections(s, "box barge");
+    const Waterlines w = WaterlineSearch(PlacedHull{&hull, Attitude{}}, flat).search();
+    const double errPort = (w.port.back().x - Vec3(0.0, 0.5 * B, 0.0)).norm();
+    const double errStbd = (w.starboard.front().x - Vec3(L, -0.5 * B, 0.0)).norm();
+    const double errAft = (w.aft.x - Vec3(0.0, 0.0, -T)).norm();
+    std::printf("box: end faces fore %d aft %d; AP-end port corner error %.2e m, FP-end starboard "
+                "corner error %.2e m, AP (bottom centre of the stern face) error %.2e m\n",
+                w.foreOnEndFace, w.aftOnEndFace, errPort, errStbd, errAft);
+    EXPECT_TRUE(w.foreOnEndFace && w.aftOnEndFace);
+    EXPECT_LT(errPort, 1e-6);
+    EXPECT_LT(errStbd, 1e-6);
+    EXPECT_LT(errAft, 1e-6);
+}
+
 TEST(WaterlineSearch, FailuresNameTheirReason) {
     const WigleyReference ref;
     const HullSurface hull = HullSurface::wigley(ref.L, ref.B, ref.T, ref.F);
