@@ -293,10 +293,16 @@ HullSurface HullSurface::fromSections(const std::vector<SectionPoints>& sections
             d->rShell[i * kThetaNodes + j] = r.shell;
             d->rDeck[i * kThetaNodes + j] = r.deck;
         }
-        const Eigen::Vector2d port = s.p.front(), stbd = s.p.back();
-        d->portSheer.push_back(wrapTheta(std::atan2(d->za[i] - port.y(), port.x())));
-        double ts = wrapTheta(std::atan2(d->za[i] - stbd.y(), stbd.x()));
-        if (ts < kPi / 2.0 && std::abs(stbd.x()) < 1e-12) ts += kTwoPi;  // zero-width: deck end
+        // Sheer angles; a sheer on the centre plane or on the axis itself (a stem line, a bow
+        // point) leaves no deck: the angles close on the deck centre from either side.
+        const Eigen::Vector2d port = s.p.front() - Eigen::Vector2d(0.0, d->za[i]);
+        const Eigen::Vector2d stbd = s.p.back() - Eigen::Vector2d(0.0, d->za[i]);
+        const double tiny = 1e-12 * (1.0 + std::abs(s.zTop) + std::abs(s.zKeel));
+        double tp = wrapTheta(std::atan2(-port.y(), port.x()));
+        double ts = wrapTheta(std::atan2(-stbd.y(), stbd.x()));
+        if (port.norm() < tiny) tp = kThetaDeckStart;
+        if (stbd.norm() < tiny || (ts < kPi / 2.0 && std::abs(stbd.x()) < tiny)) ts = kThetaDeckEnd;
+        d->portSheer.push_back(tp);
         d->starboardSheer.push_back(ts);
     }
     HullSurface h;

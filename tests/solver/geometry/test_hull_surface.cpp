@@ -129,6 +129,8 @@ TEST(HullSurface, DegenerateEndsGiveNoNaN) {
     const HullSurface pointEnd = HullSurface::fromSections(s, "point end");
     EXPECT_TRUE(pointEnd.point(-0.5, 0.3).allFinite());
     EXPECT_NEAR(pointEnd.radius(-0.5, 0.3), 0.0, 1e-12);
+    EXPECT_NEAR(pointEnd.portSheerTheta(-0.5), kThetaDeckStart, 1e-12);
+    EXPECT_NEAR(pointEnd.starboardSheerTheta(-0.5), kThetaDeckEnd, 1e-12);
 }
 
 TEST(HullSurface, ContainsSeparatesInsideFromOutside) {
