@@ -13,8 +13,9 @@ namespace {
 constexpr double kInfinity = std::numeric_limits<double>::infinity();
 
 std::array<int, 3> extents(const StructuredGrid& g) { return {g.ni(), g.nj(), g.nk()}; }
-int dirA(int d) { return d == 0 ? 1 : 0; }
-int dirB(int d) { return d == 2 ? 1 : 2; }
+// The side's face axes, as FlowModel::patchOfFaces indexes a side: a = (d+1)%3, b = (d+2)%3.
+int dirA(int d) { return (d + 1) % 3; }
+int dirB(int d) { return (d + 2) % 3; }
 
 GridIndex toGridIndex(const std::array<int, 3>& idx) { return {idx[0], idx[1], idx[2]}; }
 

@@ -11,8 +11,9 @@
 //
 // Wall lines. One side of the grid is the wall (the hull is k = 0 of the paper's O-O grid, but any
 // side can be): WallSide names the direction d normal to it and whether it is index 0 or n_d.
-// Every wall face starts a grid line of cells going out along d; the other two directions a < b
-// index the faces, face = ia + n_a * ib (d = 0: (j, k); d = 1: (i, k); d = 2: (i, j)).
+// Every wall face starts a grid line of cells going out along d; the directions a = (d+1)%3 and
+// b = (d+2)%3 index the faces, face = ia + n_a * ib (d = 0: (j, k); d = 1: (k, i); d = 2: (i, j)),
+// the order of the flow solver's FlowModel::patchOfFaces.
 // Along a line, a cell's wall distance y is its centre's distance from the plane of the wall face
 // (along the face's unit normal; from the face centre itself where the face is degenerate, as at
 // an O-O grid's poles). That is exact at the wall and, on a convex hull, a lower bound of the

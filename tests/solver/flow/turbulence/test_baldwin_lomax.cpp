@@ -282,16 +282,19 @@ TEST(BaldwinLomax, GridLinesMatchTheLineModel) {
     // A face marked as not a wall (a slip part of the side) carries no boundary layer.
     WallSide partial = wall;
     partial.isWall.assign(wall.faceCount(g), 1);
-    partial.isWall[0] = 0;  // face (i, k) = (0, 0)
+    // Faces of the j side are indexed a + n_a b with a = k, b = i (FlowModel::patchOfFaces order).
+    // (The other order, i + n_i k, would have put index 4 on (i, k) = (1, 1) instead.)
+    const int maskedK = 0, maskedI = 2;
+    partial.isWall[maskedK + 2 * maskedI] = 0;
     const auto masked = computeEddyViscosity(g, partial, grad, u, std::vector<Vec3>(wall.faceCount(g), uWall), kRe, opt);
     double maskedMax = 0.0, otherDiff = 0.0;
     for (int m = 0; m < nj; ++m) {
-        maskedMax = std::max(maskedMax, masked.nuT[g.cellIndex(0, nj - 1 - m, 0)]);
-        otherDiff = std::max(otherDiff, std::abs(masked.nuT[g.cellIndex(1, nj - 1 - m, 0)] - nuT[m]));
+        maskedMax = std::max(maskedMax, masked.nuT[g.cellIndex(maskedI, nj - 1 - m, maskedK)]);
+        otherDiff = std::max(otherDiff, std::abs(masked.nuT[g.cellIndex(1, nj - 1 - m, 1)] - nuT[m]));
     }
     std::printf("non-wall face: largest nu_t on its line %.1e, other lines unchanged to %.1e\n", maskedMax, otherDiff);
     EXPECT_EQ(maskedMax, 0.0);
     EXPECT_EQ(otherDiff, 0.0);
-    EXPECT_EQ(masked.frictionVelocity[0], 0.0);
-    EXPECT_TRUE(std::isinf(masked.yPlus[g.cellIndex(0, nj - 1, 0)]));
+    EXPECT_EQ(masked.frictionVelocity[maskedK + 2 * maskedI], 0.0);
+    EXPECT_TRUE(std::isinf(masked.yPlus[g.cellIndex(maskedI, nj - 1, maskedK)]));
 }
