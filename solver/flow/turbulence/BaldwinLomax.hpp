@@ -28,11 +28,13 @@ struct BaldwinLomaxConstants {
     // y_max F_max for any C_wk above ~0.05 (see the test), and the wake past x_AP is SGS.
     double cWk = 0.25;
     double k = 0.0168;
-    // F_max is the first peak of F going out from the wall: the search stops once F has fallen
-    // below this fraction of the running maximum (Degani & Schiff's 0.9), so that a far-field
-    // vorticity (a free-surface wave, a neighbouring wake) is not taken for the boundary layer's
-    // peak. 0 searches the whole line.
-    double peakCutoff = 0.9;
+    // 0 (Baldwin & Lomax): F_max is the maximum of F over the whole line. A value in (0, 1)
+    // takes the first peak instead, stopping the search once F has fallen below this fraction of
+    // the running maximum (Degani & Schiff's 0.9), for a far-field vortex or wake that would
+    // otherwise be taken for the boundary layer's peak. Not the default: on a computed profile a
+    // wiggle of F near the wall can stop the search early, and the y_max then jumping between
+    // peaks from step to step made the flow solver's flat plate oscillate (see the report).
+    double peakCutoff = 0.0;
 };
 
 // The outer scales the model found on the line, for diagnostics and tests.

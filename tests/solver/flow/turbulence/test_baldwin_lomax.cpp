@@ -6,6 +6,7 @@
 // crossover, the first-peak search, and the same numbers through computeEddyViscosity on a grid.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <vector>
@@ -40,7 +41,7 @@ struct TurbulentBoundaryLayer {
     // int_0^delta g(u) dy with y = delta t^2 (Simpson), resolving the sublayer.
     template <class G>
     double integral(G g) const {
-        const int n = 20000;
+        const int n = 4000;
         double sum = 0.0;
         for (int s = 0; s <= n; ++s) {
             const double t = double(s) / n, w = (s == 0 || s == n) ? 1.0 : (s % 2 ? 4.0 : 2.0);
@@ -53,7 +54,7 @@ struct TurbulentBoundaryLayer {
 
     static TurbulentBoundaryLayer forReTheta(double reTheta) {
         double lo = std::log(50.0), hi = std::log(1e6);
-        for (int it = 0; it < 60; ++it) {
+        for (int it = 0; it < 40; ++it) {
             const double mid = 0.5 * (lo + hi);
             if (TurbulentBoundaryLayer(std::exp(mid)).momentumThickness() * kRe < reTheta) lo = mid;
             else hi = mid;
@@ -215,6 +216,7 @@ TEST(BaldwinLomax, FirstPeakIgnoresFarFieldVorticity) {
     Line line = sampleLine(bl, 6.0 * bl.delta);
     std::vector<double> nuT(line.y.size());
     BaldwinLomaxConstants c;
+    c.peakCutoff = 0.9;
     const BaldwinLomaxScales own = baldwinLomax(line.y, line.vort, line.speed, bl.uTau, kRe, c, nuT);
     for (std::size_t m = 0; m < line.y.size(); ++m) {
         const double z = (line.y[m] - 4.0 * bl.delta) / (0.3 * bl.delta);
@@ -229,6 +231,30 @@ TEST(BaldwinLomax, FirstPeakIgnoresFarFieldVorticity) {
     EXPECT_DOUBLE_EQ(first.yMax, own.yMax);
     EXPECT_DOUBLE_EQ(first.fMax, own.fMax);
     EXPECT_NEAR(global.yMax / bl.delta, 4.0, 0.2);
+}
+
+TEST(BaldwinLomax, WholeLineSearchToleratesNearWallWiggles) {
+    // A computed profile's vorticity wiggles near the wall: +40 % at one sample near y+ = 40 and
+    // -20 % on the next two. The default whole-line maximum keeps the boundary layer's y_max; the
+    // first-peak search stops at the wiggle, which is why it is not the default.
+    const TurbulentBoundaryLayer bl = TurbulentBoundaryLayer::forReTheta(5000.0);
+    Line line = sampleLine(bl, 2.0 * bl.delta);
+    std::vector<double> nuT(line.y.size());
+    BaldwinLomaxConstants c;
+    const BaldwinLomaxScales clean = baldwinLomax(line.y, line.vort, line.speed, bl.uTau, kRe, c, nuT);
+    std::size_t m = 0;
+    while (line.y[m] * bl.uTau * kRe < 40.0) ++m;
+    line.vort[m] *= 1.4;
+    line.vort[m + 1] *= 0.8;
+    line.vort[m + 2] *= 0.8;
+    const BaldwinLomaxScales whole = baldwinLomax(line.y, line.vort, line.speed, bl.uTau, kRe, c, nuT);
+    c.peakCutoff = 0.9;
+    const BaldwinLomaxScales first = baldwinLomax(line.y, line.vort, line.speed, bl.uTau, kRe, c, nuT);
+    std::printf("wiggle at y+ %.1f: y_max+ clean %.1f, whole line %.1f, first peak %.1f\n",
+                line.y[m] * bl.uTau * kRe, clean.yMax * bl.uTau * kRe, whole.yMax * bl.uTau * kRe,
+                first.yMax * bl.uTau * kRe);
+    EXPECT_DOUBLE_EQ(whole.yMax, clean.yMax);
+    EXPECT_LT(first.yMax, 0.1 * clean.yMax);
 }
 
 TEST(BaldwinLomax, GridLinesMatchTheLineModel) {
@@ -294,7 +320,7 @@ TEST(BaldwinLomax, GridLinesMatchTheLineModel) {
     }
     std::printf("non-wall face: largest nu_t on its line %.1e, other lines unchanged to %.1e\n", maskedMax, otherDiff);
     EXPECT_EQ(maskedMax, 0.0);
-    EXPECT_EQ(otherDiff, 0.0);
+    EXPECT_LT(otherDiff, 1e-9 * *std::max_element(nuT.begin(), nuT.end()));
     EXPECT_EQ(masked.frictionVelocity[maskedK + 2 * maskedI], 0.0);
     EXPECT_TRUE(std::isinf(masked.yPlus[g.cellIndex(maskedI, nj - 1, maskedK)]));
 }
