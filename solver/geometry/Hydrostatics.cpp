@@ -144,7 +144,8 @@ HydrostaticResult Hydrostatics::integrate(const Attitude& attitude, const Vec3& 
     // Hull-fixed points and their ground depths on the station x girth grid.
     std::vector<Vec3> P(static_cast<size_t>(ns) * ng);
     std::vector<double> D(P.size());
-#pragma omp parallel for schedule(static)
+    // Threads only pay off on fine tables; the coarse ones of the fast motion model stay serial.
+#pragma omp parallel for schedule(static) if (P.size() > 20000)
     for (int i = 0; i < ns; ++i)
         for (int k = 0; k < ng; ++k) {
             const size_t id = static_cast<size_t>(i) * ng + k;
