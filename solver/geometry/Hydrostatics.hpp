@@ -17,8 +17,8 @@ struct HydrostaticResult {
     double vcb_m = 0.0;                     // hull-fixed Z of the centre of buoyancy
     double waterplaneArea_m2 = 0.0;
     Vec3 waterplaneCentroid = Vec3::Zero(); // ground frame, z = 0
-    double wettedArea_m2 = 0.0;             // the Eq. 22 surface below z = 0 (end faces, if a
-                                            // hull file has any, are not part of it)
+    double wettedArea_m2 = 0.0;             // the Eq. 22 surface below z = 0, with any
+                                            // immersed end face (transom) of the hull
     double lwl_m = 0.0;
     double bwl_m = 0.0;
     double gmTransverse_m = 0.0;            // BM_T + KB - KG, with the CG given to compute()
@@ -62,7 +62,7 @@ private:
     HydrostaticResult integrate(const Attitude& attitude, const Vec3& cg, bool surfaceTerms) const;
     std::pair<double, double> wettedRange(const Attitude& attitude) const;
     bool stationWet(const Attitude& attitude, double xs) const;
-    Vec3 waterlineCrossing(const Attitude& attitude, double xs, int k, bool kWet) const;
+    Vec3 waterlineCrossing(const Attitude& attitude, double xs, int k, double dk, double dj) const;
     // Newton on (sinkage, trim[, heel]) from `start` (sinkage, trim), or from the upright float.
     EquilibriumResult balance(double mass_kg, const Vec3& cg, double heelingMoment_nm,
                               std::optional<double> fixedHeel_rad,

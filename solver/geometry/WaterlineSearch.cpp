@@ -82,6 +82,7 @@ WaterlineSearch::SectionWaterline WaterlineSearch::sectionWaterline(double xs) c
     theta.push_back(wrapTheta(hull.starboardSheerTheta(xs)));
     theta.push_back(kPi / 2.0);
     std::sort(theta.begin(), theta.end());
+    theta.erase(std::unique(theta.begin(), theta.end()), theta.end());  // the keel may repeat
     const int n = static_cast<int>(theta.size());
     std::vector<double> g(n);
     int wettest = 0;
@@ -113,22 +114,18 @@ WaterlineSearch::SectionWaterline WaterlineSearch::sectionWaterline(double xs) c
     s.anyWet = true;
     if (!s.anyDry) return s;
     // Walk from the wet angle both ways round to the first dry sample, then bisect (Fig. 8).
-    // Samples are visited in the unwrapped angle so that the bracket never jumps the seam.
+    // Angles are unwrapped about the wet angle, so that a bracket never jumps the seam.
     auto walk = [&](int dir) {
         int k = wettest;
-        double prev = s.thetaWet, offset = 0.0;
-        for (int step = 0; step <= n; ++step) {
-            int next = k + dir;
-            if (next < 0) next += n, offset -= kTwoPi;
-            if (next >= n) next -= n, offset += kTwoPi;
-            const double tn = theta[next] + offset;
-            if ((dir < 0 && tn >= prev) || (dir > 0 && tn <= prev)) {  // the refined wet angle
-                k = next;                                              // lies beyond this sample
-                continue;
-            }
-            if (g[next] >= 0.0) return bisect(xs, tn, xs, prev);
+        const double ahead = positiveAngle(dir * (theta[k] - s.thetaWet));
+        if (ahead == 0.0 || ahead > kPi) k = (k + dir + n) % n;  // the sample is behind the wet angle
+        double prev = s.thetaWet;
+        for (int step = 0; step < n; ++step, k = (k + dir + n) % n) {
+            double dist = positiveAngle(dir * (theta[k] - s.thetaWet));
+            if (dist == 0.0) dist = kTwoPi;  // back round to the wet angle's own sample (last)
+            const double tn = s.thetaWet + dir * dist;
+            if (g[k] >= 0.0) return bisect(xs, tn, xs, prev);
             prev = tn;
-            k = next;
         }
         return HullPoint{};  // not reached: a dry sample exists
     };
@@ -146,15 +143,16 @@ std::optional<HullPoint> WaterlineSearch::sectionCrossing(double xs, bool port) 
     return port ? s.port : s.stbd;
 }
 
-HullPoint WaterlineSearch::endPoint(double xsStart, int direction) const {
+WaterlineSearch::EndPoint WaterlineSearch::endPoint(double xsStart, int direction) const {
     // Fig. 9: section waterline points L, R; their midpoint M on the hull; the waterline on the
     // line from M towards the end (constant theta); move the section there; repeat until the
     // section stops moving.
     const HullSurface& hull = *hull_.hull;
     const double span = hull.xsMax() - hull.xsMin();
-    // The end section itself may be degenerate (stem line); its waterline is taken this close to it.
+    // The end section itself may be degenerate (a stem line, where r jumps in theta); its waterline
+    // is taken this close to it, where the angle still resolves the section to round-off.
     const double xsLast = (direction > 0 ? hull.xsMax() : hull.xsMin()) -
-                          direction * std::max(options_.tolerance, 1e-12 * span);
+                          direction * std::max(options_.tolerance, 1e-8 * span);
     double xs = xsStart;
     std::optional<HullPoint> lineCrossing;
     for (int it = 0; it < kMaxEndIterations; ++it) {
@@ -164,7 +162,7 @@ HullPoint WaterlineSearch::endPoint(double xsStart, int direction) const {
                                      " (the whole section is under the free surface)");
         if (!s.anyWet) {
             // Stepped exactly onto the tip: the last line crossing is the end point.
-            if (lineCrossing) return *lineCrossing;
+            if (lineCrossing) return {*lineCrossing, std::nullopt};
             throw std::runtime_error("waterline search: section " + at(xs) + " is dry");
         }
         double thetaM = 0.5 * (s.portTheta + s.stbdTheta);
@@ -176,10 +174,21 @@ HullPoint WaterlineSearch::endPoint(double xsStart, int direction) const {
             xsNext = lineCrossing->xs;
         }
         if (std::abs(xsNext - xs) <= 10.0 * options_.tolerance) {
-            // L, R and the end point have met: on the line, or on the end section.
-            const HullPoint end = lineCrossing ? *lineCrossing : s.port;
-            checkOnShell(end);
-            return end;
+            if (lineCrossing) {  // L, R and the end point have met on the line
+                checkOnShell(*lineCrossing);
+                return {*lineCrossing, std::nullopt};
+            }
+            // The waterline reaches the end section: L and R meet there (a stem line, which
+            // tabulated r(theta) widens to a sliver) or stay apart across an immersed end face
+            // (a transom).
+            checkOnShell(s.port);
+            checkOnShell(s.stbd);
+            if ((s.port.x - s.stbd.x).norm() <= 1e-3 * span) return {s.port, std::nullopt};
+            HullPoint mid;
+            mid.xs = xs;
+            mid.theta = wrapTheta(thetaM);
+            mid.x = hull_.point(mid.xs, mid.theta);
+            return {mid, std::pair{s.port, s.stbd}};
         }
         xs = xsNext;
     }
@@ -225,13 +234,18 @@ Waterlines WaterlineSearch::search() const {
         throw std::runtime_error("waterline search: deck edge immersed (sections entirely under water)");
 
     Waterlines w;
-    w.fore = endPoint(startXs, +1);
-    w.aft = endPoint(startXs, -1);
+    const EndPoint fore = endPoint(startXs, +1), aft = endPoint(startXs, -1);
+    w.fore = fore.point;
+    w.aft = aft.point;
+    w.foreOnEndFace = fore.faceCrossings.has_value();
+    w.aftOnEndFace = aft.faceCrossings.has_value();
     const int n = options_.stations;
     w.port.resize(n);
     w.starboard.resize(n);
-    w.port.front() = w.starboard.front() = w.fore;
-    w.port.back() = w.starboard.back() = w.aft;
+    w.port.front() = w.foreOnEndFace ? fore.faceCrossings->first : w.fore;
+    w.starboard.front() = w.foreOnEndFace ? fore.faceCrossings->second : w.fore;
+    w.port.back() = w.aftOnEndFace ? aft.faceCrossings->first : w.aft;
+    w.starboard.back() = w.aftOnEndFace ? aft.faceCrossings->second : w.aft;
     // Cosine spacing: stations crowd towards FP and AP where the waterline turns round the ends.
     for (int i = 1; i + 1 < n; ++i) {
         const double u = 0.5 * (1.0 - std::cos(kPi * i / (n - 1)));
