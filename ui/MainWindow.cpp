@@ -25,6 +25,7 @@
 #include "app/SessionJson.hpp"
 #include "app/Version.hpp"
 #include "solver/core/Scales.hpp"
+#include "ui/scene/ResultDirectory.hpp"
 #include "ui/scene/SessionScene.hpp"
 #include "ui/widgets/SessionForm.hpp"
 #include "ui/widgets/TankView.hpp"
@@ -121,6 +122,10 @@ void MainWindow::buildMenus() {
     });
     file->addAction(tr("&Open..."), QKeySequence::Open, this, &MainWindow::openDialog);
     recentMenu_ = file->addMenu(tr("Open &Recent"));
+    file->addAction(tr("Open Res&ults..."), this, [this] {
+        const QString dir = QFileDialog::getExistingDirectory(this, tr("Open result directory"));
+        if (!dir.isEmpty()) openResults(dir);
+    });
     saveAction_ = file->addAction(tr("&Save"), QKeySequence::Save, this, [this] { save(); });
     file->addAction(tr("Save &As..."), QKeySequence::SaveAs, this, &MainWindow::saveAsDialog);
     file->addSeparator();
@@ -251,6 +256,25 @@ bool MainWindow::openSession(const QString& file, bool force) {
         return true;
     } catch (const std::exception& e) {
         showError(tr("Cannot open session"), e.what());
+        return false;
+    }
+}
+
+bool MainWindow::openResults(const QString& dir, std::optional<int> step) {
+    try {
+        const std::filesystem::path path = dir.toStdString();
+        TankScene& scene = view_->scene();
+        scene.setData(readResultDirectory(path, step));
+        const std::vector<int> steps = resultSteps(path);
+        scene.setCaption(steps.empty() ? path.filename().string()
+                                       : path.filename().string() + ", step " +
+                                             std::to_string(step.value_or(steps.back())));
+        sceneHull_.reset();  // the next valid session edit draws the session again
+        view_->setView(view_->view());
+        statusBar()->showMessage(tr("showing results %1").arg(dir), 8000);
+        return true;
+    } catch (const std::exception& e) {
+        showError(tr("Cannot open results"), e.what());
         return false;
     }
 }

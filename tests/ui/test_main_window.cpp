@@ -22,7 +22,9 @@
 #include <memory>
 #include <thread>
 
+#include "AnalyticScene.hpp"
 #include "TestSessions.hpp"
+#include "ui/scene/ResultDirectory.hpp"
 #include "app/SessionFile.hpp"
 #include "ui/MainWindow.hpp"
 #include "ui/widgets/SessionForm.hpp"
@@ -336,6 +338,27 @@ private slots:
         *gate = true;
         QTRY_COMPARE(w.runState(), RunController::State::Stopped);
         QVERIFY(w.plot()->sampleCount() < 400);
+    }
+
+    void resultDirectoriesAreShownAndBadOnesReported() {
+        const std::filesystem::path dir = path("results").toStdString();
+        TankSceneData first = testscene::analyticScene();
+        writeResultDirectory(dir / "step_000010", first);
+        for (double& h : first.freeSurface->pointScalars.at(kFieldWaveHeight)) h *= 2.0;
+        writeResultDirectory(dir / "step_000020", first);
+        MainWindow w;
+        w.show();
+        QVERIFY(w.openResults(path("results")));
+        TankScene& scene = w.tankView()->scene();
+        const double last = scene.colourRange(SceneField::WaveHeight).max;
+        QVERIFY(w.openResults(path("results"), 10));
+        const double tenth = scene.colourRange(SceneField::WaveHeight).max;
+        qInfo("automatic h range: step 10 +-%.5f m, last step +-%.5f m", tenth, last);
+        QVERIFY(std::abs(last - 2.0 * tenth) < 1e-12);
+        QSignalSpy errors(&w, &MainWindow::errorShown);
+        QVERIFY(!w.openResults(path("results"), 15));
+        QCOMPARE(errors.count(), 1);
+        QVERIFY(errors.first().first().toString().contains("no step 15"));
     }
 
     void runWithoutASolverSaysSo() {
