@@ -43,6 +43,11 @@ private:
         saveSession(testsession::heeledWigley(), path(name).toStdString());
         return path(name);
     }
+    // Replaces a field's text key by key, as a user typing over a selection does.
+    static void retype(QLineEdit* edit, const QString& text) {
+        edit->selectAll();
+        QTest::keyClicks(edit, text);
+    }
     // Closes the dialog Qt shows next (a blocking QMessageBox) with `button`.
     static void answerNextMessageBox(QMessageBox::StandardButton button) {
         QTimer::singleShot(100, [button] {
@@ -125,12 +130,10 @@ private slots:
         QVERIFY(w.openSession(writeSession("viewsection.json")));
         QLineEdit* camera = w.sessionForm()->editor("/view/camera");
         QVERIFY(camera != nullptr);
-        camera->selectAll();
-        QTest::keyClicks(camera, "top");
+        retype(camera, "top");
         QVERIFY(w.isValid());
         QCOMPARE(w.tankView()->view(), CameraView::Plan);
-        camera->selectAll();
-        QTest::keyClicks(camera, "below");
+        retype(camera, "below");
         QCOMPARE(w.tankView()->view(), CameraView::Underwater);
     }
 
@@ -140,8 +143,7 @@ private slots:
         QVERIFY(w.openSession(writeSession("typing.json")));
         QLineEdit* beam = w.sessionForm()->editor("/hull/wigley/beam_m");
         QVERIFY(beam != nullptr);
-        beam->selectAll();
-        QTest::keyClicks(beam, "-0.3");
+        retype(beam, "-0.3");
         QVERIFY(!w.isValid());
         QVERIFY(beam->styleSheet().contains("background"));
         QVERIFY(beam->toolTip().contains("> 0"));
@@ -152,8 +154,7 @@ private slots:
         QVERIFY(box != nullptr);
         box->button(QMessageBox::Ok)->click();
         QTRY_VERIFY(w.findChild<QMessageBox*>("errorDialog") == nullptr);
-        beam->selectAll();
-        QTest::keyClicks(beam, "0.45");
+        retype(beam, "0.45");
         QVERIFY2(w.isValid(), qPrintable(beam->text() + " / " + beam->toolTip()));
         QVERIFY(beam->styleSheet().isEmpty());
         QCOMPARE(std::get<WigleyHull>(w.session().hull.shape).beam_m, 0.45);
