@@ -228,7 +228,6 @@ OOGrid OOGridGenerator::generate(const Attitude& attitude, const FreeSurfaceHeig
     };
     auto at = [ni](int i, int j) { return i + std::size_t(ni + 1) * j; };
     std::vector<Vec3> hullFlat(out.hullNodes.size());
-#pragma omp parallel for schedule(static)
     for (std::size_t n = 0; n < hullFlat.size(); ++n) hullFlat[n] = toFlat(out.hullNodes[n].x);
 
     // Pole lines: straight along the axis from FP (AP) to the sphere's pole, in the free surface.
@@ -240,17 +239,23 @@ OOGrid OOGridGenerator::generate(const Attitude& attitude, const FreeSurfaceHeig
     }
 
     // Departure directions of the k-lines at every other hull node, in the flattened space.
-    const int blend = o.waterlineBlendCells;
     const double eps = 1e-7 * L;
 #pragma omp parallel for schedule(static)
     for (int i = 1; i < ni; ++i) {
-        // Outward normals of the surface grid (right-handed (i, j, k): t_i x t_j points out),
-        // carried into the flattened space so that the mapped line leaves along them.
+        // Outward normals of the surface grid: the mean of the unit normals of the faces round
+        // the node (right-handed (i, j, k): the face area vectors point out of the hull). Unit,
+        // not area, weights: across a knife-edge keel the narrow face spanning it counts as
+        // much as the sides, so the node's line leaves between them.
         std::vector<Vec3> normal(nj + 1);
         for (int j = 0; j <= nj; ++j) {
-            const Vec3 ti = hullNode(i + 1, j).x - hullNode(i - 1, j).x;
-            const Vec3 tj = hullNode(i, std::min(j + 1, nj)).x - hullNode(i, std::max(j - 1, 0)).x;
-            const Vec3 n = ti.cross(tj).normalized();
+            Vec3 n = Vec3::Zero();
+            for (int a = i - 1; a <= i; ++a)
+                for (int b = std::max(j - 1, 0); b <= std::min(j, nj - 1); ++b) {
+                    const Vec3 s = quadArea(hullNode(a, b).x, hullNode(a + 1, b).x,
+                                            hullNode(a + 1, b + 1).x, hullNode(a, b + 1).x);
+                    if (s.norm() > 0.0) n += s.normalized();
+                }
+            n.normalize();
             const Vec3& x = hullNode(i, j).x;
             const double hx = (h(x.x() + eps, x.y()) - h(x.x() - eps, x.y())) / (2.0 * eps);
             const double hy = (h(x.x(), x.y() + eps) - h(x.x(), x.y() - eps)) / (2.0 * eps);
@@ -260,40 +265,47 @@ OOGrid OOGridGenerator::generate(const Attitude& attitude, const FreeSurfaceHeig
         // The free-surface sheets leave the waterline along the normal's horizontal part.
         for (int j : {0, nj})
             dir[at(i, j)] = unitOr(horizontal(normal[j]), horizontal(outerNode(i, j) - hullFlat[at(i, j)]));
-        for (int j = 1; j < nj; ++j) {
-            const Vec3 chord = outerNode(i, j) - hullFlat[at(i, j)];
-            // Near the waterline the direction turns into the sheet's.
-            Vec3 d = normal[j];
-            const int fromWaterline = std::min(j, nj - j);
-            if (fromWaterline < blend) {
-                const double w = std::pow(1.0 - double(fromWaterline) / blend, 2);
-                d = unitOr((1.0 - w) * d + w * dir[at(i, j <= nj - j ? 0 : nj)], chord);
-            }
-            dir[at(i, j)] = d;
-        }
+        for (int j = 1; j < nj; ++j) dir[at(i, j)] = normal[j];
     }
-    // Jacobi smoothing of the interior directions: across a sharp keel or stem the normals of
-    // neighbouring nodes differ by up to 180 degrees, and lines that leave along them would twist
-    // the cells between; smoothed, they fan out over a few cells instead.
-    for (int pass = 0; pass < o.directionSmoothing; ++pass) {
+    // Jacobi smoothing of the directions (the sheets' along the waterline, horizontal), with the
+    // pole lines' fixed: across a sharp keel or stem the normals of neighbouring nodes differ by
+    // up to 180 degrees, and lines that leave along them would twist the cells between;
+    // smoothed, they fan out over a few cells instead. The passes are given for the default
+    // resolution and scale with the square of the refinement, so that the smoothing spans the
+    // same part of the hull on any grid.
+    const double refinement = std::max(double(ni) / 60.0, double(nj) / 25.0);
+    const int passes = int(std::lround(o.directionSmoothing * std::max(1.0, refinement * refinement)));
+    for (int pass = 0; pass < passes; ++pass) {
         std::vector<Vec3> next = dir;
-#pragma omp parallel for schedule(static)
         for (int i = 1; i < ni; ++i)
-            for (int j = 1; j < nj; ++j) {
-                const Vec3 mean = 0.25 * (dir[at(i - 1, j)] + dir[at(i + 1, j)] + dir[at(i, j - 1)] + dir[at(i, j + 1)]);
-                next[at(i, j)] = unitOr(0.5 * (dir[at(i, j)] + mean), dir[at(i, j)]);
+            for (int j = 0; j <= nj; ++j) {
+                const Vec3& d = dir[at(i, j)];
+                if (j == 0 || j == nj) {
+                    const Vec3 mean = 0.5 * (dir[at(i - 1, j)] + dir[at(i + 1, j)]);
+                    next[at(i, j)] = unitOr(horizontal(0.5 * (d + mean)), d);
+                } else {
+                    const Vec3 mean = 0.25 * (dir[at(i - 1, j)] + dir[at(i + 1, j)] + dir[at(i, j - 1)] + dir[at(i, j + 1)]);
+                    next[at(i, j)] = unitOr(0.5 * (d + mean), d);
+                }
             }
         dir.swap(next);
     }
-    // A line that leaves upward (the raised side of a heeled hull) rises at most about
-    // d_z extent / e before it turns to the chord; capping d_z at 1.2 depth / extent keeps it
-    // below half its starting depth, under the free surface and in order with its neighbours.
-#pragma omp parallel for schedule(static)
+    const int blend = o.waterlineBlendCells;
     for (int i = 1; i < ni; ++i)
         for (int j = 1; j < nj; ++j) {
+            const Vec3 chord = outerNode(i, j) - hullFlat[at(i, j)];
             Vec3& d = dir[at(i, j)];
-            d.z() = std::min(d.z(), 1.2 * std::max(-hullFlat[at(i, j)].z(), 0.0) / extent);
-            d = unitOr(d, outerNode(i, j) - hullFlat[at(i, j)]);
+            // Near the waterline the lines run under the sheet's: turn them into its direction.
+            const int fromWaterline = std::min(j, nj - j);
+            if (fromWaterline < blend) {
+                const double w = 1.0 - double(fromWaterline) / blend;
+                d = unitOr((1.0 - w) * d + w * dir[at(i, j <= nj - j ? 0 : nj)], chord);
+            }
+            // A line that left upward (the raised side of a heeled hull) would rise towards the
+            // free surface and close on the shallower lines above it: those lines leave
+            // horizontally instead, parallel to each other and to the sheet.
+            d.z() = std::min(d.z(), 0.0);
+            d = unitOr(d, chord);
         }
 
     // Steps 3 and 4: free-surface sheets and volume lines of the stations.
@@ -361,22 +373,31 @@ GridMotion gridMotion(const StructuredGrid& before, const StructuredGrid& after,
     return m;
 }
 
+namespace {
+
+double percentile95(std::vector<double>& v) {
+    const auto at = v.begin() + std::ptrdiff_t(0.95 * double(v.size() - 1));
+    std::nth_element(v.begin(), at, v.end());
+    return *at;
+}
+
+double angle_deg(const Vec3& a, const Vec3& b) {
+    return radToDeg(std::acos(std::clamp(a.dot(b) / (a.norm() * b.norm()), -1.0, 1.0)));
+}
+
+}  // namespace
+
 GridQuality measureGridQuality(const OOGrid& og) {
     const StructuredGrid& g = og.grid;
     const int ni = g.ni(), nj = g.nj(), nk = g.nk();
     GridQuality q;
     q.cells = g.cellCount();
-    double minV = std::numeric_limits<double>::max(), maxV = 0.0, skew = 0.0, skewSum = 0.0,
-           aspect = 0.0, closure = 0.0, total = 0.0;
-#pragma omp parallel for collapse(2) reduction(min : minV) \
-    reduction(max : maxV, skew, aspect, closure) reduction(+ : skewSum, total)
+    std::vector<double> skew(q.cells), aspect(q.cells), closure(q.cells);
+#pragma omp parallel for collapse(2) schedule(static)
     for (int k = 0; k < nk; ++k)
         for (int j = 0; j < nj; ++j)
             for (int i = 0; i < ni; ++i) {
-                const double v = g.volume(i, j, k);
-                minV = std::min(minV, v);
-                maxV = std::max(maxV, v);
-                total += v;
+                const std::size_t c = g.cellIndex(i, j, k);
                 // Mean edge vectors along i, j, k.
                 std::array<Vec3, 3> e{Vec3::Zero(), Vec3::Zero(), Vec3::Zero()};
                 for (int a = 0; a < 2; ++a)
@@ -385,48 +406,47 @@ GridQuality measureGridQuality(const OOGrid& og) {
                         e[1] += g.node(i + a, j + 1, k + b) - g.node(i + a, j, k + b);
                         e[2] += g.node(i + a, j + b, k + 1) - g.node(i + a, j + b, k);
                     }
-                double cellSkew = 0.0;
-                for (int d = 0; d < 3; ++d) {
-                    const Vec3& u = e[d];
-                    const Vec3& w = e[(d + 1) % 3];
-                    const double angle = std::acos(std::clamp(u.dot(w) / (u.norm() * w.norm()), -1.0, 1.0));
-                    cellSkew = std::max(cellSkew, std::abs(radToDeg(angle) - 90.0));
-                }
-                skew = std::max(skew, cellSkew);
-                skewSum += cellSkew;
+                skew[c] = 0.0;
+                for (int d = 0; d < 3; ++d)
+                    skew[c] = std::max(skew[c], std::abs(angle_deg(e[d], e[(d + 1) % 3]) - 90.0));
                 const double lmax = std::max({e[0].norm(), e[1].norm(), e[2].norm()});
                 const double lmin = std::min({e[0].norm(), e[1].norm(), e[2].norm()});
-                aspect = std::max(aspect, lmax / lmin);
-                const Vec3 sum = g.faceArea(0, i + 1, j, k) - g.faceArea(0, i, j, k) +
-                                 g.faceArea(1, i, j + 1, k) - g.faceArea(1, i, j, k) +
-                                 g.faceArea(2, i, j, k + 1) - g.faceArea(2, i, j, k);
-                const double scale = g.faceArea(0, i + 1, j, k).norm() + g.faceArea(0, i, j, k).norm() +
-                                     g.faceArea(1, i, j + 1, k).norm() + g.faceArea(1, i, j, k).norm() +
-                                     g.faceArea(2, i, j, k + 1).norm() + g.faceArea(2, i, j, k).norm();
-                closure = std::max(closure, sum.norm() / scale);
+                aspect[c] = lmax / lmin;
+                const std::array<Vec3, 6> faces{g.faceArea(0, i + 1, j, k), -g.faceArea(0, i, j, k),
+                                                g.faceArea(1, i, j + 1, k), -g.faceArea(1, i, j, k),
+                                                g.faceArea(2, i, j, k + 1), -g.faceArea(2, i, j, k)};
+                Vec3 sum = Vec3::Zero();
+                double scale = 0.0;
+                for (const Vec3& f : faces) {
+                    sum += f;
+                    scale += f.norm();
+                }
+                closure[c] = sum.norm() / scale;
             }
-    double wall = 0.0, wallSum = 0.0;
-#pragma omp parallel for collapse(2) reduction(max : wall) reduction(+ : wallSum)
+    const auto& vol = g.volumes();
+    const auto [minV, maxV] = std::minmax_element(vol.begin(), vol.end());
+    q.minVolume = *minV;
+    q.maxVolume = *maxV;
+    q.totalVolume = 0.0;
+    for (double v : vol) q.totalVolume += v;
+    q.maxSkew_deg = *std::max_element(skew.begin(), skew.end());
+    for (double s : skew) q.meanSkew_deg += s / double(q.cells);
+    q.p95Skew_deg = percentile95(skew);
+    q.maxAspect = *std::max_element(aspect.begin(), aspect.end());
+    q.maxClosure = *std::max_element(closure.begin(), closure.end());
+
+    std::vector<double> wall, offPoles;
     for (int j = 0; j < nj; ++j)
         for (int i = 0; i < ni; ++i) {
-            const Vec3& S = g.faceArea(2, i, j, 0);
             Vec3 ek = Vec3::Zero();
             for (int a = 0; a < 2; ++a)
                 for (int b = 0; b < 2; ++b) ek += g.node(i + a, j + b, 1) - g.node(i + a, j + b, 0);
-            const double angle =
-                radToDeg(std::acos(std::clamp(S.dot(ek) / (S.norm() * ek.norm()), -1.0, 1.0)));
-            wall = std::max(wall, angle);
-            wallSum += angle;
+            wall.push_back(angle_deg(g.faceArea(2, i, j, 0), ek));
+            if (i > 0 && i < ni - 1) offPoles.push_back(wall.back());
         }
-    q.minVolume = minV;
-    q.maxVolume = maxV;
-    q.maxSkew_deg = skew;
-    q.meanSkew_deg = skewSum / double(q.cells);
-    q.maxAspect = aspect;
-    q.maxClosure = closure;
-    q.totalVolume = total;
-    q.maxWallNonOrthogonality_deg = wall;
-    q.meanWallNonOrthogonality_deg = wallSum / (double(ni) * nj);
+    q.maxWallNonOrthogonality_deg = *std::max_element(wall.begin(), wall.end());
+    for (double w : wall) q.meanWallNonOrthogonality_deg += w / double(wall.size());
+    q.p95WallNonOrthogonality_deg = percentile95(offPoles);
     return q;
 }
 

@@ -56,7 +56,8 @@ struct OOGridOptions {
     // Girth lines next to the waterline over which the departure direction turns from the
     // free-surface sheet's to the wall normal.
     int waterlineBlendCells = 3;
-    // Jacobi passes that smooth the departure directions over the hull grid (sharp keels, stems).
+    // Jacobi passes that smooth the departure directions over the hull grid (sharp keels, stems),
+    // for the default 60 x 25 hull grid; finer grids scale them with the square of the refinement.
     int directionSmoothing = 2;
     // Points each side of the keel for the girth arc length of a section (0: 6 nj).
     int sectionSamples = 0;
@@ -123,17 +124,24 @@ GridMotion gridMotion(const StructuredGrid& before, const StructuredGrid& after,
 //   skewness: largest deviation from 90 degrees of the angles between a cell's mean i, j and k
 //             edge vectors;
 //   aspect ratio: longest over shortest mean edge vector of a cell;
-//   wall non-orthogonality: largest angle between a hull face's normal and the k-line leaving it;
+//   wall non-orthogonality: angle between a hull face's normal and its mean k edge (the line
+//   leaving the wall); below 90 degrees the line leaves on the water side;
 //   closure: largest |sum of a cell's six outward face area vectors| / sum of their magnitudes.
+// The maxima sit at isolated cells (the pole wedges, knife-edge stems and keels, the waterline
+// corner of a heeled hull); the 95th percentiles say how the bulk of the grid is (for the wall,
+// off the two pole rings i = 0 and ni - 1, whose wedge faces meet the pole line at ~45 degrees
+// by construction).
 struct GridQuality {
     std::size_t cells = 0;
     double minVolume = 0.0;
     double maxVolume = 0.0;
     double maxSkew_deg = 0.0;
     double meanSkew_deg = 0.0;
+    double p95Skew_deg = 0.0;
     double maxAspect = 0.0;
     double maxWallNonOrthogonality_deg = 0.0;
     double meanWallNonOrthogonality_deg = 0.0;
+    double p95WallNonOrthogonality_deg = 0.0;
     double maxClosure = 0.0;
     double totalVolume = 0.0;
 };
