@@ -93,6 +93,8 @@ OOGridGenerator::OOGridGenerator(const HullSurface& hull, OOGridOptions options)
     require(o.waterlineBlendCells >= 1, "waterlineBlendCells must be >= 1");
     require(o.sectionSamples >= 0, "sectionSamples must be >= 0");
     require(o.directionSmoothing >= 0, "directionSmoothing must be >= 0");
+    require(o.maxEndHalfAngle_deg > 0.0 && o.maxEndHalfAngle_deg < 90.0,
+            "maxEndHalfAngle_deg must be in (0, 90)");
 }
 
 OOGrid OOGridGenerator::generate(const Attitude& attitude, const FreeSurfaceHeight& h) const {
@@ -144,6 +146,23 @@ OOGrid OOGridGenerator::generate(const Attitude& attitude, const FreeSurfaceHeig
                                      "the starboard waterline under the keel at " + attitudeText(attitude));
         hullNode(i, 0) = stbd;
         hullNode(i, nj) = port;
+    }
+    // A pole needs the waterlines to close to a point. Where FP (AP) lies on a blunt end section
+    // of the hull (a transom, or a bow face, under water) they run across it instead: refuse.
+    for (const int i : {1, ni - 1}) {
+        const HullPoint& end = i == 1 ? fp : ap;
+        const double xsEnd = i == 1 ? hull_->xsMax() : hull_->xsMin();
+        if (std::abs(end.xs - xsEnd) > 1e-6 * (hull_->xsMax() - hull_->xsMin())) continue;
+        const Vec3 mid = 0.5 * (hullNode(i, 0).x + hullNode(i, nj).x);
+        const double halfAngle = radToDeg(std::atan2(0.5 * (hullNode(i, 0).x - hullNode(i, nj).x).norm(),
+                                                     (mid - end.x).norm()));
+        if (halfAngle > o.maxEndHalfAngle_deg)
+            throw std::runtime_error(std::string("OOGridGenerator: the ") + (i == 1 ? "fore" : "aft") +
+                                     " end face of the hull (its " + (i == 1 ? "bow" : "transom") +
+                                     ") is under water: the waterlines meet it at a half angle of " +
+                                     std::to_string(halfAngle) + " deg (at most " +
+                                     std::to_string(o.maxEndHalfAngle_deg) + " for a pole) at " +
+                                     attitudeText(attitude));
     }
 #pragma omp parallel for schedule(dynamic)
     for (int i = 1; i < ni; ++i) {
@@ -387,7 +406,7 @@ double angle_deg(const Vec3& a, const Vec3& b) {
 
 }  // namespace
 
-GridQuality measureGridQuality(const OOGrid& og) {
+GridQuality measureGridQuality(const OOGrid& og, int waterlineBand) {
     const StructuredGrid& g = og.grid;
     const int ni = g.ni(), nj = g.nj(), nk = g.nk();
     GridQuality q;
@@ -442,11 +461,12 @@ GridQuality measureGridQuality(const OOGrid& og) {
             for (int a = 0; a < 2; ++a)
                 for (int b = 0; b < 2; ++b) ek += g.node(i + a, j + b, 1) - g.node(i + a, j + b, 0);
             wall.push_back(angle_deg(g.faceArea(2, i, j, 0), ek));
-            if (i > 0 && i < ni - 1) offPoles.push_back(wall.back());
+            if (i > 0 && i < ni - 1 && j >= waterlineBand && j < nj - waterlineBand)
+                offPoles.push_back(wall.back());
         }
     q.maxWallNonOrthogonality_deg = *std::max_element(wall.begin(), wall.end());
     for (double w : wall) q.meanWallNonOrthogonality_deg += w / double(wall.size());
-    q.p95WallNonOrthogonality_deg = percentile95(offPoles);
+    q.p95WallNonOrthogonality_deg = offPoles.empty() ? 0.0 : percentile95(offPoles);
     return q;
 }
 

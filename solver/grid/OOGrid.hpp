@@ -59,6 +59,9 @@ struct OOGridOptions {
     // Jacobi passes that smooth the departure directions over the hull grid (sharp keels, stems),
     // for the default 60 x 25 hull grid; finer grids scale them with the square of the refinement.
     int directionSmoothing = 2;
+    // Largest half angle at which the waterlines may meet an end section of the hull (a stem or
+    // stern post) at FP or AP; a blunt end face under water (transom, bow face) is refused.
+    double maxEndHalfAngle_deg = 45.0;
     // Points each side of the keel for the girth arc length of a section (0: 6 nj).
     int sectionSamples = 0;
     // Nodes in metres (false) or in units of L for the non-dimensional flow solver (true).
@@ -102,7 +105,8 @@ public:
 
     // The grid for the hull at `attitude` in the free surface `h` (ground frame, metres).
     // Throws std::runtime_error with the reason if the hull is out of the water, fully submerged,
-    // heeled until the deck edge is immersed, or the grid would have a non-positive cell.
+    // heeled until the deck edge is immersed, has a blunt end face (transom) under water, or the
+    // grid would have a non-positive cell.
     OOGrid generate(const Attitude& attitude, const FreeSurfaceHeight& h) const;
 
     const OOGridOptions& options() const { return options_; }
@@ -128,9 +132,11 @@ GridMotion gridMotion(const StructuredGrid& before, const StructuredGrid& after,
 //   leaving the wall); below 90 degrees the line leaves on the water side;
 //   closure: largest |sum of a cell's six outward face area vectors| / sum of their magnitudes.
 // The maxima sit at isolated cells (the pole wedges, knife-edge stems and keels, the waterline
-// corner of a heeled hull); the 95th percentiles say how the bulk of the grid is (for the wall,
-// off the two pole rings i = 0 and ni - 1, whose wedge faces meet the pole line at ~45 degrees
-// by construction).
+// corner of a heeled hull); the 95th percentiles say how the bulk of the grid is. For the wall
+// it is taken off the two pole rings i = 0 and ni - 1 (wedge faces that meet the pole line at
+// ~45 degrees by construction) and off the `waterlineBand` girth cells next to each waterline,
+// where the lines turn from the free-surface sheet's direction to the normal (the sheet meets
+// the hull at the local flare angle, far from 90 degrees on flat yacht ends).
 struct GridQuality {
     std::size_t cells = 0;
     double minVolume = 0.0;
@@ -145,7 +151,7 @@ struct GridQuality {
     double maxClosure = 0.0;
     double totalVolume = 0.0;
 };
-GridQuality measureGridQuality(const OOGrid& grid);
+GridQuality measureGridQuality(const OOGrid& grid, int waterlineBand = 3);
 
 // VTK XML structured grid (.vts, ASCII), with the cell volumes as cell data. Throws
 // std::runtime_error naming the path if it cannot be written.
