@@ -69,6 +69,7 @@ int main() {
         std::snprintf(grid, sizeof grid, "%dx%dx%d", s.ni, s.nj, s.nk);
         std::printf("%10zu %14s %16.1f %14.1f %14.1f\n", previous.grid.cellCount(), grid, median(tGen),
                     median(tSwept), median(tQuality));
+        std::fflush(stdout);
     }
     return 0;
 }
