@@ -13,6 +13,7 @@
 
 #include "OOGridCases.hpp"
 #include "solver/geometry/HullFile.hpp"
+#include "solver/geometry/Hydrostatics.hpp"
 #include "solver/grid/OOGrid.hpp"
 
 using namespace sailtank;
@@ -303,6 +304,49 @@ TEST(OOGrid, DomainVolumeConvergesToHalfBallMinusDisplacement) {
         prevErr = err;
         prevHullErr = hullErr;
     }
+}
+
+TEST(OOGrid, DisplacedVolumeMatchesHydrostaticsWhenHeeled) {
+    // The hull faces of the default grid enclose (with the plane z = 0) the displaced volume that
+    // Hydrostatics integrates from the same hull surface, heeled and trimmed.
+    struct Case {
+        const char* name;
+        HullSurface hull;
+        double length;
+        Attitude att;
+    };
+    const Case cases[] = {
+        {"Wigley heel 20 trim 1", wigley(), kWigleyLength, attitude(20, 1, 0.005, 0, kWigleyLength)},
+        {"IACC upright", iacc(), kIaccLength, attitude(0, 0, 0, 0, kIaccLength)},
+        {"IACC heel 20 trim -1", iacc(), kIaccLength, attitude(20, -1, 0.0, 0, kIaccLength)},
+    };
+    for (const Case& c : cases) {
+        const OOGrid og = OOGridGenerator(c.hull, options(c.length, 60, 25, 30)).generate(c.att, flatSurface());
+        const double hydro = Hydrostatics(c.hull).compute(c.att, Vec3::Zero()).volume_m3;
+        const double grid = gridDisplacedVolume(og);
+        const double R = og.outerRadius;
+        const double domainErr = std::abs(totalVolume(og.grid) - (2.0 / 3.0 * kPi * R * R * R - hydro)) /
+                                 (2.0 / 3.0 * kPi * R * R * R - hydro);
+        std::printf("%-22s displaced volume: grid %.6e m^3, Hydrostatics %.6e m^3, rel diff %.2e; "
+                    "domain volume rel error %.2e\n", c.name, grid, hydro, std::abs(grid / hydro - 1.0), domainErr);
+        EXPECT_LT(std::abs(grid / hydro - 1.0), 1e-2) << c.name;
+        EXPECT_LT(domainErr, 1e-3) << c.name;
+    }
+}
+
+TEST(OOGrid, NondimensionalGridIsTheSiGridOverL) {
+    const HullSurface hull = wigley();
+    OOGridOptions opt = options(kWigleyLength, 20, 9, 8);
+    const Attitude att = attitude(10, 0, 0, 0, kWigleyLength);
+    const OOGrid si = OOGridGenerator(hull, opt).generate(att, wavySurface(kWigleyLength));
+    opt.nondimensional = true;
+    const OOGrid nd = OOGridGenerator(hull, opt).generate(att, wavySurface(kWigleyLength));
+    double worst = 0.0;
+    for (std::size_t n = 0; n < si.grid.nodeCount(); ++n)
+        worst = std::max(worst, (nd.grid.nodes()[n] - si.grid.nodes()[n] / kWigleyLength).norm());
+    std::printf("non-dimensional grid: largest |x/L - x_nd| = %.1e, R/L = %.3f\n", worst, nd.outerRadius);
+    EXPECT_LT(worst, 1e-14);
+    EXPECT_NEAR(nd.outerRadius, opt.outerRadius, 1e-14);
 }
 
 TEST(OOGrid, GeometricConservationWhileRolling) {
