@@ -3,6 +3,7 @@
 // geometric conservation over a rolling sequence; continuity in the attitude; clear errors for
 // attitudes without a proper wetted surface; the quality measures on grids with known answers.
 #include <gtest/gtest.h>
+#include <omp.h>
 
 #include <algorithm>
 #include <chrono>
@@ -103,6 +104,10 @@ struct SweepWorst {
 
 void sweep(const HullSurface& hull, double length, const OOGridOptions& opt, bool corners,
            const char* label) {
+    // One thread: for hundreds of small grids, waking and spinning OpenMP threads on a shared
+    // machine costs more than it saves (the threaded paths are in the other tests).
+    const int threads = omp_get_max_threads();
+    omp_set_num_threads(1);
     const OOGridGenerator gen(hull, opt);
     int refused = 0;
     SweepWorst worst;
@@ -142,6 +147,7 @@ void sweep(const HullSurface& hull, double length, const OOGridOptions& opt, boo
     worst.print(label);
     std::printf("%s: %d attitudes refused (deck edge at heel >= 20 deg, or end face when sunk "
                 "and trimmed)\n", label, refused);
+    omp_set_num_threads(threads);
 }
 
 double totalVolume(const StructuredGrid& g) {
