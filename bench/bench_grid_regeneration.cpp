@@ -1,4 +1,5 @@
-// Regeneration time of the O-O grid (waterline search, surface, volume grid, metrics) and of the
+// Regeneration time of the O-O grid (waterline search, surface, volume grid, metrics), fresh and
+// in place (reusing the storage of the grid two steps back, as a time step does), and of the
 // swept volumes between two successive grids, for the default 45k-cell grid and for 360k and
 // 1.5M cells. Median of repeats, wall clock, all OpenMP threads.
 #include <omp.h>
@@ -45,7 +46,8 @@ int main() {
     const Size sizes[] = {{60, 25, 30, 9}, {120, 50, 60, 5}, {200, 75, 100, 3}};
     std::printf("bench_grid_regeneration: Wigley L = 2 m, heel 20 deg, wave 0.01 L, %d threads\n",
                 omp_get_max_threads());
-    std::printf("%10s %14s %16s %14s %14s\n", "cells", "grid", "generate [ms]", "swept [ms]", "quality [ms]");
+    std::printf("%10s %14s %14s %16s %12s %14s\n", "cells", "grid", "fresh [ms]", "in place [ms]",
+                "swept [ms]", "quality [ms]");
     for (const Size& s : sizes) {
         OOGridOptions opt;
         opt.referenceLength_m = L;
@@ -53,22 +55,23 @@ int main() {
         opt.nj = s.nj;
         opt.nk = s.nk;
         const OOGridGenerator gen(hull, opt);
-        std::vector<double> tGen, tSwept, tQuality;
+        std::vector<double> tFresh, tInPlace, tSwept, tQuality;
         OOGrid previous = gen.generate(Attitude::fromHeelTrimSinkage(degToRad(20.0), 0.0, 0.0), wave(0.0));
+        OOGrid next = previous;
         for (int r = 1; r <= s.repeats; ++r) {
+            const Attitude att = Attitude::fromHeelTrimSinkage(degToRad(20.0 + 0.3 * r), 0.0, 0.0);
             const double t = 0.01 * r;
-            OOGrid next;
-            tGen.push_back(timeMs([&] {
-                next = gen.generate(Attitude::fromHeelTrimSinkage(degToRad(20.0 + 0.3 * r), 0.0, 0.0), wave(t));
-            }));
+            tFresh.push_back(timeMs([&] { (void)gen.generate(att, wave(t)); }));
+            // The time-stepping path: regenerate into the older of two grids.
+            tInPlace.push_back(timeMs([&] { gen.generate(att, wave(t), next); }));
             tSwept.push_back(timeMs([&] { (void)gridMotion(previous.grid, next.grid, 0.01); }));
             tQuality.push_back(timeMs([&] { (void)measureGridQuality(next); }));
-            previous = std::move(next);
+            std::swap(previous, next);
         }
         char grid[32];
         std::snprintf(grid, sizeof grid, "%dx%dx%d", s.ni, s.nj, s.nk);
-        std::printf("%10zu %14s %16.1f %14.1f %14.1f\n", previous.grid.cellCount(), grid, median(tGen),
-                    median(tSwept), median(tQuality));
+        std::printf("%10zu %14s %14.1f %16.1f %12.1f %14.1f\n", previous.grid.cellCount(), grid,
+                    median(tFresh), median(tInPlace), median(tSwept), median(tQuality));
         std::fflush(stdout);
     }
     return 0;

@@ -98,6 +98,12 @@ OOGridGenerator::OOGridGenerator(const HullSurface& hull, OOGridOptions options)
 }
 
 OOGrid OOGridGenerator::generate(const Attitude& attitude, const FreeSurfaceHeight& h) const {
+    OOGrid out;
+    generate(attitude, h, out);
+    return out;
+}
+
+void OOGridGenerator::generate(const Attitude& attitude, const FreeSurfaceHeight& h, OOGrid& out) const {
     const OOGridOptions& o = options_;
     const int ni = o.ni, nj = o.nj, nk = o.nk;
     const double L = o.referenceLength_m;
@@ -106,7 +112,6 @@ OOGrid OOGridGenerator::generate(const Attitude& attitude, const FreeSurfaceHeig
     waterlineOptions.stations = ni + 1;  // the grid's stations, see step 2
     const WaterlineSearch search(placed, h, waterlineOptions);
 
-    OOGrid out;
     try {
         out.waterlines = search.search();  // step 1: FP, AP (Fig. 9) and the waterlines (Fig. 8)
     } catch (const std::exception& e) {
@@ -231,7 +236,7 @@ OOGrid OOGridGenerator::generate(const Attitude& attitude, const FreeSurfaceHeig
     };
 
     StructuredGrid& g = out.grid;
-    g = StructuredGrid(ni, nj, nk);
+    if (g.ni() != ni || g.nj() != nj || g.nk() != nk) g = StructuredGrid(ni, nj, nk);
     const double h1 = o.firstCellHeight * L;
     const double extent = o.normalExtent * L;
     // One k-line (flattened space): nodes from p0 to p1 with departure d, first cell height h1;
@@ -366,7 +371,6 @@ OOGrid OOGridGenerator::generate(const Attitude& attitude, const FreeSurfaceHeig
                                  ") has non-positive volume " + std::to_string(vol[worst]) +
                                  " at " + attitudeText(attitude));
     }
-    return out;
 }
 
 FaceBlock OOGrid::hullFaces() const { return {2, {0, 0, 0}, {grid.ni(), grid.nj(), 1}}; }

@@ -108,6 +108,9 @@ public:
     // heeled until the deck edge is immersed, has a blunt end face (transom) under water, or the
     // grid would have a non-positive cell.
     OOGrid generate(const Attitude& attitude, const FreeSurfaceHeight& h) const;
+    // The same into `grid`, reusing its storage when the sizes match (the time-stepping path:
+    // keep two OOGrids and swap them). On an exception `grid` is left unusable.
+    void generate(const Attitude& attitude, const FreeSurfaceHeight& h, OOGrid& grid) const;
 
     const OOGridOptions& options() const { return options_; }
 

@@ -340,6 +340,22 @@ TEST(OOGrid, DisplacedVolumeMatchesHydrostaticsWhenHeeled) {
     }
 }
 
+TEST(OOGrid, RegenerationInPlaceEqualsFresh) {
+    // The time-stepping path reuses the storage of an older grid; every node is rewritten.
+    const HullSurface hull = wigley();
+    const OOGridGenerator gen(hull, options(kWigleyLength, 20, 9, 8));
+    OOGrid reused = gen.generate(attitude(0, 0, 0, 0, kWigleyLength), flatSurface());
+    const Attitude att = attitude(25, -1, 0.01, 4, kWigleyLength);
+    gen.generate(att, wavySurface(kWigleyLength, 0.4), reused);
+    const OOGrid fresh = gen.generate(att, wavySurface(kWigleyLength, 0.4));
+    double worst = 0.0;
+    for (std::size_t n = 0; n < fresh.grid.nodeCount(); ++n)
+        worst = std::max(worst, (reused.grid.nodes()[n] - fresh.grid.nodes()[n]).norm());
+    std::printf("in place vs fresh: largest node difference %.1e m\n", worst);
+    EXPECT_EQ(worst, 0.0);
+    EXPECT_EQ(reused.grid.volumes(), fresh.grid.volumes());
+}
+
 TEST(OOGrid, NondimensionalGridIsTheSiGridOverL) {
     const HullSurface hull = wigley();
     OOGridOptions opt = options(kWigleyLength, 20, 9, 8);
