@@ -221,8 +221,8 @@ void OOGridGenerator::generate(const Attitude& attitude, const FreeSurfaceHeight
     const double dAlpha = kPi / ni;
     // Outer nodes (flattened space) at R (1 + (dalpha^2 + sin^2 alpha dbeta^2) / 12): bilinear
     // faces between nodes on a sphere fall short of it by that mean depth, so the outer faces
-    // then enclose the hemisphere's volume (an inscribed polyhedron would be 0.3 % short on the
-    // default grid).
+    // then enclose the hemisphere's volume (an inscribed polyhedron is 0.57 % short on the
+    // default grid, this 5e-5).
     auto outerNode = [&](int i, int j) {
         const double sa = (i == 0 || i == ni) ? 0.0 : std::sin(dAlpha * i);
         const double ca = i == ni ? -1.0 : std::cos(dAlpha * i);

@@ -24,10 +24,14 @@
 //      the waterlines (clustered at the waterline); nodes are hull parameters (Xs, theta) chosen
 //      afresh each step, so they slip along the hull;
 //   3. free-surface sheets from the waterline to the rim of the hemisphere, heights from h(x, y);
-//   4. volume nodes along lines from each hull node to its outer node, leaving the hull along its
-//      normal (bent into the water near the waterline) and turning towards the chord over
-//      `normalExtent`, with a one-sided tanh stretching whose first cell height is set per line;
-//      the free-surface heights are carried into the interior by transfinite blending in j;
+//   4. volume nodes along lines from each hull node to its outer node (algebraic, a Hermite-like
+//      blend of the wall direction and the chord), leaving the hull along its normal (smoothed
+//      over sharp stems and keels, turned into the free-surface sheet's direction near the
+//      waterline, horizontal where the raised side of a heeled hull faces up) and turning
+//      towards the chord over `normalExtent`, with a one-sided tanh stretching whose first cell
+//      height is set per line. The lines are built in a flattened space where the free surface
+//      is zeta = 0 and mapped by z = zeta + h (1 + zeta / R), so every node under zeta = 0 is
+//      under the free surface and the sheets lie on it exactly;
 //   5. node velocities and face swept volumes from two successive grids (gridMotion), with the
 //      exact discrete geometric conservation of StructuredGrid.
 // Every node is a continuous function of the attitude and of h: no re-ordering, no index jumps.
