@@ -18,6 +18,16 @@ double firstCellHeightForYPlus(double yPlus, double reynolds) {
     return yPlus / (reynolds * std::sqrt(0.5 * ittc1957Cf(reynolds)));
 }
 
+void splitCellCount(int cells, OOGridOptions& options) {
+    if (cells < 1000)
+        throw std::invalid_argument("splitCellCount: cells = " + std::to_string(cells) +
+                                    ", at least 1000 expected");
+    const double f = std::cbrt(cells / 45000.0);
+    options.ni = std::max(4, int(std::lround(60.0 * f)));
+    options.nj = std::max(2, int(std::lround(25.0 * f)));
+    options.nk = std::max(2, int(std::lround(30.0 * f)));
+}
+
 namespace {
 
 // Vinokur's one-sided tanh stretching s(zeta) = 1 + tanh(B (zeta - 1)) / tanh(B) on [0, 1],

@@ -73,6 +73,10 @@ struct OOGridOptions {
     WaterlineOptions waterline;
 };
 
+// Sets ni, nj, nk in the default proportions 60 : 25 : 30 so that ni nj nk is close to `cells`
+// (a session's "grid": {"cells": N}). Throws std::invalid_argument below 1000 cells.
+void splitCellCount(int cells, OOGridOptions& options);
+
 // First cell height / L for a target y+ from the flat-plate friction (ITTC-1957 line):
 // u_tau = U sqrt(Cf / 2), y = y+ nu / u_tau, so y / L = y+ / (Re sqrt(Cf / 2)).
 double firstCellHeightForYPlus(double yPlus, double reynolds);

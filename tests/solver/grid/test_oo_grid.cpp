@@ -200,6 +200,24 @@ TEST(OOGridQuality, MeasuresKnownBoxes) {
     }
 }
 
+TEST(OOGrid, CellCountSplitKeepsTheDefaultProportions) {
+    std::printf("%10s %6s %6s %6s %12s %10s\n", "cells", "ni", "nj", "nk", "ni nj nk", "rel diff");
+    for (int cells : {1000, 45000, 100000, 360000, 1500000, 5000000}) {
+        OOGridOptions o;
+        splitCellCount(cells, o);
+        const double product = double(o.ni) * o.nj * o.nk;
+        std::printf("%10d %6d %6d %6d %12.0f %10.2e\n", cells, o.ni, o.nj, o.nk, product, product / cells - 1.0);
+        EXPECT_NEAR(product / cells, 1.0, 0.15);
+        if (cells == 45000) {
+            EXPECT_EQ(o.ni, 60);
+            EXPECT_EQ(o.nj, 25);
+            EXPECT_EQ(o.nk, 30);
+        }
+    }
+    OOGridOptions o;
+    EXPECT_THROW(splitCellCount(10, o), std::invalid_argument);
+}
+
 TEST(OOGrid, DefaultSizeTopologyAndFaceBlocks) {
     const HullSurface hull = wigley();
     OOGridOptions opt;
