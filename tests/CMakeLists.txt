@@ -11,7 +11,8 @@ function(sailtank_add_test name)
     SAILTANK_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     SAILTANK_SHARED_DIR="${PROJECT_SOURCE_DIR}/../shared"
     SAILTANK_TEST_OUTPUT_DIR="${CMAKE_BINARY_DIR}/test-output")
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "${T_LABELS}")
+  # Passive OpenMP waiting: spinning threads slow small loops badly on shared machines.
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "${T_LABELS}" ENVIRONMENT "OMP_WAIT_POLICY=passive")
 endfunction()
 
 add_subdirectory(solver)
