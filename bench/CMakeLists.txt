@@ -1,3 +1,7 @@
 # benchmarks
 add_executable(bench_grid_regeneration bench_grid_regeneration.cpp)
 target_link_libraries(bench_grid_regeneration PRIVATE sailtank_solver)
+
+find_package(benchmark REQUIRED)
+add_executable(bench_motion_step bench_motion_step.cpp)
+target_link_libraries(bench_motion_step PRIVATE sailtank_solver benchmark::benchmark)
