@@ -16,6 +16,8 @@ target_sources(sailtank_app PRIVATE
   SessionFile.cpp
   SessionHull.cpp
   HullExport.cpp
+  SessionGrid.cpp
+  SessionYacht.cpp
   cli/CommandLine.cpp
   cli/CommandTable.cpp
   cli/SessionArguments.cpp

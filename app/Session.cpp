@@ -38,8 +38,8 @@ double ForcedHistory::at(double t_s) const {
     return (1.0 - w) * value[i - 1] + w * value[i];
 }
 
-std::array<DofMode, kDofCount> defaultDofModes(ProcedureType type) {
-    using M = DofMode;
+std::array<DofBinding, kDofCount> defaultDofModes(ProcedureType type) {
+    using M = DofBinding;
     switch (type) {
         case ProcedureType::Towing:
             return {M::Fixed, M::Fixed, M::Fixed, M::Fixed, M::Fixed, M::Fixed};

@@ -13,6 +13,7 @@
 #include <nlohmann/json.hpp>
 
 #include "solver/core/Attitude.hpp"
+#include "solver/motion/RigidBody.hpp"
 
 namespace sailtank {
 
@@ -110,10 +111,10 @@ struct BulbSpec {
 
 // Keel-rudder interaction factors of paper Eq. 22: the rudder sees the keel's downwash
 // C1 C_Lkeel / (pi lambda_keel) and its induced drag is (1 + C2) C_L^2 / (pi lambda_rudder).
-struct KeelRudderInteraction {
+struct KeelRudderInteractionSpec {
     double c1 = 1.5;  // between the lifting-line value at the keel (1) and the far wake (2)
     double c2 = 0.1;  // span efficiency about 0.9
-    bool operator==(const KeelRudderInteraction&) const = default;
+    bool operator==(const KeelRudderInteractionSpec&) const = default;
 };
 
 struct AppendageSpec {
@@ -121,7 +122,7 @@ struct AppendageSpec {
     std::optional<BulbSpec> bulb;
     std::optional<FoilSpec> rudder;
     std::optional<FoilSpec> trim_tab;
-    KeelRudderInteraction interaction;
+    KeelRudderInteractionSpec interaction;
     bool operator==(const AppendageSpec&) const = default;
 };
 
@@ -175,9 +176,9 @@ struct AutopilotSpec {
 // ---- procedure -----------------------------------------------------------------------------
 
 enum class ProcedureType { Towing, Acceleration, FreeRunning, ForcedMotion, LeewayHeel };
-enum class DofMode { Fixed, Free, Forced, Damped };
-enum class Dof { Surge, Sway, Heave, Roll, Pitch, Yaw };
-constexpr int kDofCount = 6;
+// How the session binds a DOF (Dof and kDofCount are the rigid body's of
+// solver/motion/RigidBody.hpp); the run maps it to the rigid body's free / fixed / forced setting with its damping.
+enum class DofBinding { Fixed, Free, Forced, Damped };
 constexpr bool isRotation(Dof dof) {
     return dof == Dof::Roll || dof == Dof::Pitch || dof == Dof::Yaw;
 }
@@ -192,7 +193,7 @@ struct ForcedHistory {
 };
 
 struct DofSpec {
-    DofMode mode = DofMode::Fixed;
+    DofBinding mode = DofBinding::Fixed;
     // Damped: linear artificial damping (paper Eqs. 12-13, F_damp), N s/m or N m s/rad.
     double damping = 0.0;
     ForcedHistory forced;  // forced mode only
@@ -214,7 +215,7 @@ struct ProcedureSpec {
 // The paper's binding of the degrees of freedom for each procedure (section "Simulation
 // procedure"): towing holds all six; acceleration and forced motion free heave only; the
 // leeway-heel test frees heave and pitch; free running frees all.
-std::array<DofMode, kDofCount> defaultDofModes(ProcedureType type);
+std::array<DofBinding, kDofCount> defaultDofModes(ProcedureType type);
 
 // ---- numerics ------------------------------------------------------------------------------
 

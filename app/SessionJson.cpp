@@ -603,11 +603,11 @@ const NameTable<ProcedureType>& procedureNames() {
                                                {"leeway_heel", ProcedureType::LeewayHeel}};
     return t;
 }
-const NameTable<DofMode>& dofModeNames() {
-    static const NameTable<DofMode> t = {{"fixed", DofMode::Fixed},
-                                         {"free", DofMode::Free},
-                                         {"forced", DofMode::Forced},
-                                         {"damped", DofMode::Damped}};
+const NameTable<DofBinding>& dofModeNames() {
+    static const NameTable<DofBinding> t = {{"fixed", DofBinding::Fixed},
+                                         {"free", DofBinding::Free},
+                                         {"forced", DofBinding::Forced},
+                                         {"damped", DofBinding::Damped}};
     return t;
 }
 const std::array<std::string, kDofCount> kDofNames = {"surge", "sway",  "heave",
@@ -639,15 +639,15 @@ ForcedHistory readForced(ObjectReader& o, Dof d) {
     return h;
 }
 
-DofSpec readDof(ObjectReader& o, Dof d, DofMode fallback) {
+DofSpec readDof(ObjectReader& o, Dof d, DofBinding fallback) {
     DofSpec s;
-    s.mode = o.choice("mode", dofModeNames(), std::optional<DofMode>(fallback));
-    if (s.mode == DofMode::Damped) {
+    s.mode = o.choice("mode", dofModeNames(), std::optional<DofBinding>(fallback));
+    if (s.mode == DofBinding::Damped) {
         s.damping = o.number(dampingKey(d), positive(isRotation(d) ? "N m s/rad" : "N s/m"));
     } else {
         o.ignore(dampingKey(d), "used only when mode is damped");
     }
-    if (s.mode == DofMode::Forced) {
+    if (s.mode == DofBinding::Forced) {
         ObjectReader f = o.object("forced", "time_s and " + forcedValueKey(d));
         s.forced = readForced(f, d);
     } else {
@@ -678,7 +678,7 @@ ProcedureSpec readProcedure(ObjectReader& o) {
     if (dofs) dofs->finish();
     if (p.type == ProcedureType::ForcedMotion &&
         std::none_of(p.dofs.begin(), p.dofs.end(),
-                     [](const DofSpec& s) { return s.mode == DofMode::Forced; }))
+                     [](const DofSpec& s) { return s.mode == DofBinding::Forced; }))
         o.fail("dofs",
                "expected at least one degree of freedom with mode forced for a forced_motion "
                "procedure");
@@ -699,8 +699,8 @@ Json writeProcedure(const ProcedureSpec& p) {
         const DofSpec& s = p.dofs[i];
         Json dj;
         dj["mode"] = nameOf(s.mode, dofModeNames());
-        if (s.mode == DofMode::Damped) dj[dampingKey(d)] = s.damping;
-        if (s.mode == DofMode::Forced)
+        if (s.mode == DofBinding::Damped) dj[dampingKey(d)] = s.damping;
+        if (s.mode == DofBinding::Forced)
             dj["forced"] = {{"time_s", s.forced.time_s}, {forcedValueKey(d), s.forced.value}};
         dofs[kDofNames[i]] = dj;
     }
@@ -905,7 +905,7 @@ Json sessionToJson(const Session& s) {
     j["hull"] = writeHull(s.hull);
     j["mass"] = writeMass(s.mass);
     const AppendageSpec& a = s.appendages;
-    if (a.keel || a.bulb || a.rudder || a.trim_tab || a.interaction != KeelRudderInteraction{})
+    if (a.keel || a.bulb || a.rudder || a.trim_tab || a.interaction != KeelRudderInteractionSpec{})
         j["appendages"] = writeAppendages(a);
     if (s.sails) j["sails"] = writeSails(*s.sails);
     if (s.wind) j["wind"] = writeWind(*s.wind);

@@ -102,7 +102,7 @@ TEST(SessionFile, ExampleSessionsMatchThePaperCases) {
     const double rate = (h.at(h.time_s.back()) - h.at(0.0)) / h.time_s.back() * (L / U);
     std::printf("forced roll rate %.4f deg per L/U (paper: 30)\n", rate);
     EXPECT_NEAR(rate, 30.0, 1e-3);
-    EXPECT_EQ(roll.procedure.dof(Dof::Heave).mode, DofMode::Free);
+    EXPECT_EQ(roll.procedure.dof(Dof::Heave).mode, DofBinding::Free);
     for (const Session* s : {&case1, &case2}) {
         EXPECT_EQ(s->wind->true_wind_angle_deg, 45.0);
         EXPECT_EQ(s->hull.attitude.leeway_deg, 3.0);
@@ -110,7 +110,7 @@ TEST(SessionFile, ExampleSessionsMatchThePaperCases) {
         EXPECT_EQ(s->autopilot->gd, 3.0);
         EXPECT_NEAR(mpsToKnots(s->procedure.speed.metresPerSecond(L, g)), 9.0, 1e-12);
         for (Dof d : {Dof::Pitch, Dof::Roll, Dof::Heave})
-            EXPECT_EQ(s->procedure.dof(d).mode, DofMode::Fixed);
+            EXPECT_EQ(s->procedure.dof(d).mode, DofBinding::Fixed);
     }
     EXPECT_EQ(case1.autopilot->gp, 3.75);
     EXPECT_EQ(case2.autopilot->gp, 1.88);
@@ -198,7 +198,7 @@ TEST(SessionFile, UnknownFieldsWarnWithTheirPointer) {
     EXPECT_TRUE(
         has("/procedure/dofs/heave/damping_n_s_per_m: ignored: used only when mode is damped"));
     EXPECT_TRUE(has("unknown-fields.json: warning:"));
-    EXPECT_EQ(loaded.session.procedure.dof(Dof::Heave).mode, DofMode::Free);
+    EXPECT_EQ(loaded.session.procedure.dof(Dof::Heave).mode, DofBinding::Free);
     EXPECT_EQ(loaded.session.procedure.dof(Dof::Heave).damping, 0.0);
 }
 
@@ -211,7 +211,7 @@ TEST(SessionFile, DefaultsOfAMinimalSession) {
     EXPECT_EQ(s.numerics.time_step.value, 0.5);
     EXPECT_EQ(s.numerics.turbulence_model, TurbulenceModel::Hybrid);
     EXPECT_EQ(s.procedure.speed_ramp_time_s, 10.0);
-    for (int i = 0; i < kDofCount; ++i) EXPECT_EQ(s.procedure.dofs[i].mode, DofMode::Fixed);
+    for (int i = 0; i < kDofCount; ++i) EXPECT_EQ(s.procedure.dofs[i].mode, DofBinding::Fixed);
     EXPECT_EQ(s.wind->gradient_exponent, 0.0);
     EXPECT_EQ(s.view.camera, CameraPreset::Perspective);
     EXPECT_FALSE(s.restart.has_value());
@@ -222,11 +222,11 @@ TEST(SessionFile, DefaultsOfAMinimalSession) {
     EXPECT_EQ(I(0, 1), 0.0);
     // Procedure bindings of the paper.
     EXPECT_EQ(defaultDofModes(ProcedureType::LeewayHeel)[static_cast<int>(Dof::Pitch)],
-              DofMode::Free);
+              DofBinding::Free);
     EXPECT_EQ(defaultDofModes(ProcedureType::Acceleration)[static_cast<int>(Dof::Heave)],
-              DofMode::Free);
+              DofBinding::Free);
     EXPECT_EQ(defaultDofModes(ProcedureType::Acceleration)[static_cast<int>(Dof::Pitch)],
-              DofMode::Fixed);
+              DofBinding::Fixed);
 }
 
 TEST(SessionModel, ADefaultSessionIsAValidNewSession) {
