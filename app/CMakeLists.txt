@@ -18,6 +18,7 @@ target_sources(sailtank_app PRIVATE
   HullExport.cpp
   SessionGrid.cpp
   SessionYacht.cpp
+  SessionRestart.cpp
   cli/CommandLine.cpp
   cli/CommandTable.cpp
   cli/SessionArguments.cpp
@@ -25,7 +26,8 @@ target_sources(sailtank_app PRIVATE
   cli/HydrostaticsCommand.cpp
   cli/EquilibriumCommand.cpp
   cli/ExportHullCommand.cpp
-  cli/UpgradeCommand.cpp)
+  cli/UpgradeCommand.cpp
+  cli/RunCommand.cpp)
 
 add_executable(sailtank-cli cli_main.cpp)
 target_link_libraries(sailtank-cli PRIVATE sailtank_app)

@@ -109,7 +109,7 @@ std::string programHelp() {
         name.resize(std::max<std::size_t>(name.size() + 2, 16), ' ');
         s << "  " << name << c->summary << "\n";
     }
-    s << "\nexit codes: 0 ok, 1 a computation failed, 2 bad input or usage.\n"
+    s << "\nexit codes: 0 ok, 1 a computation failed, 2 bad input or usage, 130 run interrupted.\n"
          "'sailtank-cli COMMAND --help' describes one command.\n";
     return s.str();
 }
@@ -144,6 +144,10 @@ int runCli(const std::vector<std::string>& args, std::ostream& out, std::ostream
         return kExitBadInput;
     }
     const std::vector<std::string> rest(args.begin() + (helpCommand ? 2 : 1), args.end());
+    if (command->forward && !helpCommand) {
+        Streams streams{out, err};
+        return command->forward(rest, streams);
+    }
     const bool wantsHelp = std::any_of(
         rest.begin(), rest.end(), [](const std::string& a) { return a == "--help" || a == "-h"; });
     if (helpCommand || wantsHelp) {

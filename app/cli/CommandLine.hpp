@@ -23,7 +23,13 @@ public:
     using std::runtime_error::runtime_error;
 };
 
-enum ExitCode { kExitOk = 0, kExitComputationFailed = 1, kExitBadInput = 2 };
+// 130 = 128 + SIGINT: a run stopped by the user (its restart state written).
+enum ExitCode {
+    kExitOk = 0,
+    kExitComputationFailed = 1,
+    kExitBadInput = 2,
+    kExitInterrupted = 130
+};
 
 struct OptionSpec {
     std::string name;       // "--heel"
@@ -64,6 +70,9 @@ struct Command {
     std::vector<OptionSpec> options;
     std::string details;  // more lines for `COMMAND --help`
     int (*run)(const ParsedArguments&, Streams&);
+    // A command carried out by another program: gets the arguments after its name unparsed
+    // (its --help too) instead of `run`.
+    int (*forward)(const std::vector<std::string>&, Streams&) = nullptr;
 };
 
 // Throws UsageError. `--help` is handled by runCli before this.

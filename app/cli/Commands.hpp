@@ -12,6 +12,7 @@ const Command& hydrostaticsCommand();
 const Command& equilibriumCommand();
 const Command& exportHullCommand();
 const Command& upgradeCommand();
+const Command& runCommand();
 
 const std::vector<const Command*>& commandTable();
 

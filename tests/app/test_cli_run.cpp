@@ -1,0 +1,213 @@
+// sailtank-cli run through the real binary: a run stopped (by --stop-after-steps and by a real
+// SIGINT) and resumed matches the uninterrupted run; the paper's course-change cases settle on
+// the new heading; the CFD source and a bare hull give clear errors.
+#include <fcntl.h>
+#include <gtest/gtest.h>
+#include <signal.h>
+#include <spawn.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <nlohmann/json.hpp>
+#include <sstream>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "CliRunner.hpp"
+
+using sailtank::test::CliResult;
+using sailtank::test::runCli;
+using sailtank::test::slurp;
+
+extern char** environ;
+
+namespace {
+
+const std::string kSessions = std::string(SAILTANK_SOURCE_DIR) + "/resources/sessions/";
+
+std::filesystem::path outDir(const std::string& name) {
+    const auto d = std::filesystem::path(SAILTANK_TEST_OUTPUT_DIR) / "app" / "run" / name;
+    std::filesystem::remove_all(d);
+    return d;
+}
+
+struct History {
+    std::string source;  // the first comment line
+    std::vector<std::string> columns;
+    std::vector<std::vector<double>> rows;
+    std::vector<std::string> lines;  // data lines as written
+    std::vector<double> column(const std::string& name) const {
+        const auto it = std::find(columns.begin(), columns.end(), name);
+        EXPECT_NE(it, columns.end()) << name;
+        std::vector<double> v;
+        for (const auto& r : rows) v.push_back(r.at(it - columns.begin()));
+        return v;
+    }
+};
+
+History readHistory(const std::filesystem::path& p) {
+    std::ifstream in(p);
+    History h;
+    std::string line;
+    while (std::getline(in, line)) {
+        if (line.starts_with("#")) {
+            if (h.source.empty()) h.source = line;
+            continue;
+        }
+        std::stringstream ss(line);
+        std::string cell;
+        if (h.columns.empty()) {
+            while (std::getline(ss, cell, ',')) h.columns.push_back(cell);
+            continue;
+        }
+        h.lines.push_back(line);
+        std::vector<double> row;
+        while (std::getline(ss, cell, ','))
+            row.push_back(cell.front() == '"' ? 0.0 : std::stod(cell));
+        h.rows.push_back(row);
+    }
+    return h;
+}
+
+nlohmann::json readJson(const std::filesystem::path& p) { return nlohmann::json::parse(slurp(p)); }
+
+// Rows of two histories, compared value by value; returns the largest difference.
+double compareHistories(const History& a, const History& b) {
+    EXPECT_EQ(a.rows.size(), b.rows.size());
+    double worst = 0.0;
+    for (std::size_t i = 0; i < std::min(a.rows.size(), b.rows.size()); ++i)
+        for (std::size_t k = 0; k < a.rows[i].size(); ++k)
+            worst = std::max(worst, std::abs(a.rows[i][k] - b.rows[i][k]));
+    return worst;
+}
+
+}  // namespace
+
+TEST(CliRun, StoppedAndResumedRunMatchesTheUninterruptedOne) {
+    const std::string session = kSessions + "iacc-course-change-case1.json";
+    const auto whole = outDir("whole"), parts = outDir("parts");
+    CliResult r = runCli("run '" + session + "' --steps 40 --out '" + whole.string() + "'");
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+    r = runCli("run '" + session + "' --steps 40 --stop-after-steps 17 --out '" + parts.string() +
+               "'");
+    ASSERT_EQ(r.exitCode, 130) << r.err;
+    EXPECT_NE(r.err.find("interrupted at step 17"), std::string::npos) << r.err;
+    const nlohmann::json stopped = readJson(parts / "restart.json");
+    EXPECT_EQ(stopped["restart"]["yacht_state"]["step_count"], 17);
+    EXPECT_EQ(readHistory(parts / "history.csv").rows.size(), 18u);  // t = 0 and 17 steps
+    r = runCli("run '" + session + "' --steps 40 --out '" + parts.string() + "' --resume '" +
+               (parts / "restart.json").string() + "'");
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+    const History a = readHistory(whole / "history.csv"), b = readHistory(parts / "history.csv");
+    const double worst = compareHistories(a, b);
+    std::printf(
+        "uninterrupted vs stopped at 17 and resumed: %zu rows x %zu columns, largest "
+        "difference %.3g\n",
+        a.rows.size(), a.columns.size(), worst);
+    EXPECT_EQ(a.rows.size(), 41u);
+    EXPECT_EQ(worst, 0.0);
+    EXPECT_EQ(a.lines, b.lines);
+    EXPECT_NE(a.source.find("fast model (not CFD)"), std::string::npos) << a.source;
+    const nlohmann::json summary = readJson(parts / "summary.json");
+    EXPECT_EQ(summary["steps"], 40);
+    EXPECT_EQ(summary["interrupted"], false);
+    for (const char* key : {"speed_kn", "heel_deg", "leeway_deg", "heading_deg", "rudder_deg",
+                            "steps", "wall_s", "hull_forces"})
+        EXPECT_TRUE(summary.contains(key)) << key;
+}
+
+TEST(CliRun, SigintWritesTheStateAndTheResumedRunMatches) {
+    const std::string session = kSessions + "iacc-forced-roll.json";
+    const auto stopped = outDir("sigint"), whole = outDir("sigint-whole");
+    std::filesystem::create_directories(stopped);
+    const std::string out = stopped.string();
+    std::vector<std::string> argv = {SAILTANK_CLI, "run",     session,    "--out",
+                                     out,          "--steps", "100000000"};
+    std::vector<char*> cargv;
+    for (auto& a : argv) cargv.push_back(a.data());
+    cargv.push_back(nullptr);
+    posix_spawn_file_actions_t actions;
+    posix_spawn_file_actions_init(&actions);
+    posix_spawn_file_actions_addopen(&actions, 2, (out + "/stderr.txt").c_str(),
+                                     O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    pid_t child = 0;
+    ASSERT_EQ(posix_spawn(&child, SAILTANK_CLI, &actions, nullptr, cargv.data(), environ), 0);
+    posix_spawn_file_actions_destroy(&actions);
+    // Wait until it is stepping (rows in the history), then interrupt it.
+    for (int i = 0; i < 600 && readHistory(stopped / "history.csv").rows.size() < 20; ++i)
+        std::this_thread::sleep_for(std::chrono::milliseconds(50));
+    ASSERT_EQ(kill(child, SIGINT), 0);
+    int status = 0;
+    ASSERT_EQ(waitpid(child, &status, 0), child);
+    ASSERT_TRUE(WIFEXITED(status)) << "killed by signal " << WTERMSIG(status);
+    EXPECT_EQ(WEXITSTATUS(status), 130) << slurp(stopped / "stderr.txt");
+    const long k = readJson(stopped / "restart.json")["restart"]["yacht_state"]["step_count"];
+    std::printf("SIGINT stopped the forced-roll run at step %ld\n", k);
+    const std::string steps = std::to_string(k + 10);
+    CliResult r = runCli("run '" + session + "' --steps " + steps + " --out '" + out +
+                         "' --resume '" + (stopped / "restart.json").string() + "'");
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+    r = runCli("run '" + session + "' --steps " + steps + " --out '" + whole.string() + "'");
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+    const History a = readHistory(whole / "history.csv"), b = readHistory(stopped / "history.csv");
+    const double worst = compareHistories(a, b);
+    std::printf("uninterrupted vs SIGINT at %ld and resumed: %zu rows, largest difference %.3g\n",
+                k, a.rows.size(), worst);
+    EXPECT_EQ(worst, 0.0);
+    EXPECT_EQ(a.lines, b.lines);
+}
+
+TEST(CliRun, CourseChangeCasesSettleOnTheNewHeading) {
+    for (const char* name : {"case1", "case2"}) {
+        const std::string session = kSessions + "iacc-course-change-" + name + ".json";
+        const auto dir = outDir(name);
+        // Settled within 7 s in the full 60 s runs (heading error 1e-7 deg at 60 s); 15 s here.
+        const CliResult r =
+            runCli("run '" + session + "' --duration 15 --out '" + dir.string() + "'");
+        ASSERT_EQ(r.exitCode, 0) << r.err;
+        const nlohmann::json s = readJson(dir / "summary.json");
+        const History h = readHistory(dir / "history.csv");
+        const auto speed = h.column("speed_mps"), heading = h.column("heading_deg");
+        const auto err = h.column("heading_error_deg"), rudder = h.column("rudder_deg");
+        const double vmin = *std::min_element(speed.begin(), speed.end());
+        const double vmax = *std::max_element(speed.begin(), speed.end());
+        double overshoot = 0.0;  // past the new heading (3 - 4 = -1 deg): a positive error
+        for (double e : err) overshoot = std::max(overshoot, e);
+        std::printf(
+            "%s: %zu steps, %.1f s (wall %.2f s); speed start %.3f kn, min %.3f, max %.3f, "
+            "end %.3f kn; heading %.3f -> %.4f deg (error %.4f deg, overshoot %.3f deg); "
+            "rudder end %.3f deg\n",
+            name, h.rows.size() - 1, s["time_s"].get<double>(), s["wall_s"].get<double>(),
+            speed.front() / 0.514444, vmin / 0.514444, vmax / 0.514444, speed.back() / 0.514444,
+            heading.front(), heading.back(), err.back(), overshoot, rudder.back());
+        EXPECT_LT(std::abs(err.back()), 0.1) << name;
+        EXPECT_LT(std::abs(s["heading_error_deg"].get<double>()), 0.1);
+        EXPECT_NEAR(heading.back(), -1.0, 0.1);
+        EXPECT_NEAR(s["time_s"].get<double>(), 15.0, 0.05);
+    }
+}
+
+TEST(CliRun, CfdSourceAndBareHullAreClearErrors) {
+    const auto dir = outDir("errors");
+    CliResult r = runCli("run '" + kSessions + "iacc-forced-roll.json' --hull-forces cfd --out '" +
+                         dir.string() + "'");
+    EXPECT_EQ(r.exitCode, 2);
+    EXPECT_NE(r.err.find("not available yet: the CFD towing tank (issue 5) is not implemented"),
+              std::string::npos)
+        << r.err;
+    r = runCli("run '" + kSessions + "wigley-fn0316.json' --out '" + dir.string() + "'");
+    EXPECT_EQ(r.exitCode, 2);
+    EXPECT_NE(r.err.find("/appendages/keel"), std::string::npos) << r.err;
+    std::printf("bare Wigley: %s", r.err.c_str());
+    r = runCli("run '" + kSessions + "iacc-forced-roll.json' --out '" + dir.string() +
+               "' --resume '" + kSessions + "iacc-forced-roll.json'");
+    EXPECT_EQ(r.exitCode, 2);
+    EXPECT_NE(r.err.find("/restart"), std::string::npos) << r.err;
+}
