@@ -24,10 +24,14 @@
 //      the waterlines (clustered at the waterline); nodes are hull parameters (Xs, theta) chosen
 //      afresh each step, so they slip along the hull;
 //   3. free-surface sheets from the waterline to the rim of the hemisphere, heights from h(x, y);
-//   4. volume nodes along lines from each hull node to its outer node, leaving the hull along its
-//      normal (bent into the water near the waterline) and turning towards the chord over
-//      `normalExtent`, with a one-sided tanh stretching whose first cell height is set per line;
-//      the free-surface heights are carried into the interior by transfinite blending in j;
+//   4. volume nodes along lines from each hull node to its outer node (algebraic, a Hermite-like
+//      blend of the wall direction and the chord), leaving the hull along its normal (smoothed
+//      over sharp stems and keels, turned into the free-surface sheet's direction near the
+//      waterline, horizontal where the raised side of a heeled hull faces up) and turning
+//      towards the chord over `normalExtent`, with a one-sided tanh stretching whose first cell
+//      height is set per line. The lines are built in a flattened space where the free surface
+//      is zeta = 0 and mapped by z = zeta + h (1 + zeta / R), so every node under zeta = 0 is
+//      under the free surface and the sheets lie on it exactly;
 //   5. node velocities and face swept volumes from two successive grids (gridMotion), with the
 //      exact discrete geometric conservation of StructuredGrid.
 // Every node is a continuous function of the attitude and of h: no re-ordering, no index jumps.
@@ -56,14 +60,22 @@ struct OOGridOptions {
     // Girth lines next to the waterline over which the departure direction turns from the
     // free-surface sheet's to the wall normal.
     int waterlineBlendCells = 3;
-    // Jacobi passes that smooth the departure directions over the hull grid (sharp keels, stems).
+    // Jacobi passes that smooth the departure directions over the hull grid (sharp keels, stems),
+    // for the default 60 x 25 hull grid; finer grids scale them with the square of the refinement.
     int directionSmoothing = 2;
+    // Largest half angle at which the waterlines may meet an end section of the hull (a stem or
+    // stern post) at FP or AP; a blunt end face under water (transom, bow face) is refused.
+    double maxEndHalfAngle_deg = 45.0;
     // Points each side of the keel for the girth arc length of a section (0: 6 nj).
     int sectionSamples = 0;
     // Nodes in metres (false) or in units of L for the non-dimensional flow solver (true).
     bool nondimensional = false;
     WaterlineOptions waterline;
 };
+
+// Sets ni, nj, nk in the default proportions 60 : 25 : 30 so that ni nj nk is close to `cells`
+// (a session's "grid": {"cells": N}). Throws std::invalid_argument below 1000 cells.
+void splitCellCount(int cells, OOGridOptions& options);
 
 // First cell height / L for a target y+ from the flat-plate friction (ITTC-1957 line):
 // u_tau = U sqrt(Cf / 2), y = y+ nu / u_tau, so y / L = y+ / (Re sqrt(Cf / 2)).
@@ -101,8 +113,12 @@ public:
 
     // The grid for the hull at `attitude` in the free surface `h` (ground frame, metres).
     // Throws std::runtime_error with the reason if the hull is out of the water, fully submerged,
-    // heeled until the deck edge is immersed, or the grid would have a non-positive cell.
+    // heeled until the deck edge is immersed, has a blunt end face (transom) under water, or the
+    // grid would have a non-positive cell.
     OOGrid generate(const Attitude& attitude, const FreeSurfaceHeight& h) const;
+    // The same into `grid`, reusing its storage when the sizes match (the time-stepping path:
+    // keep two OOGrids and swap them). On an exception `grid` is left unusable.
+    void generate(const Attitude& attitude, const FreeSurfaceHeight& h, OOGrid& grid) const;
 
     const OOGridOptions& options() const { return options_; }
 
@@ -123,21 +139,30 @@ GridMotion gridMotion(const StructuredGrid& before, const StructuredGrid& after,
 //   skewness: largest deviation from 90 degrees of the angles between a cell's mean i, j and k
 //             edge vectors;
 //   aspect ratio: longest over shortest mean edge vector of a cell;
-//   wall non-orthogonality: largest angle between a hull face's normal and the k-line leaving it;
+//   wall non-orthogonality: angle between a hull face's normal and its mean k edge (the line
+//   leaving the wall); below 90 degrees the line leaves on the water side;
 //   closure: largest |sum of a cell's six outward face area vectors| / sum of their magnitudes.
+// The maxima sit at isolated cells (the pole wedges, knife-edge stems and keels, the waterline
+// corner of a heeled hull); the 95th percentiles say how the bulk of the grid is. For the wall
+// it is taken off the two pole rings i = 0 and ni - 1 (wedge faces that meet the pole line at
+// ~45 degrees by construction) and off the `waterlineBand` girth cells next to each waterline,
+// where the lines turn from the free-surface sheet's direction to the normal (the sheet meets
+// the hull at the local flare angle, far from 90 degrees on flat yacht ends).
 struct GridQuality {
     std::size_t cells = 0;
     double minVolume = 0.0;
     double maxVolume = 0.0;
     double maxSkew_deg = 0.0;
     double meanSkew_deg = 0.0;
+    double p95Skew_deg = 0.0;
     double maxAspect = 0.0;
     double maxWallNonOrthogonality_deg = 0.0;
     double meanWallNonOrthogonality_deg = 0.0;
+    double p95WallNonOrthogonality_deg = 0.0;
     double maxClosure = 0.0;
     double totalVolume = 0.0;
 };
-GridQuality measureGridQuality(const OOGrid& grid);
+GridQuality measureGridQuality(const OOGrid& grid, int waterlineBand = 3);
 
 // VTK XML structured grid (.vts, ASCII), with the cell volumes as cell data. Throws
 // std::runtime_error naming the path if it cannot be written.
