@@ -27,7 +27,9 @@ target_sources(sailtank_app PRIVATE
   cli/EquilibriumCommand.cpp
   cli/ExportHullCommand.cpp
   cli/UpgradeCommand.cpp
-  cli/RunCommand.cpp)
+  cli/RunCommand.cpp
+  cli/GridCommand.cpp
+  cli/RenderCommand.cpp)
 
 add_executable(sailtank-cli cli_main.cpp)
 target_link_libraries(sailtank-cli PRIVATE sailtank_app)

@@ -5,8 +5,8 @@ namespace sailtank::cli {
 const std::vector<const Command*>& commandTable() {
     static const std::vector<const Command*> table = {&validateCommand(), &hydrostaticsCommand(),
                                                       &equilibriumCommand(), &exportHullCommand(),
-                                                      &upgradeCommand(),
-                                                      &runCommand()};
+                                                      &upgradeCommand(), &runCommand(),
+                                                      &gridCommand(), &renderCommand()};
     return table;
 }
 

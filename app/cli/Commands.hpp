@@ -13,6 +13,8 @@ const Command& equilibriumCommand();
 const Command& exportHullCommand();
 const Command& upgradeCommand();
 const Command& runCommand();
+const Command& gridCommand();
+const Command& renderCommand();
 
 const std::vector<const Command*>& commandTable();
 

@@ -4,7 +4,7 @@ sailtank_add_test(test_app_session SOURCES test_session_file.cpp test_session_ya
                   LIBS sailtank_app LABELS app)
 
 # These run the real sailtank-cli binary.
-sailtank_add_test(test_app_cli SOURCES test_cli_bad_sessions.cpp test_cli_hull.cpp
+sailtank_add_test(test_app_cli SOURCES test_cli_bad_sessions.cpp test_cli_hull.cpp test_cli_grid_render.cpp
                   LIBS sailtank_app VTK::IOXML VTK::CommonDataModel LABELS app)
 target_compile_definitions(test_app_cli PRIVATE SAILTANK_CLI="$<TARGET_FILE:sailtank-cli>")
 add_dependencies(test_app_cli sailtank-cli)
