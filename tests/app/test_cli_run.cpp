@@ -164,35 +164,46 @@ TEST(CliRun, SigintWritesTheStateAndTheResumedRunMatches) {
     EXPECT_EQ(a.lines, b.lines);
 }
 
-TEST(CliRun, CourseChangeCasesSettleOnTheNewHeading) {
-    for (const char* name : {"case1", "case2"}) {
-        const std::string session = kSessions + "iacc-course-change-" + name + ".json";
-        const auto dir = outDir(name);
-        // Settled within 7 s in the full 60 s runs (heading error 1e-7 deg at 60 s); 15 s here.
-        const CliResult r =
-            runCli("run '" + session + "' --duration 15 --out '" + dir.string() + "'");
-        ASSERT_EQ(r.exitCode, 0) << r.err;
-        const nlohmann::json s = readJson(dir / "summary.json");
-        const History h = readHistory(dir / "history.csv");
-        const auto speed = h.column("speed_mps"), heading = h.column("heading_deg");
-        const auto err = h.column("heading_error_deg"), rudder = h.column("rudder_deg");
-        const double vmin = *std::min_element(speed.begin(), speed.end());
-        const double vmax = *std::max_element(speed.begin(), speed.end());
-        double overshoot = 0.0;  // past the new heading (3 - 4 = -1 deg): a positive error
-        for (double e : err) overshoot = std::max(overshoot, e);
-        std::printf(
-            "%s: %zu steps, %.1f s (wall %.2f s); speed start %.3f kn, min %.3f, max %.3f, "
-            "end %.3f kn; heading %.3f -> %.4f deg (error %.4f deg, overshoot %.3f deg); "
-            "rudder end %.3f deg\n",
-            name, h.rows.size() - 1, s["time_s"].get<double>(), s["wall_s"].get<double>(),
-            speed.front() / 0.514444, vmin / 0.514444, vmax / 0.514444, speed.back() / 0.514444,
-            heading.front(), heading.back(), err.back(), overshoot, rudder.back());
-        EXPECT_LT(std::abs(err.back()), 0.1) << name;
-        EXPECT_LT(std::abs(s["heading_error_deg"].get<double>()), 0.1);
-        EXPECT_NEAR(heading.back(), -1.0, 0.1);
-        EXPECT_NEAR(s["time_s"].get<double>(), 15.0, 0.05);
+// The paper's course change (Fig. 15): 4 deg to starboard from heading 3 deg (the leeway) to
+// -1 deg. In full 60 s runs case1 (Gp' 3.75) stays within 0.1 deg of the new heading from 7.0 s
+// on, case2 (Gp' 1.88) from 18.8 s on (heading errors 1e-7 and 8e-5 deg at 60 s); the tests run
+// 15 s and 25 s of it.
+void courseChangeSettles(const std::string& name, double duration_s) {
+    const std::string session = kSessions + "iacc-course-change-" + name + ".json";
+    const auto dir = outDir(name);
+    const CliResult r = runCli("run '" + session + "' --duration " + std::to_string(duration_s) +
+                               " --out '" + dir.string() + "'");
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+    const nlohmann::json s = readJson(dir / "summary.json");
+    const History h = readHistory(dir / "history.csv");
+    const auto time = h.column("time_s"), speed = h.column("speed_mps");
+    const auto heading = h.column("heading_deg"), err = h.column("heading_error_deg");
+    const auto rudder = h.column("rudder_deg");
+    const double vmin = *std::min_element(speed.begin(), speed.end());
+    const double vmax = *std::max_element(speed.begin(), speed.end());
+    double overshoot = 0.0;  // past the new heading: a positive error
+    std::size_t last = 0;    // the last row off the new heading by 0.1 deg or more
+    for (std::size_t i = 0; i < err.size(); ++i) {
+        overshoot = std::max(overshoot, err[i]);
+        if (std::abs(err[i]) >= 0.1) last = i;
     }
+    const double kn = 1852.0 / 3600.0;
+    std::printf(
+        "%s: %zu steps, %.1f s (wall %.2f s); speed start %.3f kn, min %.3f, max %.3f, end %.3f "
+        "kn; speed at 5, 10 s: %.3f, %.3f kn; heading %.3f -> %.4f deg (error %.4f deg, "
+        "overshoot %.3f deg, within 0.1 deg from %.2f s); rudder end %.3f deg\n",
+        name.c_str(), h.rows.size() - 1, s["time_s"].get<double>(), s["wall_s"].get<double>(),
+        speed.front() / kn, vmin / kn, vmax / kn, speed.back() / kn,
+        speed[std::lround(5.0 / time[1])] / kn, speed[std::lround(10.0 / time[1])] / kn,
+        heading.front(), heading.back(), err.back(), overshoot, time[last + 1], rudder.back());
+    EXPECT_LT(std::abs(err.back()), 0.1) << name;
+    EXPECT_LT(std::abs(s["heading_error_deg"].get<double>()), 0.1);
+    EXPECT_NEAR(heading.back(), -1.0, 0.1);
+    EXPECT_NEAR(s["time_s"].get<double>(), duration_s, 0.05);
 }
+
+TEST(CliRun, CourseChangeCase1SettlesOnTheNewHeading) { courseChangeSettles("case1", 15.0); }
+TEST(CliRun, CourseChangeCase2SettlesOnTheNewHeading) { courseChangeSettles("case2", 25.0); }
 
 TEST(CliRun, CfdSourceAndBareHullAreClearErrors) {
     const auto dir = outDir("errors");
