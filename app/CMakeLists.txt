@@ -16,6 +16,9 @@ target_sources(sailtank_app PRIVATE
   SessionFile.cpp
   SessionHull.cpp
   HullExport.cpp
+  SessionGrid.cpp
+  SessionYacht.cpp
+  SessionRestart.cpp
   cli/CommandLine.cpp
   cli/CommandTable.cpp
   cli/SessionArguments.cpp
@@ -23,7 +26,10 @@ target_sources(sailtank_app PRIVATE
   cli/HydrostaticsCommand.cpp
   cli/EquilibriumCommand.cpp
   cli/ExportHullCommand.cpp
-  cli/UpgradeCommand.cpp)
+  cli/UpgradeCommand.cpp
+  cli/RunCommand.cpp
+  cli/GridCommand.cpp
+  cli/RenderCommand.cpp)
 
 add_executable(sailtank-cli cli_main.cpp)
 target_link_libraries(sailtank-cli PRIVATE sailtank_app)
