@@ -289,7 +289,7 @@ Procedure sessionProcedure(const Session& s, const std::filesystem::path& file) 
             phase.autopilotEngaged = true;
             phase.gains = sessionAutopilotGains(s);
             phase.targetHeading_rad =
-                degToRad(startAttitude(s).leeway_deg + s.autopilot->target_heading_deg);
+                sessionReferenceHeading(s) + degToRad(s.autopilot->target_heading_deg);
         }
         procedure.phases.push_back(phase);
     }
@@ -302,6 +302,13 @@ double sessionTimeStep(const Session& s) {
     const ReferenceScales sc = sessionScales(s);
     const int ni = sessionGridDimensions(s.numerics).ni;
     return ts.value * (sc.length_m / ni) / sc.speed_mps;
+}
+
+double sessionReferenceHeading(const Session& s) { return degToRad(startAttitude(s).leeway_deg); }
+
+long sessionLastStep(const Session& s, double dt) {
+    if (s.procedure.duration_s) return std::lround(*s.procedure.duration_s / dt);
+    return s.numerics.max_steps;
 }
 
 YachtModel sessionYachtModel(const Session& s, const std::filesystem::path& file) {

@@ -33,6 +33,11 @@ Procedure sessionProcedure(const Session& session, const std::filesystem::path& 
 // The time step in seconds: time_step_s as given, or the Courant number times the lengthwise
 // cell size L / ni over U.
 double sessionTimeStep(const Session& session);
+// The heading [rad] the session's autopilot target is relative to: the initial heading.
+double sessionReferenceHeading(const Session& session);
+// The step a run of the session ends at with time step dt: the procedure's duration_s if given,
+// else numerics.max_steps.
+long sessionLastStep(const Session& session, double dt);
 
 YachtModel sessionYachtModel(const Session& session, const std::filesystem::path& file);
 // The state at t = 0: the hull at its session attitude (upright and straight ahead when the

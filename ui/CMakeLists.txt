@@ -55,7 +55,8 @@ add_library(sailtank_ui STATIC
   MainWindow.cpp MainWindow.hpp
   widgets/SessionForm.cpp widgets/SessionForm.hpp
   widgets/TankView.cpp widgets/TankView.hpp
-  widgets/TimeHistoryPlot.cpp widgets/TimeHistoryPlot.hpp)
+  widgets/TimeHistoryPlot.cpp widgets/TimeHistoryPlot.hpp
+  run/YachtSimulation.cpp run/YachtSimulation.hpp)
 target_include_directories(sailtank_ui PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
 target_link_libraries(sailtank_ui PUBLIC sailtank_app sailtank_scene sailtank_run Qt6::Widgets
   Qt6::OpenGLWidgets)

@@ -490,12 +490,12 @@ void MainWindow::run() {
         return;
     }
     if (!factory_) {
-        showError(tr("Cannot run"), tr("No flow solver is available in this build yet."));
+        showError(tr("Cannot run"), tr("No solver is connected to this window."));
         return;
     }
     SimulationRun simulation;
     try {
-        simulation = factory_(session_);
+        simulation = factory_(session_, file_);
     } catch (const std::exception& e) {
         showError(tr("Cannot run"), e.what());
         return;

@@ -25,8 +25,10 @@ class SessionForm;
 class TankView;
 class TimeHistoryPlot;
 
-// Makes a run from a session; throws (the message is shown) when it cannot.
-using SimulationFactory = std::function<SimulationRun(const Session&)>;
+// Makes a run from a session and its file (hull files are found relative to it); throws (the
+// message is shown) when it cannot.
+using SimulationFactory =
+    std::function<SimulationRun(const Session&, const std::filesystem::path& sessionFile)>;
 
 class MainWindow : public QMainWindow {
     Q_OBJECT

@@ -7,6 +7,7 @@
 
 #include "app/Version.hpp"
 #include "ui/MainWindow.hpp"
+#include "ui/run/YachtSimulation.hpp"
 #include "ui/widgets/SessionForm.hpp"
 #include "ui/widgets/TankView.hpp"
 
@@ -33,6 +34,7 @@ int main(int argc, char** argv) {
     parser.process(app);
 
     sailtank::MainWindow window;
+    window.setSimulationFactory(sailtank::yachtSimulation);
     window.show();
     if (!parser.positionalArguments().isEmpty())
         window.openSession(parser.positionalArguments().first(), true);

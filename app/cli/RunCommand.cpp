@@ -142,11 +142,11 @@ int runRun(const ParsedArguments& args, Streams& io) {
 
     // Where to stop: --steps (a total, counted from the start of the run), --duration, the
     // session's duration, or its max_steps.
-    long lastStep = session.numerics.max_steps;
+    long lastStep = sessionLastStep(session, dt);
     if (const auto n = args.integer("--steps", 1, 1000000000))
         lastStep = *n;
-    else if (const auto d = args.number("--duration"); d || session.procedure.duration_s)
-        lastStep = std::lround(d.value_or(session.procedure.duration_s.value_or(0.0)) / dt);
+    else if (const auto d = args.number("--duration"))
+        lastStep = std::lround(*d / dt);
     const std::optional<int> stopAfter = args.integer("--stop-after-steps", 0, 1000000000);
 
     std::filesystem::create_directories(out);

@@ -19,3 +19,8 @@ add_test(NAME ui.MainWindow
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/run_under_xvfb.sh $<TARGET_FILE:test_ui_main_window>)
 set_tests_properties(ui.MainWindow PROPERTIES LABELS ui TIMEOUT 120
   ENVIRONMENT "QT_QPA_PLATFORM=xcb")
+
+sailtank_add_test(test_ui_yacht_simulation
+  SOURCES test_yacht_simulation.cpp
+  LIBS sailtank_ui
+  LABELS ui)

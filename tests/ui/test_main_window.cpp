@@ -275,7 +275,7 @@ private slots:
         auto gainSeen = std::make_shared<std::atomic<double>>(0.0);
         // Step 25 waits for the gate, so that Pause is pressed while the run is surely going.
         auto gate = std::make_shared<std::atomic<bool>>(false);
-        w.setSimulationFactory([gainSeen, gate](const Session& s) {
+        w.setSimulationFactory([gainSeen, gate](const Session& s, const std::filesystem::path&) {
             SimulationRun run;
             auto k = std::make_shared<long>(0);
             const double heel0 = s.hull.attitude.heel_deg;
