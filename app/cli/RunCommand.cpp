@@ -126,6 +126,7 @@ int runRun(const ParsedArguments& args, Streams& io) {
     YachtState state = initialYachtState(session);
     double dt = sessionTimeStep(session);
     const auto resume = args.text("--resume");
+    std::optional<long> resumedLastStep;
     if (resume) {
         const LoadedSession restart = loadSession(*resume);
         for (const std::string& w : restart.warnings) io.err << w << "\n";
@@ -137,6 +138,9 @@ int runRun(const ParsedArguments& args, Streams& io) {
                                "the restart state of " + file.string() +
                                    " (this file was written for another session)");
         state = yachtStateFromRestart(*restart.session.restart, *resume);
+        const auto& section = *restart.session.restart;
+        if (section.contains("last_step") && section["last_step"].is_number_integer())
+            resumedLastStep = section["last_step"].get<long>();
         dt = restartTimeStep(*restart.session.restart, *resume);
     }
 
@@ -147,6 +151,9 @@ int runRun(const ParsedArguments& args, Streams& io) {
         lastStep = *n;
     else if (const auto d = args.number("--duration"); d || session.procedure.duration_s)
         lastStep = std::lround(d.value_or(session.procedure.duration_s.value_or(0.0)) / dt);
+    // A resumed run goes on to where the interrupted one was going unless told otherwise.
+    if (resumedLastStep && !args.flag("--steps") && !args.flag("--duration"))
+        lastStep = *resumedLastStep;
     const std::optional<int> stopAfter = args.integer("--stop-after-steps", 0, 1000000000);
 
     std::filesystem::create_directories(out);
@@ -184,6 +191,7 @@ int runRun(const ParsedArguments& args, Streams& io) {
     if (interrupted) {
         Session restart = session;
         restart.restart = restartSection(state, dt);
+        (*restart.restart)["last_step"] = lastStep;
         saveSession(restart, out / "restart.json");
         io.err << "run: interrupted at step " << state.stepCount << " (t = " << state.body.time_s
                << " s); resume with: sailtank-cli run " << file.string() << " --out "

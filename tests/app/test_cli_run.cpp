@@ -102,7 +102,8 @@ TEST(CliRun, StoppedAndResumedRunMatchesTheUninterruptedOne) {
     const nlohmann::json stopped = readJson(parts / "restart.json");
     EXPECT_EQ(stopped["restart"]["yacht_state"]["step_count"], 17);
     EXPECT_EQ(readHistory(parts / "history.csv").rows.size(), 18u);  // t = 0 and 17 steps
-    r = runCli("run '" + session + "' --steps 40 --out '" + parts.string() + "' --resume '" +
+    // No --steps: the resumed run goes on to the interrupted one's last step (40).
+    r = runCli("run '" + session + "' --out '" + parts.string() + "' --resume '" +
                (parts / "restart.json").string() + "'");
     ASSERT_EQ(r.exitCode, 0) << r.err;
     const History a = readHistory(whole / "history.csv"), b = readHistory(parts / "history.csv");
