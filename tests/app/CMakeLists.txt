@@ -9,6 +9,6 @@ sailtank_add_test(test_app_cli SOURCES test_cli_bad_sessions.cpp test_cli_hull.c
 target_compile_definitions(test_app_cli PRIVATE SAILTANK_CLI="$<TARGET_FILE:sailtank-cli>")
 add_dependencies(test_app_cli sailtank-cli)
 
-sailtank_add_test(test_app_run SOURCES test_cli_run.cpp LIBS nlohmann_json::nlohmann_json LABELS app)
+sailtank_add_test(test_app_run SOURCES test_cli_run.cpp LIBS sailtank_app LABELS app)
 target_compile_definitions(test_app_run PRIVATE SAILTANK_CLI="$<TARGET_FILE:sailtank-cli>")
 add_dependencies(test_app_run sailtank-cli)

@@ -1,6 +1,7 @@
 // sailtank-cli run through the real binary: a run stopped (by --stop-after-steps and by a real
 // SIGINT) and resumed matches the uninterrupted run; the paper's course-change cases settle on
-// the new heading; the CFD source and a bare hull give clear errors.
+// the new heading; the forced roll follows its history with the righting moment of the hull's
+// GZ curve; the CFD source and a bare hull give clear errors.
 #include <fcntl.h>
 #include <gtest/gtest.h>
 #include <signal.h>
@@ -21,6 +22,9 @@
 #include <vector>
 
 #include "CliRunner.hpp"
+#include "app/SessionFile.hpp"
+#include "app/SessionHull.hpp"
+#include "solver/geometry/Hydrostatics.hpp"
 
 using sailtank::test::CliResult;
 using sailtank::test::runCli;
@@ -205,6 +209,49 @@ void courseChangeSettles(const std::string& name, double duration_s) {
 
 TEST(CliRun, CourseChangeCase1SettlesOnTheNewHeading) { courseChangeSettles("case1", 15.0); }
 TEST(CliRun, CourseChangeCase2SettlesOnTheNewHeading) { courseChangeSettles("case2", 25.0); }
+
+// Paper Fig. 13: rolled at 60 deg per 2 L/U with heave free, towed at Fn 0.35. The heel must
+// follow the forced history, the speed stay at U, and the hull's buoyancy moment about the CG be
+// the static righting moment m g GZ(heel) of the hull (the roll is slow: the heave follows).
+// They differ by the run's held trim (GZ frees it), its coarse buoyancy integration (41 x 81) and
+// the heave dynamics: 0.1 % at 10 deg growing to 3.5 % at 50 deg; 5 % allowed.
+TEST(CliRun, ForcedRollFollowsItsHistoryWithTheHullsRightingMoment) {
+    const std::string session = kSessions + "iacc-forced-roll.json";
+    const auto dir = outDir("forced-roll");
+    const CliResult r = runCli("run '" + session + "' --out '" + dir.string() + "'");
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+    const History h = readHistory(dir / "history.csv");
+    const auto time = h.column("time_s"), heel = h.column("heel_deg"),
+               speed = h.column("speed_mps");
+    const auto mx = h.column("hull_hydrostatic_Mx_nm");
+    double heelError = 0.0, speedError = 0.0;
+    const double u = 0.35 * std::sqrt(9.80665 * 17.8);
+    for (std::size_t i = 0; i < time.size(); ++i) {
+        heelError = std::max(heelError, std::abs(heel[i] - 60.0 * time[i] / 7.6986));
+        speedError = std::max(speedError, std::abs(speed[i] - u));
+    }
+    std::printf(
+        "forced roll: %zu rows to %.4f s, heel %.6f deg at the end; largest heel error "
+        "%.2e deg, speed error %.2e m/s\n",
+        time.size(), time.back(), heel.back(), heelError, speedError);
+    EXPECT_LT(heelError, 1e-6);
+    EXPECT_LT(speedError, 1e-6);
+    EXPECT_NEAR(time.back(), 7.6986, time[1]);
+
+    const sailtank::Session s = sailtank::loadSession(session).session;
+    const sailtank::HullSurface hull = sailtank::sessionHullSurface(s, session);
+    const sailtank::Hydrostatics hydrostatics(hull);  // refers to `hull`
+    std::printf("  heel   GZ static   -Mx/(m g) run   rel. difference\n");
+    for (int k = 1; k <= 5; ++k) {
+        const double target = 10.0 * k;
+        const std::size_t i = std::lround(target / 60.0 * (time.size() - 1));
+        const double gz =
+            hydrostatics.gzCurve({heel[i] * sailtank::kPi / 180.0}, s.mass.mass_kg, s.mass.cg_m)[0];
+        const double arm = -mx[i] / (s.mass.mass_kg * 9.80665);
+        std::printf("  %5.1f  %8.4f m  %8.4f m      %+.4f\n", heel[i], gz, arm, arm / gz - 1.0);
+        EXPECT_NEAR(arm / gz, 1.0, 0.05) << "heel " << heel[i];
+    }
+}
 
 TEST(CliRun, CfdSourceAndBareHullAreClearErrors) {
     const auto dir = outDir("errors");
