@@ -1,1 +1,1 @@
-target_sources(sailtank_solver PRIVATE Attitude.cpp)
+target_sources(sailtank_solver PRIVATE Attitude.cpp GaussLegendre.cpp)

@@ -1,73 +1,26 @@
 #include "solver/tank/MichellWaveResistance.hpp"
 
-#include <array>
 #include <cmath>
 #include <complex>
 #include <stdexcept>
 #include <vector>
 
 #include "solver/core/Attitude.hpp"
+#include "solver/core/GaussLegendre.hpp"
 
 namespace sailtank {
 
 namespace {
 
-// 8-point Gauss-Legendre rule on [-1, 1], nodes found by Newton iteration on P_8.
-struct GaussRule {
-    std::array<double, 8> node{}, weight{};
-    GaussRule() {
-        const int n = 8;
-        for (int m = 0; m < n; ++m) {
-            double x = std::cos(kPi * (m + 0.75) / (n + 0.5));
-            double dp = 0.0;
-            for (int it = 0; it < 100; ++it) {
-                double p0 = 1.0, p1 = x;
-                for (int k = 2; k <= n; ++k) {
-                    const double p2 = ((2 * k - 1) * x * p1 - (k - 1) * p0) / k;
-                    p0 = p1;
-                    p1 = p2;
-                }
-                dp = n * (x * p1 - p0) / (x * x - 1.0);
-                const double dx = p1 / dp;
-                x -= dx;
-                if (std::abs(dx) < 1e-16) break;
-            }
-            node[m] = x;
-            weight[m] = 2.0 / ((1.0 - x * x) * dp * dp);
-        }
-    }
-};
-
-const GaussRule& gauss() {
-    static const GaussRule rule;
-    return rule;
-}
-
-// Points and weights of a composite Gauss rule on [a, b] with `panels` equal panels.
-void compositeRule(double a, double b, int panels, std::vector<double>& x, std::vector<double>& w) {
-    const auto& g = gauss();
-    x.clear();
-    w.clear();
-    const double h = (b - a) / panels;
-    for (int p = 0; p < panels; ++p) {
-        const double mid = a + (p + 0.5) * h;
-        for (int m = 0; m < 8; ++m) {
-            x.push_back(mid + 0.5 * h * g.node[m]);
-            w.push_back(0.5 * h * g.weight[m]);
-        }
-    }
-}
-
 // Int_1^inf F(lambda) lambda^2 / sqrt(lambda^2 - 1) dlambda with lambda = cosh t, which removes
 // the inverse-square-root singularity at lambda = 1 (dlambda / sqrt(lambda^2 - 1) = dt).
 template <class F>
 double waveAngleIntegral(F&& amplitudeSquared, const MichellOptions& o) {
-    std::vector<double> t, w;
-    compositeRule(0.0, std::acosh(o.lambdaMax), o.lambdaPanels, t, w);
+    const QuadratureRule t = compositeGaussLegendre(0.0, std::acosh(o.lambdaMax), o.lambdaPanels, 8);
     double sum = 0.0;
-    for (std::size_t n = 0; n < t.size(); ++n) {
-        const double lambda = std::cosh(t[n]);
-        sum += w[n] * amplitudeSquared(lambda) * lambda * lambda;
+    for (std::size_t n = 0; n < t.node.size(); ++n) {
+        const double lambda = std::cosh(t.node[n]);
+        sum += t.weight[n] * amplitudeSquared(lambda) * lambda * lambda;
     }
     return sum;
 }
@@ -82,9 +35,9 @@ double michellWaveResistance(const ThinShip& hull, double speed, double rho,
                              const MichellOptions& o) {
     if (speed <= 0.0) throw std::invalid_argument("michellWaveResistance: speed must be > 0");
     const double k0 = o.gravity / (speed * speed);
-    std::vector<double> xs, wx, zs, wz;
-    compositeRule(hull.xAft, hull.xFore, o.xPanels, xs, wx);
-    compositeRule(-hull.draft, 0.0, o.zPanels, zs, wz);
+    const QuadratureRule along = compositeGaussLegendre(hull.xAft, hull.xFore, o.xPanels, 8);
+    const QuadratureRule down = compositeGaussLegendre(-hull.draft, 0.0, o.zPanels, 8);
+    const std::vector<double>&xs = along.node, &wx = along.weight, &zs = down.node, &wz = down.weight;
     std::vector<double> f(xs.size() * zs.size());
     for (std::size_t a = 0; a < zs.size(); ++a)
         for (std::size_t b = 0; b < xs.size(); ++b) f[a * xs.size() + b] = hull.halfBreadth(xs[b], zs[a]);

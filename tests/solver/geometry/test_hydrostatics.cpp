@@ -7,6 +7,7 @@
 #include <cstdio>
 
 #include "WigleyReference.hpp"
+#include "solver/core/GaussLegendre.hpp"
 #include "solver/core/Scales.hpp"
 #include "solver/geometry/Hydrostatics.hpp"
 
@@ -15,32 +16,10 @@ using sailtank::testing::WigleyReference;
 
 namespace {
 
-// Gauss-Legendre nodes and weights on [-1, 1] (Newton on the Legendre polynomial).
-void gaussLegendre(int n, std::vector<double>& x, std::vector<double>& w) {
-    x.resize(n);
-    w.resize(n);
-    for (int i = 0; i < n; ++i) {
-        double z = std::cos(kPi * (i + 0.75) / (n + 0.5)), dp = 0.0;
-        for (int it = 0; it < 100; ++it) {
-            double p0 = 1.0, p1 = z;
-            for (int k = 2; k <= n; ++k) {
-                const double p2 = ((2 * k - 1) * z * p1 - (k - 1) * p0) / k;
-                p0 = p1, p1 = p2;
-            }
-            dp = n * (z * p1 - p0) / (z * z - 1.0);
-            const double dz = p1 / dp;
-            z -= dz;
-            if (std::abs(dz) < 1e-16) break;
-        }
-        x[i] = z;
-        w[i] = 2.0 / ((1.0 - z * z) * dp * dp);
-    }
-}
-
 // Wetted surface of the Wigley below z = 0: 2 * integral of sqrt(1 + y_x^2 + y_z^2) dx dz.
 double wigleyWettedArea(const WigleyReference& r, int n) {
-    std::vector<double> gx, gw;
-    gaussLegendre(n, gx, gw);
+    const QuadratureRule g = gaussLegendre(n);
+    const std::vector<double>&gx = g.node, &gw = g.weight;
     double s = 0.0;
     for (int i = 0; i < n; ++i)
         for (int j = 0; j < n; ++j) {
