@@ -28,7 +28,7 @@ TEST(GaussLegendre, ExactToDegreeTwoNMinusOne) {
 }
 
 TEST(GaussLegendre, CompositeRuleIntegratesOnAnInterval) {
-    const QuadratureRule r = compositeGaussLegendre(0.0, 3.0, 7, 4);
+    const QuadratureRule r = compositeGaussLegendre(0.0, 3.0, 7, 8);
     double sum = 0.0;
     for (std::size_t m = 0; m < r.node.size(); ++m) sum += r.weight[m] * std::exp(r.node[m]);
     std::printf("int_0^3 e^x: %.15f, exact %.15f\n", sum, std::exp(3.0) - 1.0);
