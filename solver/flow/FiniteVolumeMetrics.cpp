@@ -20,6 +20,7 @@ FiniteVolumeMetrics::FiniteVolumeMetrics(const StructuredGrid& grid, const std::
     if (grid.volumes().size() != grid.cellCount())
         throw std::invalid_argument("FiniteVolumeMetrics: grid metrics not computed (computeMetrics)");
     const PaddedLayout& L = layout_;
+    const bool parallelWorth = L.cellCount() >= kParallelMinimum;
     const double nan = std::numeric_limits<double>::quiet_NaN();
     centres_.assign(L.count(), Vec3(nan, nan, nan));
     for (int k = 0; k < L.n(2); ++k)
@@ -45,7 +46,7 @@ FiniteVolumeMetrics::FiniteVolumeMetrics(const StructuredGrid& grid, const std::
         faceAlpha_[d].assign(grid.faceCount(d), Vec3::Zero());
         const int n0 = L.n(0) + (d == 0), n1 = L.n(1) + (d == 1), n2 = L.n(2) + (d == 2);
         const auto& areas = grid.faceAreas(d);
-#pragma omp parallel for collapse(2) schedule(static)
+#pragma omp parallel for collapse(2) schedule(static) if (parallelWorth)
         for (int k = 0; k < n2; ++k)
             for (int j = 0; j < n1; ++j)
                 for (int i = 0; i < n0; ++i) {
@@ -64,7 +65,7 @@ FiniteVolumeMetrics::FiniteVolumeMetrics(const StructuredGrid& grid, const std::
                                             std::to_string(d) + " (degenerate cells next to a face)");
     }
     cellMetric_.assign(grid.cellCount(), Mat3::Zero());
-#pragma omp parallel for collapse(2) schedule(static)
+#pragma omp parallel for collapse(2) schedule(static) if (parallelWorth)
     for (int k = 0; k < L.n(2); ++k)
         for (int j = 0; j < L.n(1); ++j)
             for (int i = 0; i < L.n(0); ++i) {
@@ -76,20 +77,12 @@ FiniteVolumeMetrics::FiniteVolumeMetrics(const StructuredGrid& grid, const std::
 }
 
 FiniteVolumeMetrics::FaceCells FiniteVolumeMetrics::faceCells(int d, int i, int j, int k) const {
-    const PaddedLayout& L = layout_;
-    std::array<int, 3> r{i, j, k};
-    std::array<int, 3> l = r;
-    l[d] -= 1;
     FaceCells fc;
-    fc.left = L(l);
-    fc.right = L(r);
+    fc.right = layout_(i, j, k);
+    fc.left = fc.right - layout_.stride(d);
     for (int t = 0; t < 2; ++t) {
-        const int e = (d + 1 + t) % 3;
-        auto shifted = [&](std::array<int, 3> c, int by) {
-            c[e] += by;
-            return L(c);
-        };
-        fc.tangential[t] = {shifted(r, 1), shifted(r, -1), shifted(l, 1), shifted(l, -1)};
+        const std::size_t se = layout_.stride((d + 1 + t) % 3);
+        fc.tangential[t] = {fc.right + se, fc.right - se, fc.left + se, fc.left - se};
     }
     return fc;
 }

@@ -16,6 +16,10 @@
 
 namespace sailtank {
 
+// Loops over fewer cells or faces than this run on one thread: starting threads would cost more
+// than they save (and on a loaded machine far more).
+constexpr std::size_t kParallelMinimum = 16384;
+
 // Indexing of a cell field with kGhost dummy layers on every side.
 class PaddedLayout {
 public:
@@ -29,6 +33,8 @@ public:
     std::size_t operator()(const std::array<int, 3>& c) const { return (*this)(c[0], c[1], c[2]); }
     std::size_t count() const { return stride2_ * std::size_t(n_[2] + 2 * kGhost); }
     int n(int d) const { return n_[d]; }
+    // Padded-index distance between neighbours along direction d.
+    std::size_t stride(int d) const { return d == 0 ? 1 : d == 1 ? stride1_ : stride2_; }
     std::size_t cellCount() const { return std::size_t(n_[0]) * n_[1] * n_[2]; }
     // Padded index of cell `c` in StructuredGrid::cellIndex order.
     std::size_t ofCell(std::size_t c) const {
@@ -73,8 +79,32 @@ template <class W, class V>
 class GhostMaps {
 public:
     std::vector<GhostLink<W, V>> links;
-    // Index into links of a padded dummy cell, -1 for interior cells and unused dummies.
-    std::vector<int> linkOf;
+    // The dummies a boundary condition decides (non-periodic face dummies): link index, side
+    // and interior cell, so refresh() can re-evaluate the condition at a new time.
+    struct FaceOrigin {
+        std::size_t link;
+        int d, side, a, b;
+        std::array<int, 3> cell;
+    };
+    std::vector<FaceOrigin> faceOrigins;
+
+    // Re-evaluate the boundary conditions' terms (same rule signature as buildGhostMaps).
+    template <class FaceRule>
+    void refresh(FaceRule&& faceRule) {
+        for (const FaceOrigin& o : faceOrigins) {
+            GhostLink<W, V> link;
+            link.ghost = links[o.link].ghost;
+            faceRule(o.d, o.side, o.cell, o.a, o.b, link);
+            links[o.link] = link;
+        }
+    }
+
+    // Index into links of every padded cell, -1 for interior cells and unused dummies.
+    std::vector<int> linkIndex(std::size_t paddedCount) const {
+        std::vector<int> of(paddedCount, -1);
+        for (std::size_t l = 0; l < links.size(); ++l) of[links[l].ghost] = int(l);
+        return of;
+    }
 
     template <class T>
     void apply(std::vector<T>& f) const {
@@ -95,11 +125,7 @@ template <class W, class V, class FaceRule, class PeriodicOffset>
 GhostMaps<W, V> buildGhostMaps(const PaddedLayout& L, const std::array<bool, 3>& periodic,
                                FaceRule&& faceRule, PeriodicOffset&& periodicOffset) {
     GhostMaps<W, V> maps;
-    maps.linkOf.assign(L.count(), -1);
-    auto add = [&](const GhostLink<W, V>& link) {
-        maps.linkOf[link.ghost] = int(maps.links.size());
-        maps.links.push_back(link);
-    };
+    auto add = [&](const GhostLink<W, V>& link) { maps.links.push_back(link); };
     for (int d = 0; d < 3; ++d) {
         const int e1 = (d + 1) % 3, e2 = (d + 2) % 3, n = L.n(d);
         for (int s = 0; s < 2; ++s)
@@ -121,6 +147,7 @@ GhostMaps<W, V> buildGhostMaps(const PaddedLayout& L, const std::array<bool, 3>&
                         } else {
                             src[d] = s == 0 ? 0 : n - 1;
                             faceRule(d, s, src, a, b, link);
+                            maps.faceOrigins.push_back({maps.links.size(), d, s, a, b, src});
                         }
                         add(link);
                     }

@@ -35,7 +35,8 @@ void cellGradient(const FiniteVolumeMetrics& m, const std::vector<double>& p, st
 template <class T>
 void faceBalance(const StructuredGrid& g, const std::array<std::vector<T>, 3>& q, std::vector<T>& cell) {
     cell.resize(g.cellCount());
-#pragma omp parallel for collapse(2) schedule(static)
+    const bool parallelWorth = g.cellCount() >= kParallelMinimum;
+#pragma omp parallel for collapse(2) schedule(static) if (parallelWorth)
     for (int k = 0; k < g.nk(); ++k)
         for (int j = 0; j < g.nj(); ++j)
             for (int i = 0; i < g.ni(); ++i)
@@ -52,7 +53,8 @@ void forEachFace(const FiniteVolumeMetrics& m, F&& visit) {
         const int n0 = m.n(0) + (d == 0), n1 = m.n(1) + (d == 1), n2 = m.n(2) + (d == 2);
         const int nd = m.n(d);
         const bool periodic = m.periodic(d);
-#pragma omp parallel for collapse(2) schedule(static)
+        const bool parallelWorth = std::size_t(n0) * n1 * n2 >= kParallelMinimum;
+#pragma omp parallel for collapse(2) schedule(static) if (parallelWorth)
         for (int k = 0; k < n2; ++k)
             for (int j = 0; j < n1; ++j)
                 for (int i = 0; i < n0; ++i) {

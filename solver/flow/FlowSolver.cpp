@@ -37,9 +37,21 @@ struct GridLevel {
     std::unique_ptr<StructuredGrid> grid;
     std::unique_ptr<FiniteVolumeMetrics> metrics;
     std::unique_ptr<PressureEquation> pressure;
+    // Dummy-cell maps of this grid, refreshed for the time and body motion of each use.
+    VelocityGhostMaps velocity;
+    PressureGhostMaps pressureGhosts;
+};
+
+// Work arrays kept between steps (no page faults on fresh memory every step).
+struct StepWorkspace {
+    std::vector<Vec3> u, us, uStar, uNew, increment, gridTransport, gradP;
+    std::vector<double> p, pNew, nt, source, courant, div;
+    FaceField w, nu, nuT, F;
+    FaceVectorField faceU, faceQ;
 };
 
 struct FlowSolver::Cache {
+    StepWorkspace work;
     std::vector<BoundaryPatch> patches;
     std::array<bool, 3> periodic{};
     std::array<std::array<std::vector<int>, 2>, 3> facePatch;  // patch of each boundary face
@@ -74,36 +86,44 @@ struct FlowSolver::Cache {
         return out;
     }
 
-    VelocityGhostMaps velocityMaps(const FiniteVolumeMetrics& m, double time, const std::vector<RigidBodyMotion>& bodies,
-                                   const FlowState& state) const {
-        const StructuredGrid& g = m.grid();
-        return buildGhostMaps<Mat3, Vec3>(
-            m.layout(), periodic,
-            [&](int d, int s, const std::array<int, 3>& cell, int a, int b, GhostLink<Mat3, Vec3>& link) {
-                const BoundaryFace f = face(g, d, s, a, b, time, bodies, state);
-                const VelocityGhost vg = patchAt(d, s, a, b, tangentialCount(g, d, 0)).condition->velocityGhost(f);
-                link.add(m.layout()(cell), vg.weight);
-                link.offset = vg.offset;
-            },
-            [](int, int, int, int) -> Vec3 { return Vec3::Zero(); });
+    // The boundary conditions' velocity dummies at `time` with body motion `bodies` (Eq. 5).
+    auto velocityRule(const FiniteVolumeMetrics& m, double time, const std::vector<RigidBodyMotion>& bodies,
+                      const FlowState& state) const {
+        return [&m, time, &bodies, &state, this](int d, int s, const std::array<int, 3>& cell, int a, int b,
+                                                 GhostLink<Mat3, Vec3>& link) {
+            const StructuredGrid& g = m.grid();
+            const BoundaryFace f = face(g, d, s, a, b, time, bodies, state);
+            const VelocityGhost vg = patchAt(d, s, a, b, tangentialCount(g, d, 0)).condition->velocityGhost(f);
+            link.add(m.layout()(cell), vg.weight);
+            link.offset = vg.offset;
+        };
     }
 
-    PressureGhostMaps pressureMaps(const FiniteVolumeMetrics& m, double time, const std::vector<RigidBodyMotion>& bodies,
-                                   const FlowState& state) const {
-        const StructuredGrid& g = m.grid();
-        const auto& L = m.layout();
-        return buildGhostMaps<double, double>(
-            L, periodic,
-            [&](int d, int s, const std::array<int, 3>& cell, int a, int b, GhostLink<double, double>& link) {
-                const BoundaryFace f = face(g, d, s, a, b, time, bodies, state);
-                std::array<int, 3> ghost = cell;
-                ghost[d] += s == 0 ? -1 : 1;
-                const double distance = (m.paddedCentres()[L(ghost)] - m.paddedCentres()[L(cell)]).dot(f.normal);
-                const PressureGhost pg =
-                    patchAt(d, s, a, b, tangentialCount(g, d, 0)).condition->pressureGhost(f, distance);
-                addPressureGhostTerms(m, d, s, cell, pg.weight, pg.offset, f.normal, link);
-            },
-            [](int, int, int, int) { return 0.0; });
+    // The pressure dummies (Eq. 8 on walls; prescribed values on pressure faces).
+    auto pressureRule(const FiniteVolumeMetrics& m, double time, const std::vector<RigidBodyMotion>& bodies,
+                      const FlowState& state) const {
+        return [&m, time, &bodies, &state, this](int d, int s, const std::array<int, 3>& cell, int a, int b,
+                                                 GhostLink<double, double>& link) {
+            const StructuredGrid& g = m.grid();
+            const auto& L = m.layout();
+            const BoundaryFace f = face(g, d, s, a, b, time, bodies, state);
+            std::array<int, 3> ghost = cell;
+            ghost[d] += s == 0 ? -1 : 1;
+            const double distance = (m.paddedCentres()[L(ghost)] - m.paddedCentres()[L(cell)]).dot(f.normal);
+            const PressureGhost pg = patchAt(d, s, a, b, tangentialCount(g, d, 0)).condition->pressureGhost(f, distance);
+            addPressureGhostTerms(m, d, s, cell, pg.weight, pg.offset, f.normal, link);
+        };
+    }
+
+    const VelocityGhostMaps& velocityMaps(GridLevel& level, double time, const std::vector<RigidBodyMotion>& bodies,
+                                          const FlowState& state) const {
+        level.velocity.refresh(velocityRule(*level.metrics, time, bodies, state));
+        return level.velocity;
+    }
+    const PressureGhostMaps& pressureMaps(GridLevel& level, double time, const std::vector<RigidBodyMotion>& bodies,
+                                          const FlowState& state) const {
+        level.pressureGhosts.refresh(pressureRule(*level.metrics, time, bodies, state));
+        return level.pressureGhosts;
     }
 
     // Eddy viscosity dummies: mirrored to zero at solid walls, copied elsewhere.
@@ -137,8 +157,14 @@ struct FlowSolver::Cache {
             const FaceFluxRule r = ruleOfFace(lg, d, i, j, k, boundary, &side);
             mask[d][lg.faceIndex(d, i, j, k)] = r == FaceFluxRule::Periodic || r == FaceFluxRule::PressureDriven;
         });
-        const auto maps = pressureMaps(*level.metrics, state.time, state.bodies, state);
-        level.pressure = std::make_unique<PressureEquation>(*level.metrics, maps, std::move(mask), !prescribedPressure);
+        level.velocity = buildGhostMaps<Mat3, Vec3>(level.metrics->layout(), periodic,
+                                                    velocityRule(*level.metrics, state.time, state.bodies, state),
+                                                    [](int, int, int, int) -> Vec3 { return Vec3::Zero(); });
+        level.pressureGhosts = buildGhostMaps<double, double>(level.metrics->layout(), periodic,
+                                                              pressureRule(*level.metrics, state.time, state.bodies, state),
+                                                              [](int, int, int, int) { return 0.0; });
+        level.pressure =
+            std::make_unique<PressureEquation>(*level.metrics, level.pressureGhosts, std::move(mask), !prescribedPressure);
         solver.setMatrix(level.pressure->matrix(), level.pressure->symmetric());
         return level;
     }
@@ -196,7 +222,8 @@ FlowState makeFlowState(const FlowModel& model, const StructuredGrid& grid, cons
 double FlowSolver::stableTimeStep(const FlowState& s) const {
     const StructuredGrid& g = s.grid;
     double dt = std::numeric_limits<double>::infinity();
-#pragma omp parallel for collapse(2) schedule(static) reduction(min : dt)
+    const bool parallelWorth = g.cellCount() >= kParallelMinimum;
+#pragma omp parallel for collapse(2) schedule(static) if (parallelWorth) reduction(min : dt)
     for (int k = 0; k < g.nk(); ++k)
         for (int j = 0; j < g.nj(); ++j)
             for (int i = 0; i < g.ni(); ++i) {
@@ -255,6 +282,7 @@ StepReport FlowSolver::step(FlowState& state, double dt, const GridMotion& next)
 StepReport FlowSolver::advance(FlowState& s, double dt, const GridMotion* next) {
     Cache& c = *cache_;
     const std::size_t N = s.grid.cellCount();
+    const bool parallelWorth = N >= kParallelMinimum;
     if (s.grid.ni() != model_.ni || s.grid.nj() != model_.nj || s.grid.nk() != model_.nk || s.velocity.size() != N ||
         s.pressure.size() != N || s.eddyViscosity.size() != N)
         throw std::invalid_argument("FlowSolver::step: state sizes differ from the FlowModel grid");
@@ -270,7 +298,7 @@ StepReport FlowSolver::advance(FlowState& s, double dt, const GridMotion* next) 
     if (!c.current.grid || !sameNodes(*c.current.grid, s.grid)) c.current = c.makeLevel(s.grid, s, *pressureSolver_);
     GridLevel nextLevel;
     if (next) nextLevel = c.makeLevel(next->grid, s, *pressureSolver_);
-    const GridLevel& L1 = next ? nextLevel : c.current;
+    GridLevel& L1 = next ? nextLevel : c.current;
     const FiniteVolumeMetrics& mn = *c.current.metrics;
     const FiniteVolumeMetrics& m1 = *L1.metrics;
     const StructuredGrid& gn = *c.current.grid;
@@ -279,61 +307,76 @@ StepReport FlowSolver::advance(FlowState& s, double dt, const GridMotion* next) 
     const double t1 = s.time + dt;
     const PaddedLayout& L = mn.layout();
 
-    auto padded = [&](const auto& field, auto fillValue) {
-        std::vector<std::decay_t<decltype(field[0])>> out(L.count(), fillValue);
-#pragma omp parallel for collapse(2) schedule(static)
+    StepWorkspace& ws = c.work;
+    auto padded = [&](const auto& field, auto& out, auto fillValue) {
+        out.assign(L.count(), fillValue);
+#pragma omp parallel for collapse(2) schedule(static) if (parallelWorth)
         for (int k = 0; k < gn.nk(); ++k)
             for (int j = 0; j < gn.nj(); ++j)
                 for (int i = 0; i < gn.ni(); ++i) out[L(i, j, k)] = field[gn.cellIndex(i, j, k)];
-        return out;
+    };
+    auto faceSized = [&](auto& field, auto value) {
+        for (int d = 0; d < 3; ++d) field[d].resize(gn.faceCount(d), value);
     };
 
     // --- Momentum predictor (Eqs. 1, 3) on grid n: relative flux (u - v).S with the grid
     // motion as swept volumes (Rosenfeld & Kwak), so V^{n+1} u* = V^n u^n + dt R.
     FaceField swept;
     if (next) swept = sweptVolumes(gn, g1);
-    FaceField w = s.faceFlux;
+    FaceField& w = ws.w;
+    w = s.faceFlux;
     if (next)
         for (int d = 0; d < 3; ++d)
             for (std::size_t f = 0; f < w[d].size(); ++f) w[d][f] -= swept[d][f] / dt;
 
-    std::vector<Vec3> u = padded(s.velocity, Vec3::Zero().eval());
-    c.velocityMaps(mn, s.time, s.bodies, s).apply(u);
+    std::vector<Vec3>& u = ws.u;
+    padded(s.velocity, u, Vec3::Zero().eval());
+    c.velocityMaps(c.current, s.time, s.bodies, s).apply(u);
 
-    FaceField nu = makeFaceField(gn), nuT;
+    FaceField& nu = ws.nu;
+    FaceField& nuT = ws.nuT;
+    faceSized(nu, 0.0);
     const bool turbulent = std::any_of(s.eddyViscosity.begin(), s.eddyViscosity.end(), [](double v) { return v != 0.0; });
     if (turbulent) {
-        std::vector<double> nt = padded(s.eddyViscosity, 0.0);
-        c.eddyViscosityMaps(mn).apply(nt);
-        nuT = makeFaceField(gn);
+        padded(s.eddyViscosity, ws.nt, 0.0);
+        c.eddyViscosityMaps(mn).apply(ws.nt);
+        faceSized(nuT, 0.0);
         forEachFace(mn, [&](int d, int i, int j, int k, bool) {
             const auto fc = mn.faceCells(d, i, j, k);
-            nuT[d][gn.faceIndex(d, i, j, k)] = 0.5 * (nt[fc.left] + nt[fc.right]);
+            nuT[d][gn.faceIndex(d, i, j, k)] = 0.5 * (ws.nt[fc.left] + ws.nt[fc.right]);
         });
     }
     for (int d = 0; d < 3; ++d)
         for (std::size_t f = 0; f < nu[d].size(); ++f) nu[d][f] = 1.0 / model_.reynolds + (turbulent ? nuT[d][f] : 0.0);
 
-    FaceVectorField faceU = makeFaceVectorField(gn), faceQ = makeFaceVectorField(gn);
+    FaceVectorField& faceU = ws.faceU;
+    FaceVectorField& faceQ = ws.faceQ;
+    faceSized(faceU, Vec3::Zero().eval());
+    faceSized(faceQ, Vec3::Zero().eval());
     upwindFaceValues(mn, u, w, model_.scheme.upwindDissipation, faceU);
     viscousFluxes(mn, u, nu, turbulent ? &nuT : nullptr, faceQ);
-    for (int d = 0; d < 3; ++d)
-#pragma omp parallel for schedule(static)
-        for (std::size_t f = 0; f < faceQ[d].size(); ++f) faceQ[d][f] -= faceU[d][f] * s.faceFlux[d][f];
-    std::vector<Vec3> increment;  // convection + diffusion per unit time, volume-integrated
+    for (int d = 0; d < 3; ++d) {
+        const std::size_t nf = faceQ[d].size();
+#pragma omp parallel for schedule(static) if (parallelWorth)
+        for (std::size_t f = 0; f < nf; ++f) faceQ[d][f] -= faceU[d][f] * s.faceFlux[d][f];
+    }
+    std::vector<Vec3>& increment = ws.increment;  // convection + diffusion per unit time, volume-integrated
     faceBalance(gn, faceQ, increment);
-    std::vector<Vec3> gridTransport;
+    std::vector<Vec3>& gridTransport = ws.gridTransport;
     if (next) {
-        for (int d = 0; d < 3; ++d)
-#pragma omp parallel for schedule(static)
-            for (std::size_t f = 0; f < faceQ[d].size(); ++f) faceQ[d][f] = faceU[d][f] * (swept[d][f] / dt);
+        for (int d = 0; d < 3; ++d) {
+            const std::size_t nf = faceQ[d].size();
+#pragma omp parallel for schedule(static) if (parallelWorth)
+            for (std::size_t f = 0; f < nf; ++f) faceQ[d][f] = faceU[d][f] * (swept[d][f] / dt);
+        }
         faceBalance(gn, faceQ, gridTransport);
     }
     const bool ab2 = model_.scheme.timeScheme == TimeScheme::AdamsBashforth2 && s.previousIncrement.size() == N &&
                      s.previousTimeStep > 0.0;
     const double r = ab2 ? dt / s.previousTimeStep : 0.0;
-    std::vector<Vec3> uStar(N);
-#pragma omp parallel for schedule(static)
+    std::vector<Vec3>& uStar = ws.uStar;
+    uStar.resize(N);
+#pragma omp parallel for schedule(static) if (parallelWorth)
     for (std::size_t q = 0; q < N; ++q) {
         Vec3 R = ab2 ? Vec3((1.0 + 0.5 * r) * increment[q] - 0.5 * r * s.previousIncrement[q]) : increment[q];
         if (next) R += gridTransport[q];
@@ -341,13 +384,19 @@ StepReport FlowSolver::advance(FlowState& s, double dt, const GridMotion* next) 
     }
 
     // --- Face fluxes of u* on grid n+1 (momentum interpolation; boundary rules).
-    std::vector<Vec3> us = padded(uStar, Vec3::Zero().eval());
-    c.velocityMaps(m1, t1, bodies1, s).apply(us);
-    FaceField F = makeFaceField(g1);
+    std::vector<Vec3>& us = ws.us;
+    padded(uStar, us, Vec3::Zero().eval());
+    c.velocityMaps(L1, t1, bodies1, s).apply(us);
+    FaceField& F = ws.F;
+    faceSized(F, 0.0);
     forEachFace(m1, [&](int d, int i, int j, int k, bool boundary) {
         const std::size_t f = g1.faceIndex(d, i, j, k);
-        const auto fc = m1.faceCells(d, i, j, k);
+        const std::size_t right = L(i, j, k), left = right - L.stride(d);
         const Vec3& S = g1.faceAreas(d)[f];
+        if (!boundary) {
+            F[d][f] = 0.5 * (us[left] + us[right]).dot(S);
+            return;
+        }
         int side = 0;
         const FaceFluxRule rule = c.ruleOfFace(g1, d, i, j, k, boundary, &side);
         if (rule == FaceFluxRule::Prescribed) {
@@ -357,9 +406,9 @@ StepReport FlowSolver::advance(FlowState& s, double dt, const GridMotion* next) 
             const double out = c.patchAt(d, side, a, b, tangentialCount(g1, d, 0)).condition->prescribedFlux(bf);
             F[d][f] = side == 0 ? -out : out;
         } else if (rule == FaceFluxRule::Extrapolated) {
-            F[d][f] = us[side == 0 ? fc.right : fc.left].dot(S);
+            F[d][f] = us[side == 0 ? right : left].dot(S);
         } else {
-            F[d][f] = 0.5 * (us[fc.left] + us[fc.right]).dot(S);
+            F[d][f] = 0.5 * (us[left] + us[right]).dot(S);
         }
     });
     // Global mass balance through outflow faces when no pressure is prescribed.
@@ -395,7 +444,7 @@ StepReport FlowSolver::advance(FlowState& s, double dt, const GridMotion* next) 
     }
 
     // --- Pressure equation and projection.
-    std::vector<double> source;
+    std::vector<double>& source = ws.source;
     faceBalance(g1, F, source);
     StepReport report;
     report.timeStep = dt;
@@ -403,75 +452,66 @@ StepReport FlowSolver::advance(FlowState& s, double dt, const GridMotion* next) 
         report.predictedDivergence = std::max(report.predictedDivergence, std::abs(source[q]) / g1.volumes()[q]);
         source[q] /= dt;
     }
-    std::vector<double> p = padded(s.pressure, 0.0);
-    const PressureGhostMaps pMaps = c.pressureMaps(m1, t1, bodies1, s);
+    std::vector<double>& p = ws.p;
+    padded(s.pressure, p, 0.0);
+    const PressureGhostMaps& pMaps = c.pressureMaps(L1, t1, bodies1, s);
     report.pressure = L1.pressure->solve(source, pMaps, *pressureSolver_, p);
     forEachFace(m1, [&](int d, int i, int j, int k, bool) {
         const std::size_t f = g1.faceIndex(d, i, j, k);
         if (L1.pressure->inMatrix(d, f)) F[d][f] -= dt * L1.pressure->faceGradientFlux(d, i, j, k, p);
     });
-    std::vector<Vec3> gradP;
+    std::vector<Vec3>& gradP = ws.gradP;
     cellGradient(m1, p, gradP);
-    std::vector<Vec3> uNew(N);
-    std::vector<double> pNew(N);
-#pragma omp parallel for collapse(2) schedule(static)
+    std::vector<Vec3>& uNew = ws.uNew;
+    std::vector<double>& pNew = ws.pNew;
+    std::vector<double>& courant = ws.courant;  // dt sum_f |F_f - dV_f/dt| / (2 V)
+    uNew.resize(N);
+    pNew.resize(N);
+    courant.resize(N);
+#pragma omp parallel for collapse(2) schedule(static) if (parallelWorth)
     for (int k = 0; k < g1.nk(); ++k)
         for (int j = 0; j < g1.nj(); ++j)
             for (int i = 0; i < g1.ni(); ++i) {
                 const std::size_t q = g1.cellIndex(i, j, k);
                 uNew[q] = uStar[q] - dt * gradP[q];
                 pNew[q] = p[L(i, j, k)];
+                double total = 0.0;
+                for (int d = 0; d < 3; ++d)
+                    for (int e = 0; e < 2; ++e) {
+                        std::array<int, 3> at{i, j, k};
+                        at[d] += e;
+                        const std::size_t f = g1.faceIndex(d, at[0], at[1], at[2]);
+                        total += std::abs(F[d][f] - (next ? swept[d][f] / dt : 0.0));
+                    }
+                courant[q] = dt * total / (2.0 * g1.volumes()[q]);
             }
 
     // --- Blow-up check before anything is committed: first offending cell in index order.
-    std::vector<double> absFluxSum;
-    {
-        FaceField a = F;
-        for (int d = 0; d < 3; ++d)
-            for (std::size_t f = 0; f < a[d].size(); ++f) a[d][f] = 0.0;
-        // |F - dV/dt| summed over each cell's faces.
-        std::vector<double> sum(N, 0.0);
-#pragma omp parallel for collapse(2) schedule(static)
-        for (int k = 0; k < g1.nk(); ++k)
-            for (int j = 0; j < g1.nj(); ++j)
-                for (int i = 0; i < g1.ni(); ++i) {
-                    double total = 0.0;
-                    for (int d = 0; d < 3; ++d)
-                        for (int e = 0; e < 2; ++e) {
-                            std::array<int, 3> q{i, j, k};
-                            q[d] += e;
-                            const std::size_t f = g1.faceIndex(d, q[0], q[1], q[2]);
-                            total += std::abs(F[d][f] - (next ? swept[d][f] / dt : 0.0));
-                        }
-                    sum[g1.cellIndex(i, j, k)] = dt * total / (2.0 * g1.volumes()[g1.cellIndex(i, j, k)]);
-                }
-        absFluxSum = std::move(sum);
-    }
-    std::vector<double> div;
+    std::vector<double>& div = ws.div;
     faceBalance(g1, F, div);
     long bad = long(N);
-#pragma omp parallel for schedule(static) reduction(min : bad)
+#pragma omp parallel for schedule(static) reduction(min : bad) if (parallelWorth)
     for (long q = 0; q < long(N); ++q)
         if (!uNew[std::size_t(q)].allFinite() || !std::isfinite(pNew[std::size_t(q)]) ||
-            !(absFluxSum[std::size_t(q)] <= model_.scheme.blowUpCourant))
+            !(courant[std::size_t(q)] <= model_.scheme.blowUpCourant))
             bad = std::min(bad, q);
     if (bad < long(N)) {
         const std::size_t q = std::size_t(bad);
         const GridIndex at{int(q % g1.ni()), int((q / g1.ni()) % g1.nj()), int(q / (std::size_t(g1.ni()) * g1.nj()))};
         if (!uNew[q].allFinite()) throw FlowBlowUp(s.step + 1, at, "velocity", uNew[q].norm());
         if (!std::isfinite(pNew[q])) throw FlowBlowUp(s.step + 1, at, "pressure", pNew[q]);
-        throw FlowBlowUp(s.step + 1, at, "Courant number", absFluxSum[q]);
+        throw FlowBlowUp(s.step + 1, at, "Courant number", courant[q]);
     }
     for (std::size_t q = 0; q < N; ++q) {
-        report.maxCourant = std::max(report.maxCourant, absFluxSum[q]);
+        report.maxCourant = std::max(report.maxCourant, courant[q]);
         report.maxDivergence = std::max(report.maxDivergence, std::abs(div[q]) / g1.volumes()[q]);
     }
 
-    // --- Commit.
-    s.velocity = std::move(uNew);
-    s.pressure = std::move(pNew);
-    s.faceFlux = std::move(F);
-    s.previousIncrement = std::move(increment);
+    // --- Commit (swap: the old arrays become next step's work arrays).
+    s.velocity.swap(uNew);
+    s.pressure.swap(pNew);
+    s.faceFlux.swap(F);
+    s.previousIncrement.swap(increment);
     s.previousTimeStep = dt;
     s.time = t1;
     ++s.step;

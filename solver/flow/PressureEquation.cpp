@@ -25,16 +25,16 @@ void visitRow(const FiniteVolumeMetrics& m, const std::array<std::vector<char>, 
 
 // Replace a dummy cell by the interior cells of its map (weights only).
 template <class Emit>
-void expandTerm(const PressureGhostMaps& maps, const std::vector<int>& cellOf, std::size_t cell, double c,
-                Emit&& emit) {
+void expandTerm(const PressureGhostMaps& maps, const std::vector<int>& linkOf, const std::vector<int>& cellOf,
+                std::size_t cell, double c, Emit&& emit) {
     if (cellOf[cell] >= 0) {
         emit(cellOf[cell], c);
         return;
     }
-    const int l = maps.linkOf[cell];
+    const int l = linkOf[cell];
     if (l < 0) throw std::logic_error("PressureEquation: stencil reaches an undefined dummy cell");
     const auto& link = maps.links[std::size_t(l)];
-    for (int n = 0; n < link.count; ++n) expandTerm(maps, cellOf, link.source[n], c * link.weight[n], emit);
+    for (int n = 0; n < link.count; ++n) expandTerm(maps, linkOf, cellOf, link.source[n], c * link.weight[n], emit);
 }
 
 }  // namespace
@@ -99,10 +99,12 @@ PressureEquation::PressureEquation(const FiniteVolumeMetrics& m, const PressureG
     const auto& g = m.grid();
     const auto& L = m.layout();
     const int n = int(g.cellCount());
+    const bool parallelWorth = g.cellCount() >= kParallelMinimum;
     std::vector<int> cellOf(L.count(), -1);
     for (int k = 0; k < g.nk(); ++k)
         for (int j = 0; j < g.nj(); ++j)
             for (int i = 0; i < g.ni(); ++i) cellOf[L(i, j, k)] = int(g.cellIndex(i, j, k));
+    const std::vector<int> linkOf = ghosts.linkIndex(L.count());
 
     // Two passes (count, fill) so that rows are built in parallel without a triplet list.
     std::vector<int> outer(std::size_t(n) + 1, 0);
@@ -114,7 +116,7 @@ PressureEquation::PressureEquation(const FiniteVolumeMetrics& m, const PressureG
             inner.resize(std::size_t(outer[std::size_t(n)]));
             values.resize(inner.size());
         }
-#pragma omp parallel
+#pragma omp parallel if (parallelWorth)
         {
             std::vector<std::pair<int, double>> row;
 #pragma omp for collapse(2) schedule(static)
@@ -127,7 +129,7 @@ PressureEquation::PressureEquation(const FiniteVolumeMetrics& m, const PressureG
                             row.emplace_back(0, 1.0);
                         } else {
                             visitRow(m, inMatrix_, i, j, k, [&](std::size_t cell, double c) {
-                                expandTerm(ghosts, cellOf, cell, -c, [&](int col, double v) {
+                                expandTerm(ghosts, linkOf, cellOf, cell, -c, [&](int col, double v) {
                                     if (!(pinned_ && col == 0)) row.emplace_back(col, v);
                                 });
                             });
@@ -170,17 +172,21 @@ PressureSolveReport PressureEquation::solve(const std::vector<double>& source, c
                                             PressureSolver& solver, std::vector<double>& p) const {
     const auto& g = m_->grid();
     const auto& L = m_->layout();
-    // The dummies' offsets: the operator applied to zero interior values.
+    // The dummies' offsets: the operator applied to zero interior values (only cells next to
+    // the boundary reach dummies).
     std::vector<double> zero(L.count(), 0.0);
+    const bool parallelWorth = g.cellCount() >= kParallelMinimum;
     ghosts.apply(zero);
     Eigen::VectorXd b(Eigen::Index(g.cellCount())), x(Eigen::Index(g.cellCount()));
-#pragma omp parallel for collapse(2) schedule(static)
+#pragma omp parallel for collapse(2) schedule(static) if (parallelWorth)
     for (int k = 0; k < g.nk(); ++k)
         for (int j = 0; j < g.nj(); ++j)
             for (int i = 0; i < g.ni(); ++i) {
                 const std::size_t c = g.cellIndex(i, j, k);
                 double constant = 0.0;
-                visitRow(*m_, inMatrix_, i, j, k, [&](std::size_t cell, double coef) { constant += coef * zero[cell]; });
+                const bool nearBoundary = i == 0 || j == 0 || k == 0 || i == g.ni() - 1 || j == g.nj() - 1 || k == g.nk() - 1;
+                if (nearBoundary)
+                    visitRow(*m_, inMatrix_, i, j, k, [&](std::size_t cell, double coef) { constant += coef * zero[cell]; });
                 b[Eigen::Index(c)] = constant - source[c];
                 x[Eigen::Index(c)] = p[L(i, j, k)];
             }
@@ -189,7 +195,7 @@ PressureSolveReport PressureEquation::solve(const std::vector<double>& source, c
         x[0] = 0.0;
     }
     const PressureSolveReport report = solver.solve(b, x);
-#pragma omp parallel for collapse(2) schedule(static)
+#pragma omp parallel for collapse(2) schedule(static) if (parallelWorth)
     for (int k = 0; k < g.nk(); ++k)
         for (int j = 0; j < g.nj(); ++j)
             for (int i = 0; i < g.ni(); ++i) p[L(i, j, k)] = x[Eigen::Index(g.cellIndex(i, j, k))];

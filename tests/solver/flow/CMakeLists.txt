@@ -1,3 +1,4 @@
 # tests of solver/flow
 sailtank_add_test(test_flow_operators SOURCES test_flow_operators.cpp LIBS sailtank_solver LABELS flow)
 add_subdirectory(turbulence)
+sailtank_add_test(test_flow_cases SOURCES test_flow_cases.cpp LIBS sailtank_solver LABELS flow)
