@@ -139,7 +139,7 @@ TEST(FlowCases, LidDrivenCavityRe100MatchesGhia) {
 
 TEST(FlowCases, LaminarFlatPlateSkinFrictionMatchesBlasius) {
     // Plate from x = 0 to 1.5 at Re = 1e5 per unit length; a slip plane ahead of it, a
-    // prescribed-pressure top that lets the displacement flow out, an outflow at x = 1.5.
+    // prescribed-pressure top that lets the displacement flow out, an outflow at x = 1.5 (started impulsively; steady enough at x = 1 by t = 4).
     const double Re = 1e5, x0 = -0.3, x1 = 1.5, height = 0.12;
     const int nLead = 12, nPlate = 60, ny = 40;
     const int ni = nLead + nPlate;
