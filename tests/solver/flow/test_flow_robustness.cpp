@@ -1,0 +1,182 @@
+// Properties of the flow solver: moving rigid walls (Eqs. 4, 5, 8), thread-count independence,
+// blow-up detection with the last good state kept, exact restart, and clear errors for
+// incomplete boundary conditions.
+#include <gtest/gtest.h>
+#include <omp.h>
+
+#include "FlowTestGrids.hpp"
+#include "solver/flow/FlowSolver.hpp"
+
+using namespace sailtank;
+using namespace sailtank::flowtest;
+
+namespace {
+
+FlowModel closedBox(int n, double reynolds, int body) {
+    FlowModel m;
+    m.ni = m.nj = m.nk = n;
+    m.reynolds = reynolds;
+    for (int s = 0; s < 6; ++s) m.patches.push_back(patch(GridSide(s), std::make_shared<NoSlipWall>(body)));
+    return m;
+}
+
+StructuredGrid distortedCube(int n, const Vec3& shift = Vec3::Zero()) {
+    return mappedGrid(n, n, n, [&](double a, double b, double c) { return Vec3(distortedUnitCube(a, b, c) + shift); });
+}
+
+double maxDifference(const std::vector<Vec3>& a, const std::vector<Vec3>& b) {
+    double d = 0.0;
+    for (std::size_t c = 0; c < a.size(); ++c) d = std::max(d, (a[c] - b[c]).cwiseAbs().maxCoeff());
+    return d;
+}
+
+Vec3 swirl(const Vec3& x) {
+    return Vec3(std::sin(3 * x.y()) * std::cos(2 * x.z()), std::sin(2 * x.z() + 1) * x.x(), std::cos(3 * x.x()) * x.y());
+}
+
+}  // namespace
+
+TEST(FlowRobustness, AcceleratingRigidBoxCarriesTheFluidWithLinearPressure) {
+    // A closed box translating with acceleration a: the fluid moves with it, u = v_G(t), and
+    // the pressure balances the acceleration, grad P = -a (Eq. 8 on every wall).
+    const int n = 8;
+    const Vec3 a(0.6, -0.3, 0.2);
+    FlowModel model = closedBox(n, 100.0, 0);
+    FlowSolver solver(model);
+    auto bodyAt = [&](double t) {
+        RigidBodyMotion b;
+        b.centreOfGravity = 0.5 * a * t * t + Vec3(0.5, 0.5, 0.5);
+        b.velocity = a * t;
+        b.acceleration = a;
+        return b;
+    };
+    FlowState state = makeFlowState(model, distortedCube(n), [](const Vec3&) { return Vec3::Zero(); });
+    state.bodies = {bodyAt(0.0)};
+    const double dt = 0.05;
+    for (int step = 0; step < 6; ++step) {
+        const double t1 = state.time + dt;
+        GridMotion next{distortedCube(n, 0.5 * a * t1 * t1), {bodyAt(t1)}};
+        solver.step(state, dt, next);
+    }
+    const Vec3 v = a * state.time;
+    double worstU = 0.0, worstGrad = 0.0;
+    for (std::size_t c = 0; c < state.velocity.size(); ++c) worstU = std::max(worstU, (state.velocity[c] - v).norm());
+    // P + a.x must be constant.
+    double lo = 1e300, hi = -1e300;
+    for (std::size_t c = 0; c < state.pressure.size(); ++c) {
+        const double q = state.pressure[c] + a.dot(state.grid.centres()[c]);
+        lo = std::min(lo, q);
+        hi = std::max(hi, q);
+    }
+    worstGrad = hi - lo;
+    std::printf("accelerating box (%d^3, moving distorted grid): max |u - v_G| = %.3e, spread of P + a.x = %.3e\n", n,
+                worstU, worstGrad);
+    EXPECT_LT(worstU, 1e-10);
+    EXPECT_LT(worstGrad, 1e-9);
+}
+
+TEST(FlowRobustness, RotatingWallVelocityFollowsEquation4) {
+    // A lid that is part of a body rotating about z: the dummy velocity of Eq. 5 makes the face
+    // value exactly v_b = v_G + omega x (x_b - x_G) of Eq. 4.
+    RigidBodyMotion body;
+    body.centreOfGravity = Vec3(0.2, -0.1, 0.0);
+    body.velocity = Vec3(0.3, 0.0, 0.0);
+    body.angularVelocity = Vec3(0.0, 0.0, 0.7);
+    NoSlipWall wall(0);
+    std::vector<RigidBodyMotion> bodies{body};
+    BoundaryFace face;
+    face.centre = Vec3(1.0, 2.0, 0.5);
+    face.area = Vec3(0.0, 0.0, 0.01);
+    face.normal = Vec3(0.0, 0.0, 1.0);
+    face.bodies = &bodies;
+    const Vec3 u1(0.4, -0.2, 0.1);
+    const VelocityGhost g = wall.velocityGhost(face);
+    const Vec3 faceValue = 0.5 * (u1 + (g.weight * u1 + g.offset));
+    const Vec3 vb = body.velocity + body.angularVelocity.cross(face.centre - body.centreOfGravity);
+    std::printf("Eq. 4/5: face value (%.4f %.4f %.4f), v_b (%.4f %.4f %.4f)\n", faceValue.x(), faceValue.y(), faceValue.z(),
+                vb.x(), vb.y(), vb.z());
+    EXPECT_LT((faceValue - vb).norm(), 1e-15);
+    // Eq. 8: dP/dn_b = -n_b . dv_b/dt with the centripetal acceleration of the rotation.
+    const PressureGhost p = wall.pressureGhost(face, 0.02);
+    const Vec3 acc = body.angularVelocity.cross(body.angularVelocity.cross(face.centre - body.centreOfGravity));
+    EXPECT_NEAR(p.offset, -face.normal.dot(acc) * 0.02, 1e-15);
+}
+
+TEST(FlowRobustness, ResultsIndependentOfThreadCount) {
+    const int n = 28;  // above the threshold where loops run on several threads
+    FlowModel model = closedBox(n, 200.0, -1);
+    model.patches[3] = patch(GridSide::jMax, std::make_shared<PrescribedPressure>(0.0));
+    std::vector<std::vector<Vec3>> results;
+    std::vector<std::vector<double>> pressures;
+    for (int threads : {1, 2}) {
+        omp_set_num_threads(threads);
+        FlowSolver solver(model);
+        FlowState state = makeFlowState(model, distortedCube(n), swirl);
+        for (int step = 0; step < 3; ++step) solver.step(state, 0.01);
+        results.push_back(state.velocity);
+        pressures.push_back(state.pressure);
+    }
+    omp_set_num_threads(2);
+    double dp = 0.0;
+    for (std::size_t c = 0; c < pressures[0].size(); ++c) dp = std::max(dp, std::abs(pressures[0][c] - pressures[1][c]));
+    const double du = maxDifference(results[0], results[1]);
+    std::printf("1 vs 2 threads, %d^3 cells, 3 steps: max |du| = %.3e, max |dP| = %.3e\n", n, du, dp);
+    EXPECT_LT(du, 1e-12);
+    EXPECT_LT(dp, 1e-12);
+}
+
+TEST(FlowRobustness, BlowUpNamesStepCellAndQuantityAndKeepsLastGoodState) {
+    const int n = 8;
+    FlowModel model = closedBox(n, 100.0, -1);
+    FlowSolver solver(model);
+    FlowState state = makeFlowState(model, distortedCube(n), swirl);
+    solver.step(state, 0.01);
+    const FlowState good = state;
+    const double huge = 50.0 * solver.stableTimeStep(state);
+    try {
+        solver.step(state, huge);
+        FAIL() << "no blow-up detected at dt = " << huge;
+    } catch (const FlowBlowUp& e) {
+        std::printf("blow-up reported: %s\n", e.what());
+        EXPECT_EQ(e.step, 2);
+        EXPECT_FALSE(e.quantity.empty());
+        EXPECT_GE(e.cell.i, 0);
+        EXPECT_LT(e.cell.i, n);
+    }
+    EXPECT_EQ(state.step, good.step);
+    EXPECT_EQ(maxDifference(state.velocity, good.velocity), 0.0);
+    EXPECT_EQ(state.pressure, good.pressure);
+}
+
+TEST(FlowRobustness, RestartFromCopiedStateIsBitwiseIdentical) {
+    const int n = 8;
+    FlowModel model = closedBox(n, 100.0, -1);
+    model.scheme.timeScheme = TimeScheme::AdamsBashforth2;
+    FlowSolver solver(model);
+    FlowState state = makeFlowState(model, distortedCube(n), swirl);
+    for (int step = 0; step < 3; ++step) solver.step(state, 0.01);
+    FlowState restarted = state;  // what a restart file holds
+    for (int step = 0; step < 3; ++step) solver.step(state, 0.01);
+    FlowSolver fresh(model);
+    for (int step = 0; step < 3; ++step) fresh.step(restarted, 0.01);
+    const double du = maxDifference(state.velocity, restarted.velocity);
+    std::printf("restart after 3 AB2 steps, 3 more: max |du| = %.3e\n", du);
+    EXPECT_EQ(du, 0.0);
+    EXPECT_EQ(state.pressure, restarted.pressure);
+}
+
+TEST(FlowRobustness, MissingBoundaryConditionIsAClearError) {
+    FlowModel model = closedBox(4, 100.0, -1);
+    model.patches.pop_back();  // k-max left without a condition
+    try {
+        FlowSolver solver(model);
+        FAIL() << "accepted a grid side without boundary condition";
+    } catch (const std::invalid_argument& e) {
+        std::printf("error: %s\n", e.what());
+        EXPECT_NE(std::string(e.what()).find("k-max"), std::string::npos);
+    }
+    BoundaryPatch half = patch(GridSide::kMax, std::make_shared<PeriodicBoundary>());
+    FlowModel bad = closedBox(4, 100.0, -1);
+    bad.patches.back() = half;  // periodic on one side only
+    EXPECT_THROW(FlowSolver{bad}, std::invalid_argument);
+}
