@@ -40,7 +40,7 @@ struct SchemeOptions {
     double viscousNumber = 0.8;   // fraction of the explicit viscous limit
     double blowUpCourant = 5.0;   // a step above this local Courant number is a blow-up
     PressureSolverKind pressureSolver = PressureSolverKind::HypreBoomerAMG;
-    double pressureTolerance = 1e-10;  // relative residual of the pressure equation
+    double pressureTolerance = 1e-8;  // relative residual of the pressure equation
     int pressureMaxIterations = 500;
 };
 

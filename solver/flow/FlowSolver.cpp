@@ -1,6 +1,7 @@
 #include "solver/flow/FlowSolver.hpp"
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <cstring>
 #include <limits>
@@ -245,6 +246,32 @@ double FlowSolver::stableTimeStep(const FlowState& s) const {
     return dt;
 }
 
+std::vector<Mat3> FlowSolver::velocityGradient(const FlowState& s) const {
+    Cache& c = *cache_;
+    if (!c.current.grid || c.current.grid->nodes() != s.grid.nodes()) c.current = c.makeLevel(s.grid, s, *pressureSolver_);
+    const FiniteVolumeMetrics& m = *c.current.metrics;
+    const PaddedLayout& L = m.layout();
+    const StructuredGrid& g = s.grid;
+    std::vector<Vec3> u(L.count(), Vec3::Zero());
+    for (int k = 0; k < g.nk(); ++k)
+        for (int j = 0; j < g.nj(); ++j)
+            for (int i = 0; i < g.ni(); ++i) u[L(i, j, k)] = s.velocity[g.cellIndex(i, j, k)];
+    c.velocityMaps(c.current, s.time, s.bodies, s).apply(u);
+    std::vector<Mat3> grad(g.cellCount());
+    const bool parallelWorth = g.cellCount() >= kParallelMinimum;
+#pragma omp parallel for collapse(2) schedule(static) if (parallelWorth)
+    for (int k = 0; k < g.nk(); ++k)
+        for (int j = 0; j < g.nj(); ++j)
+            for (int i = 0; i < g.ni(); ++i) {
+                const auto du = m.cellDifferences(i, j, k, u);
+                Mat3 D;  // D(m, r) = d u_r / d xi_m
+                for (int q = 0; q < 3; ++q) D.row(q) = du[q].transpose();
+                const std::size_t cell = g.cellIndex(i, j, k);
+                grad[cell] = (m.cellGradientMetric(cell) * D).transpose();
+            }
+    return grad;
+}
+
 std::vector<double> FlowSolver::divergence(const FlowState& s) const {
     std::vector<double> div;
     faceBalance(s.grid, s.faceFlux, div);
@@ -290,6 +317,9 @@ StepReport FlowSolver::advance(FlowState& s, double dt, const GridMotion* next) 
     if (next && (next->grid.ni() != model_.ni || next->grid.nj() != model_.nj || next->grid.nk() != model_.nk))
         throw std::invalid_argument("FlowSolver::step: next grid differs in size");
 
+    using Clock = std::chrono::steady_clock;
+    const auto tStart = Clock::now();
+    auto secondsSince = [](Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); };
     // The cached level follows the state's grid.
     const auto sameNodes = [](const StructuredGrid& a, const StructuredGrid& b) {
         return a.nodes().size() == b.nodes().size() &&
@@ -452,10 +482,14 @@ StepReport FlowSolver::advance(FlowState& s, double dt, const GridMotion* next) 
         report.predictedDivergence = std::max(report.predictedDivergence, std::abs(source[q]) / g1.volumes()[q]);
         source[q] /= dt;
     }
+    report.momentumSeconds = secondsSince(tStart);
+    const auto tPressure = Clock::now();
     std::vector<double>& p = ws.p;
     padded(s.pressure, p, 0.0);
     const PressureGhostMaps& pMaps = c.pressureMaps(L1, t1, bodies1, s);
     report.pressure = L1.pressure->solve(source, pMaps, *pressureSolver_, p);
+    report.pressureSeconds = secondsSince(tPressure);
+    const auto tProjection = Clock::now();
     forEachFace(m1, [&](int d, int i, int j, int k, bool) {
         const std::size_t f = g1.faceIndex(d, i, j, k);
         if (L1.pressure->inMatrix(d, f)) F[d][f] -= dt * L1.pressure->faceGradientFlux(d, i, j, k, p);
@@ -507,6 +541,7 @@ StepReport FlowSolver::advance(FlowState& s, double dt, const GridMotion* next) 
         report.maxDivergence = std::max(report.maxDivergence, std::abs(div[q]) / g1.volumes()[q]);
     }
 
+    report.projectionSeconds = secondsSince(tProjection);
     // --- Commit (swap: the old arrays become next step's work arrays).
     s.velocity.swap(uNew);
     s.pressure.swap(pNew);

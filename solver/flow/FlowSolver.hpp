@@ -29,6 +29,9 @@ struct StepReport {
     double maxDivergence = 0.0;  // max |sum_f F_f| / V after the projection
     double predictedDivergence = 0.0;  // the same for the predicted fluxes F* before it
     PressureSolveReport pressure;
+    // Wall-clock seconds of the phases: momentum predictor (with dummy cells and metrics of a
+    // new grid), pressure equation (right-hand side and solve), projection and checks.
+    double momentumSeconds = 0.0, pressureSeconds = 0.0, projectionSeconds = 0.0;
 };
 
 // A diverged step: names the step, the cell and the quantity; the state is left as it was
@@ -58,6 +61,9 @@ public:
     // One step to a new grid (same topology) and body motion at t + dt.
     StepReport step(FlowState& state, double dt, const GridMotion& next);
 
+    // The velocity gradient gradU(r, c) = d u_r / d x_c of every cell, with the boundary
+    // conditions' dummy cells: what a turbulence model needs to fill state.eddyViscosity.
+    std::vector<Mat3> velocityGradient(const FlowState& state) const;
     // sum_f F_f / V per cell of the state (the continuity residual).
     std::vector<double> divergence(const FlowState& state) const;
     // The cell velocities' Courant numbers dt sum_f |F_f| / (2 V).

@@ -42,6 +42,7 @@ TEST(FlowRobustness, AcceleratingRigidBoxCarriesTheFluidWithLinearPressure) {
     const int n = 8;
     const Vec3 a(0.6, -0.3, 0.2);
     FlowModel model = closedBox(n, 100.0, 0);
+    model.scheme.pressureTolerance = 1e-13;  // a round-off property: solve the pressure fully
     FlowSolver solver(model);
     auto bodyAt = [&](double t) {
         RigidBodyMotion b;
@@ -163,6 +164,26 @@ TEST(FlowRobustness, RestartFromCopiedStateIsBitwiseIdentical) {
     std::printf("restart after 3 AB2 steps, 3 more: max |du| = %.3e\n", du);
     EXPECT_EQ(du, 0.0);
     EXPECT_EQ(state.pressure, restarted.pressure);
+}
+
+TEST(FlowRobustness, VelocityGradientForTurbulenceModelsIsExactForLinearFields) {
+    // The hook for the eddy-viscosity models: grad u of every cell, dummy cells from the
+    // boundary conditions (inflow of the same linear field), exact for a linear field.
+    const int n = 6;
+    Mat3 A;
+    A << 0.3, -1.2, 0.5, 0.7, 0.1, -0.4, 0.2, 0.9, -0.4;
+    FlowModel model;
+    model.ni = model.nj = model.nk = n;
+    for (int s = 0; s < 6; ++s)
+        model.patches.push_back(patch(GridSide(s), std::make_shared<Inflow>(Inflow::Profile([&](const Vec3& x, double) {
+            return Vec3(A * x);
+        }))));
+    FlowSolver solver(model);
+    const FlowState state = makeFlowState(model, distortedCube(n), [&](const Vec3& x) { return Vec3(A * x); });
+    double worst = 0.0;
+    for (const Mat3& g : solver.velocityGradient(state)) worst = std::max(worst, (g - A).cwiseAbs().maxCoeff());
+    std::printf("velocity gradient of a linear field on a distorted grid: max error %.3e\n", worst);
+    EXPECT_LT(worst, 1e-12);
 }
 
 TEST(FlowRobustness, MissingBoundaryConditionIsAClearError) {
