@@ -1,3 +1,5 @@
 # benchmarks
 add_executable(bench_flow_step bench_flow_step.cpp)
 target_link_libraries(bench_flow_step PRIVATE sailtank_solver)
+add_executable(bench_grid_regeneration bench_grid_regeneration.cpp)
+target_link_libraries(bench_grid_regeneration PRIVATE sailtank_solver)

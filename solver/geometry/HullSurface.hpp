@@ -6,7 +6,9 @@
 // section: -pi/2 deck centre, 0 port, pi/2 keel, pi starboard, 3pi/2 deck centre again, so one
 // closed surface covers bottom, topsides and deck. r comes from the data points by second-order
 // interpolation in Xs and theta.
+#include <cmath>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -23,15 +25,25 @@ struct SectionPoints {
 // theta range of the closed parametrisation.
 constexpr double kThetaDeckStart = -kPi / 2.0;
 constexpr double kThetaDeckEnd = 3.0 * kPi / 2.0;
+// Any angle mapped into [kThetaDeckStart, kThetaDeckEnd).
+inline double wrapTheta(double theta) {
+    double t = std::fmod(theta - kThetaDeckStart, 2.0 * kPi);
+    if (t < 0.0) t += 2.0 * kPi;
+    return kThetaDeckStart + t;
+}
 
 class HullSurface {
 public:
     // From sections (any count >= 3, ordered by X). The deck closes each section between sheers.
-    static HullSurface fromSections(const std::vector<SectionPoints>& sections, std::string name);
+    // The axis runs midway between keel and sheer of each section (smoothed), or at a given
+    // constant height, which must see every section whole (star-shaped about it).
+    static HullSurface fromSections(const std::vector<SectionPoints>& sections, std::string name,
+                                    std::optional<double> axisHeight = std::nullopt);
     // Analytic Wigley hull y = (B/2)(1 - (2x/L)^2)(1 - (z/T)^2), -L/2 <= x <= L/2, -T <= z <= 0,
-    // wall-sided above z = 0 up to the freeboard; origin at midship on the design waterline.
-    static HullSurface wigley(double length, double beam, double draft, double freeboard,
-                              int sections = 81, int pointsPerSection = 61);
+    // wall-sided above z = 0 up to the freeboard, flat deck; origin at midship on the design
+    // waterline. r(Xs, theta) is evaluated exactly (closed-form ray/section intersection), with a
+    // straight axis midway between keel and deck; the end sections are the stem and stern lines.
+    static HullSurface wigley(double length, double beam, double draft, double freeboard);
 
     const std::string& name() const;
 
@@ -47,6 +59,8 @@ public:
     double starboardSheerTheta(double xs) const;
     // Whether hull-fixed point X is inside the closed hull.
     bool contains(const Vec3& X) const;
+    // Whether r is the exact analytic surface (wigley) rather than interpolated tables.
+    bool isAnalytic() const;
 
     struct Data;  // the interpolation tables, defined in HullSurface.cpp
 
