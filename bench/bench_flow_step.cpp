@@ -128,10 +128,8 @@ int main(int argc, char** argv) {
                 "cpu s/step", "cell-steps/s", "p-iters", "moment s", "press s", "proj s");
     for (int n : sizes) {
         std::vector<const char*> solvers{"hypre"};
-        if (eigen && n < 100) {
-            solvers.push_back("eigen-diag");
-            solvers.push_back("eigen-ilut");
-        }
+        if (eigen && n < 100) solvers.push_back("eigen-diag");
+        if (eigen && n < 50) solvers.push_back("eigen-ilut");  // its set-up alone takes minutes beyond
         for (const char* which : solvers) {
             const Row r = run(n, which, n < 50 ? 5 : 2, tolerance);
             const double cells = double(n) * n * n;

@@ -5,7 +5,6 @@
 // explicit momentum terms, the pressure equation's matrix and the velocity correction.
 // All quantities are non-dimensional (L, U); the face normal points out of the fluid domain.
 #include <functional>
-#include <optional>
 #include <vector>
 
 #include "solver/core/Attitude.hpp"

@@ -139,6 +139,7 @@ struct FlowSolver::Cache {
             [](int, int, int, int) { return 0.0; });
     }
 
+    // The flux rule of face (d; i, j, k): interior faces (and periodic seams) count as Periodic.
     FaceFluxRule ruleOfFace(const StructuredGrid& g, int d, int i, int j, int k, bool boundary, int* side) const {
         if (!boundary) return FaceFluxRule::Periodic;
         const int idx[3] = {i, j, k};
@@ -277,29 +278,6 @@ std::vector<double> FlowSolver::divergence(const FlowState& s) const {
     faceBalance(s.grid, s.faceFlux, div);
     for (std::size_t c = 0; c < div.size(); ++c) div[c] /= s.grid.volumes()[c];
     return div;
-}
-
-double FlowSolver::maxCourant(const FlowState& s, double dt) const {
-    FaceField absFlux = s.faceFlux;
-    for (auto& a : absFlux)
-        for (double& v : a) v = std::abs(v);
-    std::vector<double> sum;
-    const StructuredGrid& g = s.grid;
-    sum.resize(g.cellCount());
-    double worst = 0.0;
-    for (int k = 0; k < g.nk(); ++k)
-        for (int j = 0; j < g.nj(); ++j)
-            for (int i = 0; i < g.ni(); ++i) {
-                double f = 0.0;
-                for (int d = 0; d < 3; ++d)
-                    for (int e = 0; e < 2; ++e) {
-                        std::array<int, 3> q{i, j, k};
-                        q[d] += e;
-                        f += absFlux[d][g.faceIndex(d, q[0], q[1], q[2])];
-                    }
-                worst = std::max(worst, dt * f / (2.0 * g.volume(i, j, k)));
-            }
-    return worst;
 }
 
 StepReport FlowSolver::step(FlowState& state, double dt) { return advance(state, dt, nullptr); }

@@ -66,8 +66,6 @@ public:
     std::vector<Mat3> velocityGradient(const FlowState& state) const;
     // sum_f F_f / V per cell of the state (the continuity residual).
     std::vector<double> divergence(const FlowState& state) const;
-    // The cell velocities' Courant numbers dt sum_f |F_f| / (2 V).
-    double maxCourant(const FlowState& state, double dt) const;
     // Replace the pressure solver (benchmarks compare hypre and Eigen).
     void setPressureSolver(std::unique_ptr<PressureSolver> solver);
     const PressureSolver& pressureSolver() const { return *pressureSolver_; }

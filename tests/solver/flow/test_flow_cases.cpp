@@ -210,3 +210,40 @@ TEST(FlowCases, LaminarFlatPlateSkinFrictionMatchesBlasius) {
     }
     EXPECT_LT(std::abs(errorAt1), 0.03);
 }
+
+TEST(FlowCases, CouetteFlowOnCylindricalOGrid) {
+    // Circular Couette flow between an inner cylinder turning at omega (a rigid body rotating
+    // about z: Eq. 4 on the wall) and a fixed outer one, on an O-grid whose i-seam is periodic:
+    // u_theta = A r + B / r.
+    const double r1 = 0.5, r2 = 1.5, omega = 1.0, Re = 5.0;
+    const int nTheta = 48, nR = 16;
+    FlowModel model = twoDimensionalModel(nTheta, nR, Re);
+    model.patches.push_back(patch(GridSide::iMin, std::make_shared<PeriodicBoundary>()));
+    model.patches.push_back(patch(GridSide::iMax, std::make_shared<PeriodicBoundary>()));
+    model.patches.push_back(patch(GridSide::jMin, std::make_shared<NoSlipWall>(0)));
+    model.patches.push_back(patch(GridSide::jMax, std::make_shared<NoSlipWall>()));
+    FlowSolver solver(model);
+    FlowState state = makeFlowState(model, mappedGrid(nTheta, nR, 1, [&](double a, double b, double c) {
+                                        const double r = r1 + (r2 - r1) * b, th = -2 * kPi * a;  // j outwards
+                                        return Vec3(r * std::cos(th), r * std::sin(th), 0.1 * c);
+                                    }),
+                                    [](const Vec3&) { return Vec3::Zero(); });
+    RigidBodyMotion cylinder;
+    cylinder.angularVelocity = Vec3(0.0, 0.0, omega);
+    state.bodies = {cylinder};
+    const double A = -omega * r1 * r1 / (r2 * r2 - r1 * r1), B = omega * r1 * r1 * r2 * r2 / (r2 * r2 - r1 * r1);
+    while (state.time < 4.0) solver.step(state, solver.stableTimeStep(state));  // 8 diffusion times
+    double worst = 0.0, worstRadial = 0.0;
+    for (std::size_t c = 0; c < state.velocity.size(); ++c) {
+        const Vec3& x = state.grid.centres()[c];
+        const double r = std::hypot(x.x(), x.y());
+        const Vec3 eTheta(-x.y() / r, x.x() / r, 0.0);
+        worst = std::max(worst, std::abs(state.velocity[c].dot(eTheta) - (A * r + B / r)));
+        worstRadial = std::max(worstRadial, std::abs(state.velocity[c].dot(Vec3(x.x() / r, x.y() / r, 0.0))));
+    }
+    std::printf("Couette flow on an O-grid %dx%d, Re %.0f, t = %.1f: max |u_theta - exact| = %.4f, max |u_r| = %.2e "
+                "(inner wall speed %.2f)\n",
+                nTheta, nR, Re, state.time, worst, worstRadial, omega * r1);
+    EXPECT_LT(worst, 0.015 * omega * r1);
+    EXPECT_LT(worstRadial, 1e-3 * omega * r1);
+}
