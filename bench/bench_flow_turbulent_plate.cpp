@@ -2,12 +2,13 @@
 // coupled to the flow solver, the eddy viscosity recomputed before every step through
 // FlowSolver::velocityGradient. The plate's friction coefficient C_F = 2 int_0^1 tau_w dx is
 // compared with the ITTC-1957 line (paper Eq. 16); exit status 1 when it is off by more than 10%.
-//   bench_flow_turbulent_plate [Re ...]     default 1e6
+//   bench_flow_turbulent_plate [--time T] [Re ...]     default Re 1e6, T 3
 #include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <memory>
+#include <string>
 #include <vector>
 
 #include "solver/core/Scales.hpp"
@@ -28,7 +29,7 @@ BoundaryPatch side(GridSide s, std::shared_ptr<const BoundaryCondition> c, int b
 }
 
 // C_F of the plate x in [0, 1] and the first cell's y+ at x = 1.
-std::pair<double, double> plateFriction(double reynolds) {
+std::pair<double, double> plateFriction(double reynolds, double endTime) {
     const int nLead = 10, nPlate = 60, ny = 56, ni = nLead + nPlate;
     const double x0 = -0.2, x1 = 1.3;
     const double height = 2.4 * 0.37 * std::pow(reynolds, -0.2);  // 2.4 turbulent thicknesses at x = 1
@@ -81,14 +82,16 @@ std::pair<double, double> plateFriction(double reynolds) {
 
     const auto start = std::chrono::steady_clock::now();
     int steps = 0;
-    while (state.time < 3.0) {
+    while (state.time < endTime) {
         const auto field = turbulence::computeEddyViscosity(state.grid, wall, solver.velocityGradient(state),
                                                             state.velocity, wallVelocity, reynolds, options);
         state.eddyViscosity = field.nuT;
         solver.step(state, solver.stableTimeStep(state));
         ++steps;
     }
-    double cF = 0.0, yPlusAt1 = 0.0;
+    double cF = 0.0, yPlusAt1 = 0.0, nuTMax = 0.0;
+    for (double v : state.eddyViscosity) nuTMax = std::max(nuTMax, v * reynolds);
+    std::printf("  %8s %10s %10s %12s\n", "x", "cf", "0.0576 Re_x^-0.2", "ratio");
     for (int i = nLead; i < ni; ++i) {
         const std::size_t c = state.grid.cellIndex(i, 0, 0);
         const double xa = state.grid.node(i, 0, 0).x(), xb = state.grid.node(i + 1, 0, 0).x();
@@ -96,10 +99,15 @@ std::pair<double, double> plateFriction(double reynolds) {
         const double tau = state.velocity[c].x() / (reynolds * y1);
         const double lo = std::max(xa, 0.0), hi = std::min(xb, 1.0);
         if (hi > lo) cF += 2.0 * tau * (hi - lo);
+        const double xc = state.grid.centres()[c].x();
+        if ((i - nLead) % 6 == 3) {
+            const double law = 0.0576 * std::pow(reynolds * xc, -0.2);
+            std::printf("  %8.4f %10.6f %10.6f %12.3f\n", xc, 2.0 * tau, law, 2.0 * tau / law);
+        }
         if (xa <= 1.0 && xb > 1.0) yPlusAt1 = y1 * std::sqrt(tau) * reynolds;
     }
-    std::printf("  Re %.1e: %d x %d cells, %d steps to t = %.2f in %.0f s\n", reynolds, ni, ny, steps, state.time,
-                std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+    std::printf("  Re %.1e: %d x %d cells, %d steps to t = %.2f in %.0f s, max nu_t / nu = %.1f\n", reynolds, ni, ny,
+                steps, state.time, std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(), nuTMax);
     return {cF, yPlusAt1};
 }
 
@@ -107,12 +115,16 @@ std::pair<double, double> plateFriction(double reynolds) {
 
 int main(int argc, char** argv) {
     std::vector<double> reynolds;
-    for (int a = 1; a < argc; ++a) reynolds.push_back(std::atof(argv[a]));
+    double endTime = 3.0;
+    for (int a = 1; a < argc; ++a) {
+        if (std::string(argv[a]) == "--time" && a + 1 < argc) endTime = std::atof(argv[++a]);
+        else reynolds.push_back(std::atof(argv[a]));
+    }
     if (reynolds.empty()) reynolds = {1e6};
     bool ok = true;
     std::printf("turbulent flat plate, Baldwin-Lomax from the leading edge, against ITTC-1957\n");
     for (double re : reynolds) {
-        const auto [cF, yPlus] = plateFriction(re);
+        const auto [cF, yPlus] = plateFriction(re, endTime);
         const double ittc = ittc1957Cf(re);
         const double error = (cF - ittc) / ittc;
         std::printf("  Re %.1e: C_F = %.5f, ITTC-1957 %.5f, error %+.1f%% (tolerance 10%%), first-cell y+ at x = 1: %.2f\n",

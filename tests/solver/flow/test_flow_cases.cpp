@@ -141,7 +141,7 @@ TEST(FlowCases, LaminarFlatPlateSkinFrictionMatchesBlasius) {
     // Plate from x = 0 to 1.5 at Re = 1e5 per unit length; a slip plane ahead of it, a
     // prescribed-pressure top that lets the displacement flow out, an outflow at x = 1.5 (started impulsively; steady enough at x = 1 by t = 4).
     const double Re = 1e5, x0 = -0.3, x1 = 1.5, height = 0.12;
-    const int nLead = 12, nPlate = 60, ny = 40;
+    const int nLead = 10, nPlate = 48, ny = 32;
     const int ni = nLead + nPlate;
     auto xOf = [&](double a) {
         const double s = a * ni;
@@ -150,10 +150,11 @@ TEST(FlowCases, LaminarFlatPlateSkinFrictionMatchesBlasius) {
             return x0 * (std::exp(2.5 * t) - 1.0) / (std::exp(2.5) - 1.0);
         }
         const double t = (s - nLead) / nPlate;
-        return x1 * (std::exp(2.2 * t) - 1.0) / (std::exp(2.2) - 1.0);
+        return x1 * (std::exp(1.8 * t) - 1.0) / (std::exp(1.8) - 1.0);
     };
     auto yOf = [&](double b) { return height * (std::exp(3.2 * b) - 1.0) / (std::exp(3.2) - 1.0); };
     FlowModel model = twoDimensionalModel(ni, ny, Re);
+    model.scheme.courantNumber = 0.7;
     model.patches.push_back(patch(GridSide::iMin, std::make_shared<Inflow>(Vec3(1.0, 0.0, 0.0))));
     model.patches.push_back(patch(GridSide::iMax, std::make_shared<Outflow>()));
     model.patches.push_back(patch(GridSide::jMax, std::make_shared<PrescribedPressure>(0.0)));
