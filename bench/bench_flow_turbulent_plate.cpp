@@ -2,7 +2,8 @@
 // coupled to the flow solver, the eddy viscosity recomputed before every step through
 // FlowSolver::velocityGradient. The plate's friction coefficient C_F = 2 int_0^1 tau_w dx is
 // compared with the ITTC-1957 line (paper Eq. 16); exit status 1 when it is off by more than 10%.
-//   bench_flow_turbulent_plate [--time T] [Re ...]     default Re 1e6, T 3
+//   bench_flow_turbulent_plate [--time T] [--peak-cutoff C] [Re ...]
+//     default Re 1e6, T 3, C the model's (Degani-Schiff) default
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -29,7 +30,7 @@ BoundaryPatch side(GridSide s, std::shared_ptr<const BoundaryCondition> c, int b
 }
 
 // C_F of the plate x in [0, 1] and the first cell's y+ at x = 1.
-std::pair<double, double> plateFriction(double reynolds, double endTime) {
+std::pair<double, double> plateFriction(double reynolds, double endTime, double peakCutoff) {
     const int nLead = 10, nPlate = 60, ny = 56, ni = nLead + nPlate;
     const double x0 = -0.2, x1 = 1.3;
     const double height = 2.4 * 0.37 * std::pow(reynolds, -0.2);  // 2.4 turbulent thicknesses at x = 1
@@ -78,6 +79,7 @@ std::pair<double, double> plateFriction(double reynolds, double endTime) {
     for (int i = nLead; i < ni; ++i) wall.isWall[std::size_t(i)] = 1;
     turbulence::TurbulenceOptions options;
     options.model = turbulence::TurbulenceModel::BaldwinLomax;
+    if (peakCutoff >= 0.0) options.baldwinLomax.peakCutoff = peakCutoff;
     const std::vector<Vec3> wallVelocity(std::size_t(ni), Vec3::Zero());
 
     const auto start = std::chrono::steady_clock::now();
@@ -115,16 +117,17 @@ std::pair<double, double> plateFriction(double reynolds, double endTime) {
 
 int main(int argc, char** argv) {
     std::vector<double> reynolds;
-    double endTime = 3.0;
+    double endTime = 3.0, peakCutoff = -1.0;
     for (int a = 1; a < argc; ++a) {
         if (std::string(argv[a]) == "--time" && a + 1 < argc) endTime = std::atof(argv[++a]);
+        else if (std::string(argv[a]) == "--peak-cutoff" && a + 1 < argc) peakCutoff = std::atof(argv[++a]);
         else reynolds.push_back(std::atof(argv[a]));
     }
     if (reynolds.empty()) reynolds = {1e6};
     bool ok = true;
     std::printf("turbulent flat plate, Baldwin-Lomax from the leading edge, against ITTC-1957\n");
     for (double re : reynolds) {
-        const auto [cF, yPlus] = plateFriction(re, endTime);
+        const auto [cF, yPlus] = plateFriction(re, endTime, peakCutoff);
         const double ittc = ittc1957Cf(re);
         const double error = (cF - ittc) / ittc;
         std::printf("  Re %.1e: C_F = %.5f, ITTC-1957 %.5f, error %+.1f%% (tolerance 10%%), first-cell y+ at x = 1: %.2f\n",
