@@ -9,7 +9,7 @@ function(sailtank_add_test name)
   target_link_libraries(${name} PRIVATE ${T_LIBS} GTest::gtest_main)
   target_compile_definitions(${name} PRIVATE
     SAILTANK_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
-    SAILTANK_SHARED_DIR="${PROJECT_SOURCE_DIR}/../shared"
+    SAILTANK_REFERENCE_DIR="${PROJECT_SOURCE_DIR}/tests/data/reference"
     SAILTANK_TEST_OUTPUT_DIR="${CMAKE_BINARY_DIR}/test-output")
   # Passive OpenMP waiting: spinning threads slow small loops badly on shared machines.
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "${T_LABELS}" ENVIRONMENT "OMP_WAIT_POLICY=passive")

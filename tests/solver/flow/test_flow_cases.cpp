@@ -62,10 +62,9 @@ TEST(FlowCases, TaylorGreenVortexDecayRe100) {
 }
 
 TEST(FlowCases, LidDrivenCavityRe100MatchesGhia) {
-    // Ghia's table: y, u along the vertical centreline.
-    // SAILTANK_SHARED_DIR in the environment overrides the build's (for checkouts elsewhere).
-    const char* sharedEnv = std::getenv("SAILTANK_SHARED_DIR");
-    const std::string path = std::string(sharedEnv ? sharedEnv : SAILTANK_SHARED_DIR) + "/reference/ghia-1982-re100-u-centreline.csv";
+    // Ghia's table: y, u along the vertical centreline (tests/data/reference, from the project's
+    // shared reference data, so that a clean clone has it).
+    const std::string path = std::string(SAILTANK_REFERENCE_DIR) + "/ghia-1982-re100-u-centreline.csv";
     std::ifstream in(path);
     ASSERT_TRUE(in.good()) << "Ghia reference data not found: " << path;
     std::vector<std::pair<double, double>> ghia;
