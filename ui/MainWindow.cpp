@@ -25,6 +25,7 @@
 #include "app/SessionJson.hpp"
 #include "app/Version.hpp"
 #include "solver/core/Scales.hpp"
+#include "ui/scene/ResultDirectory.hpp"
 #include "ui/scene/SessionScene.hpp"
 #include "ui/widgets/SessionForm.hpp"
 #include "ui/widgets/TankView.hpp"
@@ -121,6 +122,10 @@ void MainWindow::buildMenus() {
     });
     file->addAction(tr("&Open..."), QKeySequence::Open, this, &MainWindow::openDialog);
     recentMenu_ = file->addMenu(tr("Open &Recent"));
+    file->addAction(tr("Open Res&ults..."), this, [this] {
+        const QString dir = QFileDialog::getExistingDirectory(this, tr("Open result directory"));
+        if (!dir.isEmpty()) openResults(dir);
+    });
     saveAction_ = file->addAction(tr("&Save"), QKeySequence::Save, this, [this] { save(); });
     file->addAction(tr("Save &As..."), QKeySequence::SaveAs, this, &MainWindow::saveAsDialog);
     file->addSeparator();
@@ -188,7 +193,8 @@ QWidget* MainWindow::buildRunPanel() {
     connect(runButton_, &QPushButton::clicked, this, &MainWindow::run);
     connect(pauseButton_, &QPushButton::clicked, this, [this] { controller_->pause(); });
     connect(resumeButton_, &QPushButton::clicked, this, [this] { controller_->resume(); });
-    connect(stopButton_, &QPushButton::clicked, this, [this] { controller_->stop(); });
+    // Not stop(): the GUI thread must not wait for a long step to end.
+    connect(stopButton_, &QPushButton::clicked, this, [this] { controller_->requestStop(); });
     connect(stepButton_, &QPushButton::clicked, this, [this] { controller_->step(); });
     layout->addLayout(buttons);
     progress_ = new QProgressBar;
@@ -250,6 +256,25 @@ bool MainWindow::openSession(const QString& file, bool force) {
         return true;
     } catch (const std::exception& e) {
         showError(tr("Cannot open session"), e.what());
+        return false;
+    }
+}
+
+bool MainWindow::openResults(const QString& dir, std::optional<int> step) {
+    try {
+        const std::filesystem::path path = dir.toStdString();
+        TankScene& scene = view_->scene();
+        scene.setData(readResultDirectory(path, step));
+        const std::vector<int> steps = resultSteps(path);
+        scene.setCaption(steps.empty() ? path.filename().string()
+                                       : path.filename().string() + ", step " +
+                                             std::to_string(step.value_or(steps.back())));
+        sceneHull_.reset();  // the next valid session edit draws the session again
+        view_->setView(view_->view());
+        statusBar()->showMessage(tr("showing results %1").arg(dir), 8000);
+        return true;
+    } catch (const std::exception& e) {
+        showError(tr("Cannot open results"), e.what());
         return false;
     }
 }
@@ -354,7 +379,8 @@ void MainWindow::revalidate() {
         session_ = sessionFromJson(form_->document(), file_.empty() ? "untitled" : file_, warnings);
         invalidReason_.reset();
         form_->showError({}, {});
-        updateScene();
+        if (!sceneHull_ || !(*sceneHull_ == session_.hull)) updateScene();
+        if (!sceneView_ || !(*sceneView_ == session_.view)) applyViewSpec();
     } catch (const SessionError& e) {
         invalidReason_ = QString::fromStdString(e.what());
         form_->showError(e.location(), QString::fromStdString(e.expected()));
@@ -368,12 +394,24 @@ void MainWindow::revalidate() {
 void MainWindow::loadDocumentIntoUi() {
     updateLiveControls();
     updateScene();
-    view_->setView(view_->view());
+    applyViewSpec();
+}
+
+void MainWindow::applyViewSpec() {
+    // The session's view section: camera, coloured field and a fixed colour range.
+    sceneView_ = session_.view;
+    TankScene& scene = view_->scene();
+    if (const auto field = sceneField(session_.view.field)) {
+        scene.setColouredField(*field);
+        scene.setColourRange(*field, sceneColourRange(session_.view));
+    }
+    view_->setView(sceneView(session_.view.camera));
 }
 
 void MainWindow::updateScene() {
+    sceneHull_ = session_.hull;
     try {
-        view_->scene().setData(sessionSceneData(session_));
+        view_->scene().setData(sessionSceneData(session_, file_));
         view_->scene().setCaption(session_.description);
     } catch (const std::exception& e) {
         view_->scene().setData({});
@@ -410,13 +448,16 @@ void MainWindow::updateLiveControls() {
 
 void MainWindow::liveControlChanged() {
     if (updatingLive_) return;
-    form_->setValue(kGpPointer, gp_->value());
-    form_->setValue(kGdPointer, gd_->value());
-    form_->setValue(kTargetHeadingPointer, targetHeading_->value());
-    form_->setValue(kWindAnglePointer, windAngle_->value());
+    // Only the fields the session has: a disabled control stands for an absent section.
+    auto write = [this](QDoubleSpinBox* box, const char* pointer) {
+        if (box->isEnabled()) form_->setValue(pointer, box->value());
+    };
+    write(gp_, kGpPointer);
+    write(gd_, kGdPointer);
+    write(targetHeading_, kTargetHeadingPointer);
+    write(windAngle_, kWindAnglePointer);
     const nlohmann::ordered_json::json_pointer kn(kWindSpeedKnotsPointer);
-    form_->setValue(form_->document().contains(kn) ? kWindSpeedKnotsPointer : kWindSpeedMpsPointer,
-                    windSpeed_->value());
+    write(windSpeed_, form_->document().contains(kn) ? kWindSpeedKnotsPointer : kWindSpeedMpsPointer);
     revalidate();
     setModified(true);
     if (applyControls_ && !invalidReason_) {
@@ -449,12 +490,12 @@ void MainWindow::run() {
         return;
     }
     if (!factory_) {
-        showError(tr("Cannot run"), tr("No flow solver is available in this build yet."));
+        showError(tr("Cannot run"), tr("No solver is connected to this window."));
         return;
     }
     SimulationRun simulation;
     try {
-        simulation = factory_(session_);
+        simulation = factory_(session_, file_);
     } catch (const std::exception& e) {
         showError(tr("Cannot run"), e.what());
         return;

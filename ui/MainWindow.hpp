@@ -25,8 +25,10 @@ class SessionForm;
 class TankView;
 class TimeHistoryPlot;
 
-// Makes a run from a session; throws (the message is shown) when it cannot.
-using SimulationFactory = std::function<SimulationRun(const Session&)>;
+// Makes a run from a session and its file (hull files are found relative to it); throws (the
+// message is shown) when it cannot.
+using SimulationFactory =
+    std::function<SimulationRun(const Session&, const std::filesystem::path& sessionFile)>;
 
 class MainWindow : public QMainWindow {
     Q_OBJECT
@@ -40,6 +42,9 @@ public:
     // Loads a session; on failure shows the error (non-modal dialog, errorShown) and keeps the
     // session that was open. Asks before discarding unsaved changes unless `force`.
     bool openSession(const QString& file, bool force = false);
+    // Shows a result directory (ui/scene/ResultDirectory.hpp) in the 3-D view: the given step,
+    // or the last; errors as for openSession. The session stays as it is.
+    bool openResults(const QString& dir, std::optional<int> step = std::nullopt);
     bool save();
     bool saveAs(const QString& file);
 
@@ -74,6 +79,7 @@ private:
     void revalidate();  // the form's document through the session reader
     void loadDocumentIntoUi();
     void updateScene();
+    void applyViewSpec();
     void updateLiveControls();
     void liveControlChanged();
     LiveControls liveControls() const;
@@ -87,6 +93,8 @@ private:
     std::filesystem::path file_;
     bool modified_ = false;
     std::optional<QString> invalidReason_;
+    std::optional<HullSpec> sceneHull_;  // the hull the 3-D view shows: rebuilt when it changes
+    std::optional<ViewSpec> sceneView_;  // the view section last applied to the 3-D view
     SimulationFactory factory_;
     std::function<void(const LiveControls&)> applyControls_;
     bool updatingLive_ = false;

@@ -112,9 +112,8 @@ TankSceneData loadScene(RenderOptions& o) {
     const Session session = loadSession(o.input).session;
     if (!o.view) o.view = sceneView(session.view.camera);
     if (!o.field) o.field = sceneField(session.view.field);
-    if (!o.range && session.view.colour_range)
-        o.range = ColourRange{(*session.view.colour_range)[0], (*session.view.colour_range)[1]};
-    return sessionSceneData(session);
+    if (!o.range) o.range = sceneColourRange(session.view);
+    return sessionSceneData(session, o.input);
 }
 
 }  // namespace

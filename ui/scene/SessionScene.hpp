@@ -1,6 +1,9 @@
 #pragma once
 // The scene of a session before any flow is computed: its hull, placed at the session's
 // attitude, on a flat free surface (h = 0).
+#include <filesystem>
+#include <optional>
+
 #include "app/Session.hpp"
 #include "solver/geometry/HullSurface.hpp"
 #include "ui/scene/SceneData.hpp"
@@ -19,8 +22,10 @@ SurfaceMesh flatFreeSurfaceMesh(double xMin, double xMax, double yMin, double yM
 // (eddy viscosity is not drawn yet). "perspective" is the three-quarter bow view.
 CameraView sceneView(CameraPreset preset);
 std::optional<SceneField> sceneField(ViewField field);
+std::optional<ColourRange> sceneColourRange(const ViewSpec& view);  // nullopt: automatic
 
-// Throws (SessionError for a hull file that cannot be read) when the hull cannot be built.
-TankSceneData sessionSceneData(const Session& session);
+// `sessionFile` locates a relative hull file (app/SessionHull). Throws SessionError for a hull
+// file that cannot be read.
+TankSceneData sessionSceneData(const Session& session, const std::filesystem::path& sessionFile);
 
 }  // namespace sailtank
