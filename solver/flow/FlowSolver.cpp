@@ -421,34 +421,30 @@ StepReport FlowSolver::advance(FlowState& s, double dt, const GridMotion* next) 
     });
     // Global mass balance through outflow faces when no pressure is prescribed.
     if (!c.prescribedPressure) {
-        double net = 0.0, outflowArea = 0.0;
-        for (int d = 0; d < 3; ++d)
-            for (int side = 0; side < 2; ++side) {
-                if (c.periodic[d]) continue;
-                const int na = tangentialCount(g1, d, 0), nb = tangentialCount(g1, d, 1);
-                for (int b = 0; b < nb; ++b)
-                    for (int a = 0; a < na; ++a) {
-                        const auto fi = boundaryFaceIndex(m1.layout(), d, side, a, b);
-                        const std::size_t f = g1.faceIndex(d, fi[0], fi[1], fi[2]);
-                        net += side == 0 ? -F[d][f] : F[d][f];
-                        if (c.patchAt(d, side, a, b, na).condition->fluxRule() == FaceFluxRule::Extrapolated)
-                            outflowArea += g1.faceAreas(d)[f].norm();
-                    }
-            }
-        if (outflowArea > 0.0)
+        // Visits every non-periodic boundary face: (face index, outward sign, extrapolated?).
+        const auto forEachBoundaryFace = [&](auto&& visit) {
             for (int d = 0; d < 3; ++d)
                 for (int side = 0; side < 2; ++side) {
                     if (c.periodic[d]) continue;
                     const int na = tangentialCount(g1, d, 0), nb = tangentialCount(g1, d, 1);
                     for (int b = 0; b < nb; ++b)
                         for (int a = 0; a < na; ++a) {
-                            if (c.patchAt(d, side, a, b, na).condition->fluxRule() != FaceFluxRule::Extrapolated) continue;
                             const auto fi = boundaryFaceIndex(m1.layout(), d, side, a, b);
-                            const std::size_t f = g1.faceIndex(d, fi[0], fi[1], fi[2]);
-                            const double correction = net * g1.faceAreas(d)[f].norm() / outflowArea;
-                            F[d][f] -= side == 0 ? -correction : correction;
+                            const bool outflow = c.patchAt(d, side, a, b, na).condition->fluxRule() ==
+                                                 FaceFluxRule::Extrapolated;
+                            visit(d, g1.faceIndex(d, fi[0], fi[1], fi[2]), side == 0 ? -1.0 : 1.0, outflow);
                         }
                 }
+        };
+        double net = 0.0, outflowArea = 0.0;
+        forEachBoundaryFace([&](int d, std::size_t f, double sign, bool outflow) {
+            net += sign * F[d][f];
+            if (outflow) outflowArea += g1.faceAreas(d)[f].norm();
+        });
+        if (outflowArea > 0.0)
+            forEachBoundaryFace([&](int d, std::size_t f, double sign, bool outflow) {
+                if (outflow) F[d][f] -= sign * net * g1.faceAreas(d)[f].norm() / outflowArea;
+            });
     }
 
     // --- Pressure equation and projection.
