@@ -1,6 +1,7 @@
 // sailtank: the desktop application. `sailtank [SESSION.json]`.
 #include <QApplication>
 #include <QCommandLineParser>
+#include <QPushButton>
 #include <QTimer>
 
 #include <cstdio>
@@ -28,7 +29,12 @@ int main(int argc, char** argv) {
                                   "NAME");
     const QCommandLineOption tab("tab", "Session panel to show first (hull, mass, wind, ...).",
                                  "NAME");
+    const QCommandLineOption runFor("run-for",
+                                    "Press Run once the session is open, and take the screenshot "
+                                    "after this many seconds of the run.",
+                                    "SECONDS");
     parser.addOption(screenshot);
+    parser.addOption(runFor);
     parser.addOption(view);
     parser.addOption(tab);
     parser.process(app);
@@ -47,9 +53,22 @@ int main(int argc, char** argv) {
         window.tankView()->setView(*v);
     }
     if (parser.isSet(tab)) window.sessionForm()->showTab(parser.value(tab));
+    int screenshotDelay_ms = 1500;
+    if (parser.isSet(runFor)) {
+        bool ok = false;
+        const double seconds = parser.value(runFor).toDouble(&ok);
+        if (!ok || seconds <= 0.0) {
+            std::fprintf(stderr, "sailtank: --run-for: expected a positive number of seconds\n");
+            return 2;
+        }
+        screenshotDelay_ms += static_cast<int>(seconds * 1000.0);
+        QTimer::singleShot(1500, &window, [&window] {
+            if (auto* run = window.findChild<QPushButton*>("run")) run->click();
+        });
+    }
     if (parser.isSet(screenshot)) {
         const QString file = parser.value(screenshot);
-        QTimer::singleShot(1500, &window, [&window, file] {
+        QTimer::singleShot(screenshotDelay_ms, &window, [&window, file] {
             const bool ok = window.grab().save(file, "PNG");
             QCoreApplication::exit(ok ? 0 : 1);
         });

@@ -32,6 +32,9 @@ headless() {
 gui iacc-heel21-leeway2.json gui-iacc-heel21.png --view bow --tab hull
 gui iacc-course-change-case1.json gui-iacc-autopilot.png --view plan --tab autopilot
 gui wigley-fn0316.json gui-wigley.png --view side --tab procedure
+# A run under way: the coupled boat (fast hull model) turning onto its new heading, plots filling in.
+gui iacc-course-change-case2.json gui-iacc-course-change-running.png --view plan --tab autopilot \
+    --run-for 12
 headless iacc-heel21-leeway2.json render-iacc-heel21-bow.png --view bow --width 1280 --height 800
 headless iacc-heel21-leeway2.json render-iacc-heel21-underwater.png --view underwater \
     --width 1280 --height 800
