@@ -1,2 +1,2 @@
 target_sources(sailtank_solver PRIVATE MichellWaveResistance.cpp FreeSurface.cpp HullLoads.cpp
-  FreeSurfaceCoupling.cpp)
+  FreeSurfaceCoupling.cpp TowingTank.cpp)

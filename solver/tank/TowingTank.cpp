@@ -1,0 +1,323 @@
+// OOGrid.hpp and FlowSolver.hpp both define a struct sailtank::GridMotion (node velocities and
+// swept volumes there, the next grid and body motion here). This file needs the generator of the
+// one and the solver of the other but not OOGrid's gridMotion(): its struct is renamed for this
+// translation unit until the two names are told apart at their source.
+#define GridMotion OOGridNodeMotion
+#include "solver/grid/OOGrid.hpp"
+#undef GridMotion
+
+#include "solver/tank/TowingTank.hpp"
+
+#include <Eigen/Geometry>
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+
+#include "solver/flow/FlowSolver.hpp"
+#include "solver/geometry/Hydrostatics.hpp"
+#include "solver/tank/FreeSurfaceCoupling.hpp"
+
+namespace sailtank {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+double secondsSince(Clock::time_point t) {
+    return std::chrono::duration<double>(Clock::now() - t).count();
+}
+
+void require(bool ok, const std::string& what) {
+    if (!ok) throw std::invalid_argument("TankModel: " + what);
+}
+
+// Inverse of the bilinear map of sheet quad (a, b) at (x, y) by Newton: (s, t) in [0, 1]^2 when
+// the point lies in the quad.
+bool insideQuad(const FreeSurfaceSheet& s, int a, int b, double x, double y, double& h) {
+    const std::size_t n00 = s.index(a, b), n10 = s.index(a + 1, b), n01 = s.index(a, b + 1),
+                      n11 = s.index(a + 1, b + 1);
+    const Eigen::Vector2d p00(s.x[n00], s.y[n00]), p10(s.x[n10], s.y[n10]), p01(s.x[n01], s.y[n01]),
+        p11(s.x[n11], s.y[n11]);
+    Eigen::Vector2d st(0.5, 0.5);
+    for (int it = 0; it < 8; ++it) {
+        const double u = st.x(), v = st.y();
+        const Eigen::Vector2d p = (1 - u) * (1 - v) * p00 + u * (1 - v) * p10 + (1 - u) * v * p01 + u * v * p11;
+        Eigen::Matrix2d J;
+        J.col(0) = (1 - v) * (p10 - p00) + v * (p11 - p01);
+        J.col(1) = (1 - u) * (p01 - p00) + u * (p11 - p10);
+        if (std::abs(J.determinant()) < 1e-300) return false;
+        st -= J.inverse() * (p - Eigen::Vector2d(x, y));
+    }
+    const double tol = 1e-9;
+    if (st.x() < -tol || st.x() > 1 + tol || st.y() < -tol || st.y() > 1 + tol) return false;
+    const double u = std::clamp(st.x(), 0.0, 1.0), v = std::clamp(st.y(), 0.0, 1.0);
+    h = (1 - u) * (1 - v) * s.h[n00] + u * (1 - v) * s.h[n10] + (1 - u) * v * s.h[n01] + u * v * s.h[n11];
+    return true;
+}
+
+// h on the two sheets at any (x, y) / L: quads found through a uniform bucket grid.
+class SheetHeightField {
+public:
+    SheetHeightField(const FreeSurfaceSheet& starboard, const FreeSurfaceSheet& port, Eigen::Vector2d centre,
+                     double radius)
+        : sheets_{&starboard, &port}, centre_(centre), radius_(radius) {
+        flat_ = std::all_of(starboard.h.begin(), starboard.h.end(), [](double v) { return v == 0.0; }) &&
+                std::all_of(port.h.begin(), port.h.end(), [](double v) { return v == 0.0; });
+        if (flat_) return;
+        lo_ = centre - Eigen::Vector2d(radius, radius);
+        const std::size_t quads = std::size_t(starboard.na) * starboard.nb;
+        n_ = std::max(1, int(std::sqrt(double(quads))));
+        cell_ = 2.0 * radius / n_;
+        buckets_.assign(std::size_t(n_) * n_, {});
+        for (int sh = 0; sh < 2; ++sh) {
+            const FreeSurfaceSheet& s = *sheets_[sh];
+            for (int b = 0; b < s.nb; ++b)
+                for (int a = 0; a < s.na; ++a) {
+                    double x0 = 1e300, x1 = -1e300, y0 = 1e300, y1 = -1e300;
+                    for (int db = 0; db < 2; ++db)
+                        for (int da = 0; da < 2; ++da) {
+                            const std::size_t m = s.index(a + da, b + db);
+                            x0 = std::min(x0, s.x[m]), x1 = std::max(x1, s.x[m]);
+                            y0 = std::min(y0, s.y[m]), y1 = std::max(y1, s.y[m]);
+                        }
+                    for (int by = bucket(y0, 1); by <= bucket(y1, 1); ++by)
+                        for (int bx = bucket(x0, 0); bx <= bucket(x1, 0); ++bx)
+                            buckets_[std::size_t(bx) + std::size_t(n_) * by].push_back({sh, a, b});
+                }
+        }
+    }
+
+    double operator()(double x, double y) const {
+        if (flat_) return 0.0;
+        if ((Eigen::Vector2d(x, y) - centre_).norm() >= radius_) return 0.0;
+        double h = 0.0;
+        for (const Quad& q : buckets_[std::size_t(bucket(x, 0)) + std::size_t(n_) * bucket(y, 1)])
+            if (insideQuad(*sheets_[q.sheet], q.a, q.b, x, y, h)) return h;
+        // Inside the waterplane (the hull's waterline probes): the nearest waterline node (a = 0).
+        double best = std::numeric_limits<double>::infinity();
+        for (const FreeSurfaceSheet* s : sheets_)
+            for (int b = 0; b <= s->nb; ++b) {
+                const std::size_t m = s->index(0, b);
+                const double d2 = (s->x[m] - x) * (s->x[m] - x) + (s->y[m] - y) * (s->y[m] - y);
+                if (d2 < best) best = d2, h = s->h[m];
+            }
+        return h;
+    }
+
+private:
+    struct Quad {
+        int sheet, a, b;
+    };
+    int bucket(double v, int axis) const { return std::clamp(int((v - lo_[axis]) / cell_), 0, n_ - 1); }
+
+    std::array<const FreeSurfaceSheet*, 2> sheets_;
+    Eigen::Vector2d centre_;
+    double radius_;
+    bool flat_ = true;
+    Eigen::Vector2d lo_ = Eigen::Vector2d::Zero();
+    int n_ = 1;
+    double cell_ = 1.0;
+    std::vector<std::vector<Quad>> buckets_;
+};
+
+// Centre and radius of the outer hemisphere of an O-O grid from its nodes (k = nk ring).
+std::pair<Eigen::Vector2d, double> outerRim(const StructuredGrid& g) {
+    const Vec3 fore = g.node(0, 0, g.nk()), aft = g.node(g.ni(), 0, g.nk());
+    const Vec3 c = 0.5 * (fore + aft);
+    return {Eigen::Vector2d(c.x(), c.y()), 0.5 * (fore - aft).norm()};
+}
+
+}  // namespace
+
+TowingTank::TowingTank(TankModel model) : model_(std::move(model)) {
+    require(model_.scales.length_m > 0.0, "scales.length_m must be > 0 (the hull's length L)");
+    require(model_.scales.speed_mps > 0.0, "scales.speed_mps must be > 0 (the reference speed U)");
+    require(model_.towSpeed >= 0.0, "towSpeed must be >= 0 (stream speed over U)");
+    require(model_.maxTimeStep > 0.0, "maxTimeStep must be > 0");
+    require(model_.freeSurface.dampingStart > 0.0 && model_.freeSurface.dampingStart < 1.0,
+            "freeSurface.dampingStart must be in (0, 1) (fraction of the outer radius)");
+    require(model_.freeSurface.dampingStrength >= 0.0, "freeSurface.dampingStrength must be >= 0");
+    model_.grid.referenceLength_m = model_.scales.length_m;
+    model_.grid.nondimensional = true;
+    generator_ = std::make_unique<OOGridGenerator>(model_.hull, model_.grid);
+
+    FlowModel flow;
+    flow.ni = model_.grid.ni;
+    flow.nj = model_.grid.nj;
+    flow.nk = model_.grid.nk;
+    flow.reynolds = model_.scales.reynoldsNumber();
+    flow.scheme = model_.scheme;
+    const Vec3 stream(-model_.towSpeed, 0.0, 0.0);
+    auto pole = std::make_shared<SlipWall>();  // the pole faces have zero area: no flux, no force
+    flow.patches.push_back({GridSide::iMin, pole});
+    flow.patches.push_back({GridSide::iMax, pole});
+    flow.patches.push_back({GridSide::kMin, std::make_shared<NoSlipWall>(0)});
+    // Outer hemisphere: i is the polar angle from the bow axis, so i < ni / 2 faces upstream.
+    const int half = flow.ni / 2;
+    flow.patches.push_back({GridSide::kMax, std::make_shared<Inflow>(stream), 0, half, 0, -1});
+    flow.patches.push_back({GridSide::kMax, std::make_shared<Outflow>(), half, -1, 0, -1});
+    starboardPatch_ = flow.patches.size();
+    flow.patches.push_back({GridSide::jMin, std::make_shared<PrescribedPressure>()});
+    portPatch_ = flow.patches.size();
+    flow.patches.push_back({GridSide::jMax, std::make_shared<PrescribedPressure>()});
+    solver_ = std::make_unique<FlowSolver>(flow);
+
+    const Hydrostatics hydro(model_.hull);
+    const double L = model_.scales.length_m;
+    restWettedArea_ = hydro.compute(model_.attitude, model_.centreOfGravity).wettedArea_m2 / (L * L);
+}
+
+TowingTank::~TowingTank() = default;
+
+Attitude TowingTank::attitudeAt(double time) const {
+    if (!model_.prescribedAttitude) return model_.attitude;
+    return model_.prescribedAttitude(time * model_.scales.timeScale_s());
+}
+
+RigidBodyMotion TowingTank::hullMotion(double time, double dt) const {
+    // Eq. 4's v_G, omega_G and their rates from the attitude by central differences in time.
+    const double L = model_.scales.length_m;
+    const Attitude a0 = attitudeAt(time - dt), a1 = attitudeAt(time), a2 = attitudeAt(time + dt);
+    RigidBodyMotion m;
+    m.centreOfGravity = a1.toGround(model_.centreOfGravity) / L;
+    if (!model_.prescribedAttitude) return m;
+    const Vec3 g0 = a0.toGround(model_.centreOfGravity) / L, g2 = a2.toGround(model_.centreOfGravity) / L;
+    m.velocity = (g2 - g0) / (2.0 * dt);
+    m.acceleration = (g2 - 2.0 * m.centreOfGravity + g0) / (dt * dt);
+    auto rate = [&](const Attitude& from, const Attitude& to) {
+        const Eigen::AngleAxisd r(to.rotation() * from.rotation().transpose());
+        return Vec3(r.axis() * r.angle() / dt);
+    };
+    const Vec3 w01 = rate(a0, a1), w12 = rate(a1, a2);
+    m.angularVelocity = 0.5 * (w01 + w12);
+    m.angularAcceleration = (w12 - w01) / dt;
+    return m;
+}
+
+TankState TowingTank::initialState() const {
+    TankState s;
+    s.attitude = attitudeAt(0.0);
+    const OOGrid og = generator_->generate(s.attitude, [](double, double) { return 0.0; });
+    const Vec3 stream(-model_.towSpeed, 0.0, 0.0);
+    s.flow = makeFlowState(solver_->model(), og.grid, [&](const Vec3&) { return stream; });
+    s.flow.bodies = {hullMotion(0.0, model_.maxTimeStep)};
+    s.starboard = sheetOfSide(s.flow.grid, GridSide::jMin);
+    s.port = sheetOfSide(s.flow.grid, GridSide::jMax);
+    return s;
+}
+
+FreeSurfaceHeight TowingTank::surfaceHeight(const TankState& state) const {
+    const auto [centre, radius] = outerRim(state.flow.grid);
+    auto field = std::make_shared<SheetHeightField>(state.starboard, state.port, centre, radius);
+    const double L = model_.scales.length_m;
+    return [field, L](double x, double y) { return L * (*field)(x / L, y / L); };
+}
+
+void TowingTank::regenerateGrid(const TankState& state, double dt) {
+    generator_->generate(attitudeAt(state.time + dt), surfaceHeight(state), next_);
+}
+
+void TowingTank::flowStep(TankState& state, double dt, TankStepReport& report) {
+    const double fn = froudeNumber();
+    state.flow.patchPressure[starboardPatch_] = surfacePressure(next_.grid, GridSide::jMin, fn);
+    state.flow.patchPressure[portPatch_] = surfacePressure(next_.grid, GridSide::jMax, fn);
+    GridMotion next{next_.grid, {hullMotion(state.time + dt, dt)}};
+    const StepReport r = solver_->step(state.flow, dt, next);
+    report.timeStep = r.timeStep;
+    report.maxCourant = r.maxCourant;
+    report.maxDivergence = r.maxDivergence;
+    report.pressureIterations = r.pressure.iterations;
+}
+
+void TowingTank::updateFreeSurface(TankState& state, double dt) {
+    const StructuredGrid& g = state.flow.grid;
+    const auto [centre, radius] = outerRim(g);
+    WaveDampingZone damping;
+    damping.centre = centre;
+    damping.innerRadius = model_.freeSurface.dampingStart * radius;
+    damping.outerRadius = radius;
+    damping.strength = model_.freeSurface.dampingStrength;
+    for (GridSide side : {GridSide::jMin, GridSide::jMax}) {
+        FreeSurfaceSheet& sheet = side == GridSide::jMin ? state.starboard : state.port;
+        FreeSurfaceSheet moved = sheetOfSide(g, side);
+        if (model_.freeSurface.enabled) {
+            const auto u = surfaceNodeVelocity(g, side, state.flow.velocity, state.flow.faceFlux);
+            const auto v = sheetNodeVelocity(sheet, moved, dt);
+            advanceFreeSurface(sheet, u, v, damping, dt);  // Eq. 9 following the nodes
+            moved.h = sheet.h;
+        } else {
+            std::fill(moved.h.begin(), moved.h.end(), 0.0);
+        }
+        sheet = std::move(moved);
+    }
+    // The pole rows ahead of FP and behind AP (b = 0, nb) belong to both sheets: one height.
+    for (int b : {0, state.port.nb})
+        for (int a = 0; a <= state.port.na; ++a) {
+            const std::size_t m = state.port.index(a, b);
+            const double h = 0.5 * (state.port.h[m] + state.starboard.h[m]);
+            state.port.h[m] = state.starboard.h[m] = h;
+        }
+}
+
+TankForces TowingTank::computeForces(const TankState& state) const {
+    const StructuredGrid& g = state.flow.grid;
+    const double nu = 1.0 / model_.scales.reynoldsNumber();
+    const RigidBodyMotion& body = state.flow.bodies.front();
+    std::vector<HullFaceSample> faces;
+    faces.reserve(std::size_t(g.ni()) * g.nj());
+    for (int j = 0; j < g.nj(); ++j)
+        for (int i = 0; i < g.ni(); ++i) {
+            HullFaceSample f;
+            f.centre = g.faceCentre(2, i, j, 0);
+            f.area = g.faceArea(2, i, j, 0);  // towards k + 1: out of the hull into the water
+            const std::size_t c = g.cellIndex(i, j, 0);
+            f.pressure = state.flow.pressure[c];
+            const double area = f.area.norm();
+            if (area > 0.0) {
+                // Wall shear nu du_t/dn from the first cell (the eddy viscosity vanishes at the wall).
+                const Vec3 n = f.area / area;
+                const double dn = (g.centres()[c] - f.centre).dot(n);
+                Vec3 du = state.flow.velocity[c] - body.velocityAt(f.centre);
+                du -= du.dot(n) * n;
+                if (dn > 0.0) f.viscousTraction = nu * du / dn;
+            }
+            faces.push_back(f);
+        }
+    TankForces out;
+    out.loads = integrateHullLoads(faces, froudeNumber(), body.centreOfGravity);
+    out.restWettedArea = restWettedArea_;
+    const double q = 0.5 * restWettedArea_;
+    out.ct = -out.loads.force().x() / q;
+    out.cf = -out.loads.viscousForce.x() / q;
+    out.cp = -out.loads.pressureForce.x() / q;
+    out.force_n = out.loads.force() * model_.scales.forceScale_n();
+    out.moment_nm = out.loads.moment() * model_.scales.momentScale_nm();
+    return out;
+}
+
+TankStepReport TowingTank::step(TankState& state, double dt) {
+    TankStepReport report;
+    if (!(dt > 0.0)) dt = std::min(model_.maxTimeStep, solver_->stableTimeStep(state.flow));
+    auto t0 = Clock::now();
+    regenerateGrid(state, dt);
+    report.seconds.regenerateGrid = secondsSince(t0);
+    t0 = Clock::now();
+    flowStep(state, dt, report);
+    report.seconds.flowStep = secondsSince(t0);
+    t0 = Clock::now();
+    updateFreeSurface(state, dt);
+    report.seconds.updateFreeSurface = secondsSince(t0);
+    t0 = Clock::now();
+    report.forces = computeForces(state);
+    report.seconds.computeForces = secondsSince(t0);
+    state.attitude = attitudeAt(state.flow.time);
+    state.time = state.flow.time;
+    state.step = state.flow.step;
+    for (const Vec3& u : state.flow.velocity) report.maxVelocity = std::max(report.maxVelocity, u.norm());
+    for (const FreeSurfaceSheet* s : {&state.starboard, &state.port})
+        for (double h : s->h) report.maxSurfaceHeight = std::max(report.maxSurfaceHeight, std::abs(h));
+    return report;
+}
+
+}  // namespace sailtank

@@ -1,0 +1,131 @@
+#pragma once
+// The free-surface towing tank: the hull held at a fixed or prescribed attitude in a uniform
+// stream, the O-O grid regenerated every step from the hull, its attitude and the free surface,
+// the flow solver stepped from the old grid to the new one, the free surface moved by its
+// kinematic condition and the hull loads integrated. One time step follows the block diagram of
+// the paper (Fig. 2):
+//   regenerateGrid()    O-O grid for the attitude at t + dt and the free surface h^n (Eqs. 22-23)
+//   flowStep()          Eqs. 1-3 from the old to the new grid (swept volumes, GCL), with
+//                       P = h / Fn^2 and du/dn = 0 on the free-surface faces (Eq. 10), the
+//                       no-slip hull (Eqs. 4, 5, 8), uniform inflow on the upstream half of the
+//                       outer hemisphere and outflow on the downstream half
+//   updateFreeSurface() Eq. 9 from the surface velocity and the node velocity, with a damping
+//                       zone next to the outer boundary
+//   computeForces()     Eqs. 14-15 from the hull faces' P and wall shear
+//   [motion]            here a fixed or prescribed attitude; the 6-DOF coupling comes later.
+// Non-dimensional inside (L, U: x / L, u / U, t U / L); SI at the boundary through Scales.hpp.
+#include <functional>
+#include <memory>
+#include <string>
+
+#include "solver/core/Attitude.hpp"
+#include "solver/core/Scales.hpp"
+#include "solver/flow/FlowState.hpp"
+#include "solver/geometry/HullSurface.hpp"
+#include "solver/grid/OOGrid.hpp"
+#include "solver/tank/FreeSurface.hpp"
+#include "solver/tank/HullLoads.hpp"
+
+namespace sailtank {
+
+class FlowSolver;
+
+struct TankFreeSurfaceOptions {
+    // false: the surface stays the plane z = 0 (double-body flow, P still prescribed there).
+    bool enabled = true;
+    // Damping zone between dampingStart * R and R on the free surface, R the outer radius, with
+    // relaxation rate `dampingStrength` (in U / L) at the rim (WaveDampingZone).
+    double dampingStart = 0.6;
+    double dampingStrength = 2.0;
+};
+
+struct TankModel {
+    HullSurface hull;
+    ReferenceScales scales;  // L and U: Fn = U / sqrt(g L), Re = U L / nu
+    // Speed of the stream past the hull over U: 1 for a towing run, 0 for still water (the
+    // scales then only fix the units and Fn the strength of gravity).
+    double towSpeed = 1.0;
+    OOGridOptions grid;  // referenceLength_m is set from scales, nodes non-dimensional
+    SchemeOptions scheme;
+    TankFreeSurfaceOptions freeSurface;
+    Attitude attitude;  // the attitude at t = 0 (ground frame, metres)
+    // The prescribed attitude at time t [s]; empty: the attitude stays fixed.
+    std::function<Attitude(double time_s)> prescribedAttitude;
+    Vec3 centreOfGravity = Vec3::Zero();  // hull-fixed [m]: the moment reference
+    // Upper bound of the time step / (L / U); the wave speed limits it in still water.
+    double maxTimeStep = 0.02;
+};
+
+// Everything a run needs to resume.
+struct TankState {
+    Attitude attitude;
+    // Heights h / L on the nodes of the starboard (j = 0) and port (j = nj) free-surface sheets of
+    // the O-O grid, sheet node (a, b) = grid node (i = b, k = a); x, y / L of those nodes.
+    FreeSurfaceSheet starboard, port;
+    FlowState flow;  // grid, velocity, P, fluxes at `time`
+    double time = 0.0;  // t U / L
+    long step = 0;
+};
+
+// Hull loads with the resistance coefficients on 0.5 rho U^2 S, S the wetted area at rest.
+struct TankForces {
+    HullLoads loads;           // non-dimensional (rho U^2 L^2, rho U^2 L^3)
+    double restWettedArea = 0.0;  // S / L^2
+    double ct = 0.0, cf = 0.0, cp = 0.0;  // resistance -F_x (the stream runs along -x)
+    Vec3 force_n = Vec3::Zero(), moment_nm = Vec3::Zero();  // SI
+};
+
+struct TankPhaseTimings {
+    double regenerateGrid = 0.0, flowStep = 0.0, updateFreeSurface = 0.0, computeForces = 0.0;
+};
+
+struct TankStepReport {
+    double timeStep = 0.0;
+    double maxCourant = 0.0;
+    double maxDivergence = 0.0;
+    int pressureIterations = 0;
+    double maxVelocity = 0.0;        // max |u| / U over the cells
+    double maxSurfaceHeight = 0.0;   // max |h| / L
+    TankPhaseTimings seconds;
+    TankForces forces;
+};
+
+class TowingTank {
+public:
+    // Throws std::invalid_argument naming the field for an unusable model.
+    explicit TowingTank(TankModel model);
+    ~TowingTank();
+    TowingTank(const TowingTank&) = delete;
+    TowingTank& operator=(const TowingTank&) = delete;
+
+    const TankModel& model() const { return model_; }
+    double froudeNumber() const { return model_.scales.froudeNumber(); }
+
+    // The stream at t = 0: flat surface, uniform velocity (-towSpeed, 0, 0) everywhere.
+    TankState initialState() const;
+    // One time step (dt <= 0: the flow solver's stable step, capped by maxTimeStep).
+    TankStepReport step(TankState& state, double dt = 0.0);
+
+    // The phases of step(), in order.
+    void regenerateGrid(const TankState& state, double dt);
+    void flowStep(TankState& state, double dt, TankStepReport& report);
+    void updateFreeSurface(TankState& state, double dt);
+    TankForces computeForces(const TankState& state) const;
+
+    // The free surface as the grid generator reads it: h [m] at (x, y) [m], interpolated on the
+    // sheets (0 beyond the outer rim, the nearest waterline node's height inside the waterplane).
+    FreeSurfaceHeight surfaceHeight(const TankState& state) const;
+
+private:
+    Attitude attitudeAt(double time) const;
+    RigidBodyMotion hullMotion(double time, double dt) const;
+
+    TankModel model_;
+    std::unique_ptr<OOGridGenerator> generator_;
+    std::unique_ptr<FlowSolver> solver_;
+    OOGrid next_;                // the grid regenerateGrid() built for t + dt
+    double restWettedArea_ = 0.0;
+    std::size_t starboardPatch_ = 0, portPatch_ = 0;
+};
+
+}  // namespace sailtank
