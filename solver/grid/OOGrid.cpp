@@ -18,6 +18,16 @@ double firstCellHeightForYPlus(double yPlus, double reynolds) {
     return yPlus / (reynolds * std::sqrt(0.5 * ittc1957Cf(reynolds)));
 }
 
+void splitCellCount(int cells, OOGridOptions& options) {
+    if (cells < 1000)
+        throw std::invalid_argument("splitCellCount: cells = " + std::to_string(cells) +
+                                    ", at least 1000 expected");
+    const double f = std::cbrt(cells / 45000.0);
+    options.ni = std::max(4, int(std::lround(60.0 * f)));
+    options.nj = std::max(2, int(std::lround(25.0 * f)));
+    options.nk = std::max(2, int(std::lround(30.0 * f)));
+}
+
 namespace {
 
 // Vinokur's one-sided tanh stretching s(zeta) = 1 + tanh(B (zeta - 1)) / tanh(B) on [0, 1],
@@ -221,8 +231,8 @@ void OOGridGenerator::generate(const Attitude& attitude, const FreeSurfaceHeight
     const double dAlpha = kPi / ni;
     // Outer nodes (flattened space) at R (1 + (dalpha^2 + sin^2 alpha dbeta^2) / 12): bilinear
     // faces between nodes on a sphere fall short of it by that mean depth, so the outer faces
-    // then enclose the hemisphere's volume (an inscribed polyhedron would be 0.3 % short on the
-    // default grid).
+    // then enclose the hemisphere's volume (an inscribed polyhedron is 0.57 % short on the
+    // default grid, this 5e-5).
     auto outerNode = [&](int i, int j) {
         const double sa = (i == 0 || i == ni) ? 0.0 : std::sin(dAlpha * i);
         const double ca = i == ni ? -1.0 : std::cos(dAlpha * i);
