@@ -83,7 +83,8 @@ public:
                         }
                     for (int by = bucket(y0, 1); by <= bucket(y1, 1); ++by)
                         for (int bx = bucket(x0, 0); bx <= bucket(x1, 0); ++bx)
-                            buckets_[std::size_t(bx) + std::size_t(n_) * by].push_back({sh, a, b});
+                            buckets_[std::size_t(bx) + std::size_t(n_) * by].push_back(
+                                {sh, a, b, x0, x1, y0, y1});
                 }
         }
     }
@@ -93,7 +94,9 @@ public:
         if ((Eigen::Vector2d(x, y) - centre_).norm() >= radius_) return 0.0;
         double h = 0.0;
         for (const Quad& q : buckets_[std::size_t(bucket(x, 0)) + std::size_t(n_) * bucket(y, 1)])
-            if (insideQuad(*sheets_[q.sheet], q.a, q.b, x, y, h)) return h;
+            if (x >= q.x0 && x <= q.x1 && y >= q.y0 && y <= q.y1 &&
+                insideQuad(*sheets_[q.sheet], q.a, q.b, x, y, h))
+                return h;
         // Inside the waterplane (the hull's waterline probes): the nearest waterline node (a = 0).
         double best = std::numeric_limits<double>::infinity();
         for (const FreeSurfaceSheet* s : sheets_)
@@ -108,6 +111,7 @@ public:
 private:
     struct Quad {
         int sheet, a, b;
+        double x0, x1, y0, y1;  // bounding box
     };
     int bucket(double v, int axis) const { return std::clamp(int((v - lo_[axis]) / cell_), 0, n_ - 1); }
 
