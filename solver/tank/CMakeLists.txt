@@ -1,2 +1,3 @@
 target_sources(sailtank_solver PRIVATE MichellWaveResistance.cpp FreeSurface.cpp HullLoads.cpp
-  FreeSurfaceCoupling.cpp TowingTank.cpp)
+  FreeSurfaceCoupling.cpp TowingTank.cpp
+  TowingRun.cpp)

@@ -139,6 +139,7 @@ TowingTank::TowingTank(TankModel model) : model_(std::move(model)) {
     require(model_.scales.speed_mps > 0.0, "scales.speed_mps must be > 0 (the reference speed U)");
     require(model_.towSpeed >= 0.0, "towSpeed must be >= 0 (stream speed over U)");
     require(model_.maxTimeStep > 0.0, "maxTimeStep must be > 0");
+    require(model_.startupTime >= 0.0, "startupTime must be >= 0 (in L / U)");
     require(model_.freeSurface.dampingStart > 0.0 && model_.freeSurface.dampingStart < 1.0,
             "freeSurface.dampingStart must be in (0, 1) (fraction of the outer radius)");
     require(model_.freeSurface.dampingStrength >= 0.0, "freeSurface.dampingStrength must be >= 0");
@@ -152,15 +153,20 @@ TowingTank::TowingTank(TankModel model) : model_(std::move(model)) {
     flow.nk = model_.grid.nk;
     flow.reynolds = model_.scales.reynoldsNumber();
     flow.scheme = model_.scheme;
-    const Vec3 stream(-model_.towSpeed, 0.0, 0.0);
     auto pole = std::make_shared<SlipWall>();  // the pole faces have zero area: no flux, no force
     flow.patches.push_back({GridSide::iMin, pole});
     flow.patches.push_back({GridSide::iMax, pole});
     flow.patches.push_back({GridSide::kMin, std::make_shared<NoSlipWall>(0)});
     // Outer hemisphere: i is the polar angle from the bow axis, so i < ni / 2 faces upstream.
     const int half = flow.ni / 2;
-    flow.patches.push_back({GridSide::kMax, std::make_shared<Inflow>(stream), 0, half, 0, -1});
-    flow.patches.push_back({GridSide::kMax, std::make_shared<Outflow>(), half, -1, 0, -1});
+    flow.patches.push_back({GridSide::kMax, std::make_shared<Inflow>(Inflow::Profile([this](const Vec3&, double t) {
+                                  return Vec3(-streamSpeed(t), 0.0, 0.0);
+                              })),
+                              0, half, 0, -1});
+    // Downstream the undisturbed hydrostatic pressure P = 0 (gravity is folded into P): an outlet
+    // whose flux the pressure equation decides, so the water level cannot drift with the mass
+    // imbalance of an extrapolated outflow under an open surface.
+    flow.patches.push_back({GridSide::kMax, std::make_shared<PrescribedPressure>(0.0), half, -1, 0, -1});
     starboardPatch_ = flow.patches.size();
     flow.patches.push_back({GridSide::jMin, std::make_shared<PrescribedPressure>()});
     portPatch_ = flow.patches.size();
@@ -173,6 +179,11 @@ TowingTank::TowingTank(TankModel model) : model_(std::move(model)) {
 }
 
 TowingTank::~TowingTank() = default;
+
+double TowingTank::streamSpeed(double time) const {
+    if (time >= model_.startupTime) return model_.towSpeed;
+    return model_.towSpeed * 0.5 * (1.0 - std::cos(kPi * time / model_.startupTime));
+}
 
 Attitude TowingTank::attitudeAt(double time) const {
     if (!model_.prescribedAttitude) return model_.attitude;
@@ -203,7 +214,7 @@ TankState TowingTank::initialState() const {
     TankState s;
     s.attitude = attitudeAt(0.0);
     const OOGrid og = generator_->generate(s.attitude, [](double, double) { return 0.0; });
-    const Vec3 stream(-model_.towSpeed, 0.0, 0.0);
+    const Vec3 stream(-streamSpeed(0.0), 0.0, 0.0);
     s.flow = makeFlowState(solver_->model(), og.grid, [&](const Vec3&) { return stream; });
     s.flow.bodies = {hullMotion(0.0, model_.maxTimeStep)};
     s.starboard = sheetOfSide(s.flow.grid, GridSide::jMin);

@@ -8,7 +8,8 @@
 //   flowStep()          Eqs. 1-3 from the old to the new grid (swept volumes, GCL), with
 //                       P = h / Fn^2 and du/dn = 0 on the free-surface faces (Eq. 10), the
 //                       no-slip hull (Eqs. 4, 5, 8), uniform inflow on the upstream half of the
-//                       outer hemisphere and outflow on the downstream half
+//                       outer hemisphere and the undisturbed pressure P = 0 (an outlet) on the
+//                       downstream half
 //   updateFreeSurface() Eq. 9 from the surface velocity and the node velocity, with a damping
 //                       zone next to the outer boundary
 //   computeForces()     Eqs. 14-15 from the hull faces' P and wall shear
@@ -45,6 +46,9 @@ struct TankModel {
     // Speed of the stream past the hull over U: 1 for a towing run, 0 for still water (the
     // scales then only fix the units and Fn the strength of gravity).
     double towSpeed = 1.0;
+    // The stream starts from rest and reaches towSpeed over startupTime (in L / U) along
+    // 0.5 (1 - cos(pi t / startupTime)): an impulsive start throws up a bow wave over the deck.
+    double startupTime = 1.0;
     OOGridOptions grid;  // referenceLength_m is set from scales, nodes non-dimensional
     SchemeOptions scheme;
     TankFreeSurfaceOptions freeSurface;
@@ -101,7 +105,7 @@ public:
     const TankModel& model() const { return model_; }
     double froudeNumber() const { return model_.scales.froudeNumber(); }
 
-    // The stream at t = 0: flat surface, uniform velocity (-towSpeed, 0, 0) everywhere.
+    // The tank at t = 0: flat surface, water at rest (uniform stream if startupTime = 0).
     TankState initialState() const;
     // One time step (dt <= 0: the flow solver's stable step, capped by maxTimeStep).
     TankStepReport step(TankState& state, double dt = 0.0);
@@ -118,6 +122,7 @@ public:
 
 private:
     Attitude attitudeAt(double time) const;
+    double streamSpeed(double time) const;
     RigidBodyMotion hullMotion(double time, double dt) const;
 
     TankModel model_;

@@ -1,0 +1,82 @@
+// Benchmark: wall time of the steady towing run of the Wigley hull (L = 2 m, B/L = 0.1,
+// T/L = 1/16) fixed at its rest attitude, Fn 0.316, until Ct changes by less than 0.5 % over one
+// L/U. Prints the history every `print` steps, then Ct, Cf, Cp against ITTC-1957 and Michell.
+//   bench_tank_wigley [ni nj nk [Re [Fn [maxSteps [historyCsv [firstCell/L [R/L]]]]]]]
+//   (default 60 25 30 1e6 0.316 4000, no csv, first cell at y+ = 1, R = 3 L)
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <fstream>
+#include <omp.h>
+
+#include "solver/tank/MichellWaveResistance.hpp"
+#include "solver/tank/TowingRun.hpp"
+
+using namespace sailtank;
+
+int run(const TankModel& m, double re, double fn, const TowingRunCriterion& criterion, const char* csvPath);
+
+int main(int argc, char** argv) {
+    const double L = 2.0, B = 0.1 * L, T = L / 16.0;
+    TankModel m;
+    m.hull = HullSurface::wigley(L, B, T, 0.1 * L);
+    m.grid.ni = argc > 3 ? std::atoi(argv[1]) : 60;
+    m.grid.nj = argc > 3 ? std::atoi(argv[2]) : 25;
+    m.grid.nk = argc > 3 ? std::atoi(argv[3]) : 30;
+    const double re = argc > 4 ? std::atof(argv[4]) : 1e6;
+    const double fn = argc > 5 ? std::atof(argv[5]) : 0.316;
+    TowingRunCriterion criterion;
+    criterion.maxSteps = argc > 6 ? std::atol(argv[6]) : 4000;
+    m.scales.length_m = L;
+    m.scales.speed_mps = fn * std::sqrt(m.scales.constants.gravity * L);
+    // Re through the viscosity: the tank's Re is the scales' U L / nu.
+    m.scales.constants.kinematic_viscosity = m.scales.speed_mps * L / re;
+    m.grid.firstCellHeight = argc > 8 ? std::atof(argv[8]) : firstCellHeightForYPlus(1.0, re);
+    if (argc > 9) m.grid.outerRadius = std::atof(argv[9]);
+    try {
+        return run(m, re, fn, criterion, argc > 7 ? argv[7] : nullptr);
+    } catch (const std::exception& e) {
+        std::fprintf(stderr, "bench_tank_wigley: %s\n", e.what());
+        return 1;
+    }
+}
+
+int run(const TankModel& m, double re, double fn, const TowingRunCriterion& criterion, const char* csvPath) {
+    const double L = m.scales.length_m, B = 0.1 * L, T = L / 16.0;
+    TowingTank tank(m);
+    TankState state = tank.initialState();
+    std::ofstream csv;
+    if (csvPath && *csvPath) {
+        csv.open(csvPath);
+        csv << towingHistoryHeader() << "\n";
+    }
+    const long print = std::max(1L, criterion.maxSteps / 40);
+    std::printf("Wigley Fn %.3f Re %.3g, grid %dx%dx%d = %d cells, %d threads\n", fn, re, m.grid.ni, m.grid.nj,
+                m.grid.nk, m.grid.ni * m.grid.nj * m.grid.nk, omp_get_max_threads());
+    std::printf("%6s %8s %10s %10s %10s %8s %10s %10s\n", "step", "t U/L", "Ct", "Cf", "Cp", "Courant", "max|h|/L",
+                "s/step");
+    TowingRunCallbacks cb;
+    cb.history = [&](const TankHistoryRow& r) {
+        if (csv) csv << towingHistoryLine(r) << "\n";
+        const auto& s = r.report.seconds;
+        if (r.step % print == 0)
+            std::printf("%6ld %8.3f %10.5f %10.5f %10.5f %8.3f %10.3e %10.4f\n", r.step, r.time, r.report.forces.ct,
+                        r.report.forces.cf, r.report.forces.cp, r.report.maxCourant, r.report.maxSurfaceHeight,
+                        s.regenerateGrid + s.flowStep + s.updateFreeSurface + s.computeForces);
+    };
+    const auto start = std::chrono::steady_clock::now();
+    const TowingRunResult r = runTowingTank(tank, state, criterion, cb);
+    const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    const double rho = m.scales.constants.water_density;
+    const double U = m.scales.speed_mps;
+    const double S = tank.computeForces(state).restWettedArea * L * L;
+    const double cw = michellWaveResistanceWigley(L, B, T, U, rho) / (0.5 * rho * U * U * S);
+    std::printf("%s after %ld steps, t = %.3f L/U, wall %.1f s (%.3f s/step)\n", r.stopReason.c_str(), r.steps,
+                state.time, wall, wall / double(r.steps));
+    std::printf("Ct %.5f  Cf %.5f (ITTC-1957 %.5f)  Cp %.5f (Michell Cw %.5f)  S = %.4f m^2\n", r.ct, r.cf,
+                ittc1957Cf(re), r.cp, cw, S);
+    std::printf("wave profile x/L, h/L starboard, h/L port:\n");
+    for (const auto& p : waveProfile(state)) std::printf("%8.4f %10.5f %10.5f\n", p.x, p.starboard, p.port);
+    return 0;
+}

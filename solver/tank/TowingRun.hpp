@@ -1,0 +1,59 @@
+#pragma once
+// A towing run: TowingTank steps until a steady resistance or a step limit, with the history rows
+// and the wave profile along the hull handed to the caller (the CLI writes them to files).
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "solver/tank/TowingTank.hpp"
+
+namespace sailtank {
+
+struct TankHistoryRow {
+    long step = 0;
+    double time = 0.0;  // t U / L
+    TankStepReport report;
+};
+
+// Wave height along the hull: the waterline nodes of both sheets (x / L, h / L), bow to stern.
+struct WaveProfilePoint {
+    double x = 0.0;
+    double starboard = 0.0;
+    double port = 0.0;
+};
+std::vector<WaveProfilePoint> waveProfile(const TankState& state);
+
+struct TowingRunCriterion {
+    long maxSteps = 1000;
+    // Steady when Ct changes by less than ctTolerance (relative) over `window` (in L / U), after
+    // at least minimumTime (the start-up transient).
+    double ctTolerance = 0.005;
+    double window = 1.0;
+    double minimumTime = 2.0;
+    double timeStep = 0.0;  // <= 0: TowingTank's stable step
+};
+
+struct TowingRunCallbacks {
+    std::function<void(const TankHistoryRow&)> history;      // every step
+    std::function<void(const TankState&)> snapshot;           // every snapshotInterval steps, and at the end
+    long snapshotInterval = 0;                                // 0: only at the end
+};
+
+struct TowingRunResult {
+    long steps = 0;
+    bool steady = false;
+    double ct = 0.0, cf = 0.0, cp = 0.0;
+    std::string stopReason;
+};
+
+// Steps `state` until the criterion holds or maxSteps; FlowBlowUp and grid failures propagate
+// with their messages (the state is then the last good one).
+TowingRunResult runTowingTank(TowingTank& tank, TankState& state, const TowingRunCriterion& criterion,
+                              const TowingRunCallbacks& callbacks = {});
+
+// History CSV: the header and one row (time, forces [N], moments [N m], Ct, Cf, Cp, residuals,
+// phase seconds).
+std::string towingHistoryHeader();
+std::string towingHistoryLine(const TankHistoryRow& row);
+
+}  // namespace sailtank
