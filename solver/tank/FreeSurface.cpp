@@ -46,15 +46,65 @@ std::vector<Eigen::Vector2d> heightGradient(const FreeSurfaceSheet& s) {
     return grad;
 }
 
+namespace {
+
+// d/ds of f along one index at node n, second order, from the upwind side of the transport
+// velocity c (c > 0: information comes from lower indices); central where c = 0 or the upwind
+// stencil leaves the sheet (then one-sided into it).
+double upwindDerivative(const std::vector<double>& f, int s, int count, std::size_t n, std::size_t stride,
+                        double c) {
+    if (c > 0.0 && s >= 2) return 1.5 * f[n] - 2.0 * f[n - stride] + 0.5 * f[n - 2 * stride];
+    if (c < 0.0 && s <= count - 2) return -1.5 * f[n] + 2.0 * f[n + stride] - 0.5 * f[n + 2 * stride];
+    return derivative(f, s, count, n, stride);
+}
+
+}  // namespace
+
 std::vector<double> kinematicRate(const FreeSurfaceSheet& s, const std::vector<Vec3>& u,
                                   const std::vector<Vec3>& v) {
     if (u.size() != s.nodeCount() || v.size() != s.nodeCount())
         throw std::invalid_argument("kinematicRate: velocity arrays do not match the sheet");
-    const auto grad = heightGradient(s);
+    if (s.na < 2 || s.nb < 2) throw std::invalid_argument("kinematicRate: sheet needs >= 3 nodes a side");
+    // Eq. 9 written in the sheet's (a, b) coordinates: (u - v) . grad h = c_a dh/da + c_b dh/db
+    // with the contravariant relative velocity c = [d(x,y)/d(a,b)]^-1 (u - v); the derivatives are
+    // upwinded on c (explicit Euler with central transport would grow without bound).
     std::vector<double> rate(s.nodeCount());
-    for (std::size_t n = 0; n < rate.size(); ++n)
-        rate[n] = u[n].z() - (u[n].x() - v[n].x()) * grad[n].x() - (u[n].y() - v[n].y()) * grad[n].y();
+    const std::size_t sa = 1, sb = std::size_t(s.na + 1);
+#pragma omp parallel for schedule(static)
+    for (int b = 0; b <= s.nb; ++b)
+        for (int a = 0; a <= s.na; ++a) {
+            const std::size_t n = s.index(a, b);
+            rate[n] = u[n].z();
+            Eigen::Matrix2d jac;
+            jac << derivative(s.x, a, s.na, n, sa), derivative(s.x, b, s.nb, n, sb),
+                derivative(s.y, a, s.na, n, sa), derivative(s.y, b, s.nb, n, sb);
+            const double det = jac.determinant();
+            const double scale = jac.cwiseAbs().maxCoeff();
+            if (std::abs(det) <= 1e-14 * scale * scale) continue;  // degenerate node: no transport
+            const Eigen::Vector2d c = jac.inverse() * Eigen::Vector2d(u[n].x() - v[n].x(), u[n].y() - v[n].y());
+            rate[n] -= c.x() * upwindDerivative(s.h, a, s.na, n, sa, c.x()) +
+                       c.y() * upwindDerivative(s.h, b, s.nb, n, sb, c.y());
+        }
     return rate;
+}
+
+double surfaceCourant(const FreeSurfaceSheet& s, const std::vector<Vec3>& u, const std::vector<Vec3>& v,
+                      double dt) {
+    const std::size_t sa = 1, sb = std::size_t(s.na + 1);
+    double worst = 0.0;
+    for (int b = 0; b <= s.nb; ++b)
+        for (int a = 0; a <= s.na; ++a) {
+            const std::size_t n = s.index(a, b);
+            Eigen::Matrix2d jac;
+            jac << derivative(s.x, a, s.na, n, sa), derivative(s.x, b, s.nb, n, sb),
+                derivative(s.y, a, s.na, n, sa), derivative(s.y, b, s.nb, n, sb);
+            const double det = jac.determinant();
+            const double scale = jac.cwiseAbs().maxCoeff();
+            if (std::abs(det) <= 1e-14 * scale * scale) continue;
+            const Eigen::Vector2d c = jac.inverse() * Eigen::Vector2d(u[n].x() - v[n].x(), u[n].y() - v[n].y());
+            worst = std::max(worst, dt * (std::abs(c.x()) + std::abs(c.y())));
+        }
+    return worst;
 }
 
 double WaveDampingZone::coefficient(double x, double y) const {

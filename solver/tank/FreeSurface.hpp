@@ -27,9 +27,15 @@ struct FreeSurfaceSheet {
 // A degenerate node (zero Jacobian, e.g. on a pole line) gets a zero gradient.
 std::vector<Eigen::Vector2d> heightGradient(const FreeSurfaceSheet& sheet);
 
-// Eq. 9: the rate of change of h following each node.
+// Eq. 9: the rate of change of h following each node, the transport term upwinded (second order)
+// on the relative velocity u - v in the sheet's index directions.
 std::vector<double> kinematicRate(const FreeSurfaceSheet& sheet, const std::vector<Vec3>& fluidVelocity,
                                   const std::vector<Vec3>& nodeVelocity);
+
+// Largest dt (|c_a| + |c_b|) over the nodes, c the relative velocity in index units per time: the
+// Courant number of Eq. 9's transport for time step dt.
+double surfaceCourant(const FreeSurfaceSheet& sheet, const std::vector<Vec3>& fluidVelocity,
+                      const std::vector<Vec3>& nodeVelocity, double dt);
 
 // Relaxation of h towards the undisturbed level in an annulus r0 < r < r1 about `centre`:
 // dh/dt += -mu(r) h, mu = strength * ((r - r0) / (r1 - r0))^2 (zero inside r0).

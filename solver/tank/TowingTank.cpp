@@ -157,12 +157,11 @@ TowingTank::TowingTank(TankModel model) : model_(std::move(model)) {
     flow.patches.push_back({GridSide::iMin, pole});
     flow.patches.push_back({GridSide::iMax, pole});
     flow.patches.push_back({GridSide::kMin, std::make_shared<NoSlipWall>(0)});
-    // Outer hemisphere: i is the polar angle from the bow axis, so i < ni / 2 faces upstream.
+    // The hull is towed through water at rest (the ground frame of the paper): the grid travels
+    // with it. Outer hemisphere: i is the polar angle from the bow axis, so i < ni / 2 faces
+    // upstream, where the undisturbed water enters the grid at rest (u = 0).
     const int half = flow.ni / 2;
-    flow.patches.push_back({GridSide::kMax, std::make_shared<Inflow>(Inflow::Profile([this](const Vec3&, double t) {
-                                  return Vec3(-streamSpeed(t), 0.0, 0.0);
-                              })),
-                              0, half, 0, -1});
+    flow.patches.push_back({GridSide::kMax, std::make_shared<Inflow>(Vec3(Vec3::Zero())), 0, half, 0, -1});
     // Downstream the undisturbed hydrostatic pressure P = 0 (gravity is folded into P): an outlet
     // whose flux the pressure equation decides, so the water level cannot drift with the mass
     // imbalance of an extrapolated outflow under an open surface.
@@ -180,14 +179,18 @@ TowingTank::TowingTank(TankModel model) : model_(std::move(model)) {
 
 TowingTank::~TowingTank() = default;
 
-double TowingTank::streamSpeed(double time) const {
-    if (time >= model_.startupTime) return model_.towSpeed;
-    return model_.towSpeed * 0.5 * (1.0 - std::cos(kPi * time / model_.startupTime));
+double TowingTank::towedDistance(double time) const {
+    // Integral of towSpeed * 0.5 (1 - cos(pi t / T)) up to T, then towSpeed.
+    const double T = model_.startupTime;
+    if (time >= T) return model_.towSpeed * (0.5 * T + (time - T));
+    return model_.towSpeed * 0.5 * (time - T / kPi * std::sin(kPi * time / T));
 }
 
 Attitude TowingTank::attitudeAt(double time) const {
-    if (!model_.prescribedAttitude) return model_.attitude;
-    return model_.prescribedAttitude(time * model_.scales.timeScale_s());
+    Attitude a = model_.prescribedAttitude ? model_.prescribedAttitude(time * model_.scales.timeScale_s())
+                                           : model_.attitude;
+    a.origin.x() += towedDistance(time) * model_.scales.length_m;  // towed ahead along +x
+    return a;
 }
 
 RigidBodyMotion TowingTank::hullMotion(double time, double dt) const {
@@ -196,7 +199,6 @@ RigidBodyMotion TowingTank::hullMotion(double time, double dt) const {
     const Attitude a0 = attitudeAt(time - dt), a1 = attitudeAt(time), a2 = attitudeAt(time + dt);
     RigidBodyMotion m;
     m.centreOfGravity = a1.toGround(model_.centreOfGravity) / L;
-    if (!model_.prescribedAttitude) return m;
     const Vec3 g0 = a0.toGround(model_.centreOfGravity) / L, g2 = a2.toGround(model_.centreOfGravity) / L;
     m.velocity = (g2 - g0) / (2.0 * dt);
     m.acceleration = (g2 - 2.0 * m.centreOfGravity + g0) / (dt * dt);
@@ -214,8 +216,7 @@ TankState TowingTank::initialState() const {
     TankState s;
     s.attitude = attitudeAt(0.0);
     const OOGrid og = generator_->generate(s.attitude, [](double, double) { return 0.0; });
-    const Vec3 stream(-streamSpeed(0.0), 0.0, 0.0);
-    s.flow = makeFlowState(solver_->model(), og.grid, [&](const Vec3&) { return stream; });
+    s.flow = makeFlowState(solver_->model(), og.grid, [](const Vec3&) { return Vec3(Vec3::Zero()); });
     s.flow.bodies = {hullMotion(0.0, model_.maxTimeStep)};
     s.starboard = sheetOfSide(s.flow.grid, GridSide::jMin);
     s.port = sheetOfSide(s.flow.grid, GridSide::jMax);
@@ -290,7 +291,8 @@ TankForces TowingTank::computeForces(const TankState& state) const {
             f.pressure = state.flow.pressure[c];
             const double area = f.area.norm();
             if (area > 0.0) {
-                // Wall shear nu du_t/dn from the first cell (the eddy viscosity vanishes at the wall).
+                // Wall shear nu du_t/dn from the first cell relative to the wall (the eddy viscosity
+                // vanishes at the wall).
                 const Vec3 n = f.area / area;
                 const double dn = (g.centres()[c] - f.centre).dot(n);
                 Vec3 du = state.flow.velocity[c] - body.velocityAt(f.centre);
@@ -302,6 +304,7 @@ TankForces TowingTank::computeForces(const TankState& state) const {
     TankForces out;
     out.loads = integrateHullLoads(faces, froudeNumber(), body.centreOfGravity);
     out.restWettedArea = restWettedArea_;
+    // Resistance: the force against the towing direction +x, on 0.5 rho U^2 S.
     const double q = 0.5 * restWettedArea_;
     out.ct = -out.loads.force().x() / q;
     out.cf = -out.loads.viscousForce.x() / q;
@@ -311,9 +314,23 @@ TankForces TowingTank::computeForces(const TankState& state) const {
     return out;
 }
 
+double TowingTank::stableTimeStep(const TankState& state) const {
+    double dt = std::min(model_.maxTimeStep, solver_->stableTimeStep(state.flow));
+    // Eq. 9's transport on the sheets at the surface Courant number of the scheme; the sheet
+    // nodes travel with the hull (their velocity taken as the hull's for this bound).
+    const Vec3 carriage = state.flow.bodies.empty() ? Vec3::Zero() : state.flow.bodies.front().velocity;
+    for (GridSide side : {GridSide::jMin, GridSide::jMax}) {
+        const FreeSurfaceSheet& sheet = side == GridSide::jMin ? state.starboard : state.port;
+        const auto u = surfaceNodeVelocity(state.flow.grid, side, state.flow.velocity, state.flow.faceFlux);
+        const double perUnitTime = surfaceCourant(sheet, u, std::vector<Vec3>(u.size(), carriage), 1.0);
+        if (perUnitTime > 0.0) dt = std::min(dt, model_.scheme.courantNumber / perUnitTime);
+    }
+    return dt;
+}
+
 TankStepReport TowingTank::step(TankState& state, double dt) {
     TankStepReport report;
-    if (!(dt > 0.0)) dt = std::min(model_.maxTimeStep, solver_->stableTimeStep(state.flow));
+    if (!(dt > 0.0)) dt = stableTimeStep(state);
     auto t0 = Clock::now();
     regenerateGrid(state, dt);
     report.seconds.regenerateGrid = secondsSince(t0);

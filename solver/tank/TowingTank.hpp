@@ -1,15 +1,15 @@
 #pragma once
-// The free-surface towing tank: the hull held at a fixed or prescribed attitude in a uniform
-// stream, the O-O grid regenerated every step from the hull, its attitude and the free surface,
+// The free-surface towing tank: the hull towed along +x through water at rest at a fixed or
+// prescribed attitude (relative to the towing carriage), the O-O grid travelling with it and regenerated every step from the hull, its attitude and the free surface,
 // the flow solver stepped from the old grid to the new one, the free surface moved by its
 // kinematic condition and the hull loads integrated. One time step follows the block diagram of
 // the paper (Fig. 2):
 //   regenerateGrid()    O-O grid for the attitude at t + dt and the free surface h^n (Eqs. 22-23)
 //   flowStep()          Eqs. 1-3 from the old to the new grid (swept volumes, GCL), with
 //                       P = h / Fn^2 and du/dn = 0 on the free-surface faces (Eq. 10), the
-//                       no-slip hull (Eqs. 4, 5, 8), uniform inflow on the upstream half of the
-//                       outer hemisphere and the undisturbed pressure P = 0 (an outlet) on the
-//                       downstream half
+//                       no-slip moving hull (Eqs. 4, 5, 8), still water entering through the
+//                       upstream half of the outer hemisphere and the undisturbed pressure P = 0
+//                       (an outlet) on the downstream half
 //   updateFreeSurface() Eq. 9 from the surface velocity and the node velocity, with a damping
 //                       zone next to the outer boundary
 //   computeForces()     Eqs. 14-15 from the hull faces' P and wall shear
@@ -43,17 +43,18 @@ struct TankFreeSurfaceOptions {
 struct TankModel {
     HullSurface hull;
     ReferenceScales scales;  // L and U: Fn = U / sqrt(g L), Re = U L / nu
-    // Speed of the stream past the hull over U: 1 for a towing run, 0 for still water (the
-    // scales then only fix the units and Fn the strength of gravity).
+    // Towing speed over U: 1 for a towing run, 0 for still water (the scales then only fix the
+    // units and Fn the strength of gravity).
     double towSpeed = 1.0;
-    // The stream starts from rest and reaches towSpeed over startupTime (in L / U) along
+    // The carriage starts from rest and reaches towSpeed over startupTime (in L / U) along
     // 0.5 (1 - cos(pi t / startupTime)): an impulsive start throws up a bow wave over the deck.
     double startupTime = 1.0;
     OOGridOptions grid;  // referenceLength_m is set from scales, nodes non-dimensional
     SchemeOptions scheme;
     TankFreeSurfaceOptions freeSurface;
     Attitude attitude;  // the attitude at t = 0 (ground frame, metres)
-    // The prescribed attitude at time t [s]; empty: the attitude stays fixed.
+    // The prescribed attitude at time t [s] relative to the carriage (the towed distance is added
+    // to its origin); empty: the attitude stays fixed.
     std::function<Attitude(double time_s)> prescribedAttitude;
     Vec3 centreOfGravity = Vec3::Zero();  // hull-fixed [m]: the moment reference
     // Upper bound of the time step / (L / U); the wave speed limits it in still water.
@@ -75,7 +76,7 @@ struct TankState {
 struct TankForces {
     HullLoads loads;           // non-dimensional (rho U^2 L^2, rho U^2 L^3)
     double restWettedArea = 0.0;  // S / L^2
-    double ct = 0.0, cf = 0.0, cp = 0.0;  // resistance -F_x (the stream runs along -x)
+    double ct = 0.0, cf = 0.0, cp = 0.0;  // resistance -F_x (towed along +x)
     Vec3 force_n = Vec3::Zero(), moment_nm = Vec3::Zero();  // SI
 };
 
@@ -105,9 +106,12 @@ public:
     const TankModel& model() const { return model_; }
     double froudeNumber() const { return model_.scales.froudeNumber(); }
 
-    // The tank at t = 0: flat surface, water at rest (uniform stream if startupTime = 0).
+    // The tank at t = 0: flat surface, water at rest.
     TankState initialState() const;
-    // One time step (dt <= 0: the flow solver's stable step, capped by maxTimeStep).
+    // The flow solver's stable step, the free surface's (Eq. 9 transport at the scheme's Courant
+    // number) and maxTimeStep, whichever is smallest.
+    double stableTimeStep(const TankState& state) const;
+    // One time step (dt <= 0: stableTimeStep).
     TankStepReport step(TankState& state, double dt = 0.0);
 
     // The phases of step(), in order.
@@ -122,7 +126,7 @@ public:
 
 private:
     Attitude attitudeAt(double time) const;
-    double streamSpeed(double time) const;
+    double towedDistance(double time) const;  // / L
     RigidBodyMotion hullMotion(double time, double dt) const;
 
     TankModel model_;

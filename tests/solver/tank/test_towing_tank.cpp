@@ -5,6 +5,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <stdexcept>
 #include <string>
 
@@ -96,8 +97,12 @@ TEST(TowingTank, StillWaterBuoyancyConvergesToRhoGV) {
 
 TEST(TowingTank, StillWaterStaysAtRest) {
     // The acceptance run: buoyancy within 0.5 % of rho g V and |u| < 1e-4 sqrt(g L) on every
-    // step. 200 steps here (the loaded test machine); validation/still_water.sh runs 1000.
-    const StillWaterRun r = runStillWater(48, 20, 8, 200);
+    // step. 200 steps here (the loaded test machine); validation/still_water.sh runs the issue's
+    // 1000 through SAILTANK_STILL_WATER_STEPS.
+    const char* env = std::getenv("SAILTANK_STILL_WATER_STEPS");
+    const int steps = env ? std::atoi(env) : 200;
+    ASSERT_GT(steps, 0) << "SAILTANK_STILL_WATER_STEPS must be a positive integer, got '" << env << "'";
+    const StillWaterRun r = runStillWater(48, 20, 8, steps);
     const double err = std::abs(r.lift - r.weight) / r.weight;
     std::printf("after %ld steps (t = %.2f L/U, 48 x 20 x 8 cells, %.1f s): Fz %.5f N, rho g V %.5f N, "
                 "rel error %.3e\n",
@@ -107,7 +112,7 @@ TEST(TowingTank, StillWaterStaysAtRest) {
                 r.seconds.flowStep, r.seconds.updateFreeSurface, r.seconds.computeForces);
     EXPECT_LT(err, 5e-3);
     EXPECT_LT(r.maxVelocity, 1e-4);
-    EXPECT_EQ(r.steps, 200);
+    EXPECT_EQ(r.steps, steps);
 }
 
 TEST(TowingTank, BadModelNamesTheField) {

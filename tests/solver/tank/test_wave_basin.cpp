@@ -141,10 +141,11 @@ TEST(WaveBasin, StandingWavePeriodFollowsLinearDispersion) {
 
 TEST(WaveBasin, DampingZoneAbsorbsOutgoingWaves) {
     // A wave packet (k = 2 pi, kA = 0.01, deep water k d = pi) in the middle of a tank of
-    // length 8 splits into two groups that run at c_g = 0.2 into damping zones 2 < |x| < 4.
+    // length 8 splits into two groups that run at c_g = 0.2 into damping zones 2 < |x| < 4. The
+    // packet is even in x: the half tank 0 < x < 4 with a slip wall (symmetry plane) at x = 0.
     const double fn = 1.0, k = 2.0 * kPi, depth = 0.5;
     const double amplitude = 0.01 / k;
-    const Basin b{-4.0, 4.0, 0.1, depth, 128, 12};
+    const Basin b{0.0, 4.0, 0.1, depth, 64, 12};
     const double omega = std::sqrt(k * std::tanh(k * depth)) / fn;
     const double dt = 2.0 * kPi / omega / 32.0;
     const double duration = 30.0;  // groups travel 6 at c_g = 0.2: through the zones and back
