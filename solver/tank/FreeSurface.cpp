@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
+#include <string>
 
 namespace sailtank {
 
@@ -25,28 +26,24 @@ double derivative(const std::vector<double>& f, int s, int count, std::size_t n,
 
 }  // namespace
 
-std::vector<Eigen::Vector2d> heightGradient(const FreeSurfaceSheet& s) {
-    if (s.na < 2 || s.nb < 2) throw std::invalid_argument("heightGradient: sheet needs >= 3 nodes a side");
-    std::vector<Eigen::Vector2d> grad(s.nodeCount(), Eigen::Vector2d::Zero());
-    const std::size_t sa = 1, sb = std::size_t(s.na + 1);
-#pragma omp parallel for schedule(static)
-    for (int b = 0; b <= s.nb; ++b)
-        for (int a = 0; a <= s.na; ++a) {
-            const std::size_t n = s.index(a, b);
-            Eigen::Matrix2d jac;  // d(x, y) / d(a, b)
-            jac << derivative(s.x, a, s.na, n, sa), derivative(s.x, b, s.nb, n, sb),
-                derivative(s.y, a, s.na, n, sa), derivative(s.y, b, s.nb, n, sb);
-            const double det = jac.determinant();
-            const double scale = jac.cwiseAbs().maxCoeff();
-            if (std::abs(det) <= 1e-14 * scale * scale) continue;
-            const Eigen::RowVector2d dhdab(derivative(s.h, a, s.na, n, sa), derivative(s.h, b, s.nb, n, sb));
-            // dh/d(x,y) = dh/d(a,b) * [d(x,y)/d(a,b)]^-1
-            grad[n] = (dhdab * jac.inverse()).transpose();
-        }
-    return grad;
+namespace {
+
+// Inverse of d(x, y) / d(a, b) at node (a, b); false at a degenerate node (zero Jacobian).
+bool inverseJacobian(const FreeSurfaceSheet& s, int a, int b, Eigen::Matrix2d& inverse) {
+    const std::size_t n = s.index(a, b), sa = 1, sb = std::size_t(s.na + 1);
+    Eigen::Matrix2d jac;
+    jac << derivative(s.x, a, s.na, n, sa), derivative(s.x, b, s.nb, n, sb), derivative(s.y, a, s.na, n, sa),
+        derivative(s.y, b, s.nb, n, sb);
+    const double scale = jac.cwiseAbs().maxCoeff();
+    if (std::abs(jac.determinant()) <= 1e-14 * scale * scale) return false;
+    inverse = jac.inverse();
+    return true;
 }
 
-namespace {
+// The relative velocity u - v in index units per time (contravariant components c_a, c_b).
+Eigen::Vector2d indexVelocity(const Eigen::Matrix2d& inverse, const Vec3& u, const Vec3& v) {
+    return inverse * Eigen::Vector2d(u.x() - v.x(), u.y() - v.y());
+}
 
 // d/ds of f along one index at node n, second order, from the upwind side of the transport
 // velocity c (c > 0: information comes from lower indices); central where c = 0 or the upwind
@@ -58,16 +55,36 @@ double upwindDerivative(const std::vector<double>& f, int s, int count, std::siz
     return derivative(f, s, count, n, stride);
 }
 
+void requireSheet(const FreeSurfaceSheet& s, std::size_t u, std::size_t v, const char* who) {
+    if (s.na < 2 || s.nb < 2) throw std::invalid_argument(std::string(who) + ": sheet needs >= 3 nodes a side");
+    if (u != s.nodeCount() || v != s.nodeCount())
+        throw std::invalid_argument(std::string(who) + ": velocity arrays do not match the sheet");
+}
+
 }  // namespace
+
+std::vector<Eigen::Vector2d> heightGradient(const FreeSurfaceSheet& s) {
+    requireSheet(s, s.nodeCount(), s.nodeCount(), "heightGradient");
+    std::vector<Eigen::Vector2d> grad(s.nodeCount(), Eigen::Vector2d::Zero());
+    const std::size_t sa = 1, sb = std::size_t(s.na + 1);
+#pragma omp parallel for schedule(static)
+    for (int b = 0; b <= s.nb; ++b)
+        for (int a = 0; a <= s.na; ++a) {
+            const std::size_t n = s.index(a, b);
+            Eigen::Matrix2d inv;
+            if (!inverseJacobian(s, a, b, inv)) continue;
+            const Eigen::RowVector2d dhdab(derivative(s.h, a, s.na, n, sa), derivative(s.h, b, s.nb, n, sb));
+            grad[n] = (dhdab * inv).transpose();  // dh/d(x,y) = dh/d(a,b) [d(x,y)/d(a,b)]^-1
+        }
+    return grad;
+}
 
 std::vector<double> kinematicRate(const FreeSurfaceSheet& s, const std::vector<Vec3>& u,
                                   const std::vector<Vec3>& v) {
-    if (u.size() != s.nodeCount() || v.size() != s.nodeCount())
-        throw std::invalid_argument("kinematicRate: velocity arrays do not match the sheet");
-    if (s.na < 2 || s.nb < 2) throw std::invalid_argument("kinematicRate: sheet needs >= 3 nodes a side");
-    // Eq. 9 written in the sheet's (a, b) coordinates: (u - v) . grad h = c_a dh/da + c_b dh/db
-    // with the contravariant relative velocity c = [d(x,y)/d(a,b)]^-1 (u - v); the derivatives are
-    // upwinded on c (explicit Euler with central transport would grow without bound).
+    requireSheet(s, u.size(), v.size(), "kinematicRate");
+    // Eq. 9 in the sheet's (a, b) coordinates: (u - v) . grad h = c_a dh/da + c_b dh/db with the
+    // contravariant relative velocity c; the derivatives upwinded on c (explicit Euler with
+    // central transport would grow without bound).
     std::vector<double> rate(s.nodeCount());
     const std::size_t sa = 1, sb = std::size_t(s.na + 1);
 #pragma omp parallel for schedule(static)
@@ -75,13 +92,9 @@ std::vector<double> kinematicRate(const FreeSurfaceSheet& s, const std::vector<V
         for (int a = 0; a <= s.na; ++a) {
             const std::size_t n = s.index(a, b);
             rate[n] = u[n].z();
-            Eigen::Matrix2d jac;
-            jac << derivative(s.x, a, s.na, n, sa), derivative(s.x, b, s.nb, n, sb),
-                derivative(s.y, a, s.na, n, sa), derivative(s.y, b, s.nb, n, sb);
-            const double det = jac.determinant();
-            const double scale = jac.cwiseAbs().maxCoeff();
-            if (std::abs(det) <= 1e-14 * scale * scale) continue;  // degenerate node: no transport
-            const Eigen::Vector2d c = jac.inverse() * Eigen::Vector2d(u[n].x() - v[n].x(), u[n].y() - v[n].y());
+            Eigen::Matrix2d inv;
+            if (!inverseJacobian(s, a, b, inv)) continue;  // degenerate node: no transport
+            const Eigen::Vector2d c = indexVelocity(inv, u[n], v[n]);
             rate[n] -= c.x() * upwindDerivative(s.h, a, s.na, n, sa, c.x()) +
                        c.y() * upwindDerivative(s.h, b, s.nb, n, sb, c.y());
         }
@@ -90,18 +103,14 @@ std::vector<double> kinematicRate(const FreeSurfaceSheet& s, const std::vector<V
 
 double surfaceCourant(const FreeSurfaceSheet& s, const std::vector<Vec3>& u, const std::vector<Vec3>& v,
                       double dt) {
-    const std::size_t sa = 1, sb = std::size_t(s.na + 1);
+    requireSheet(s, u.size(), v.size(), "surfaceCourant");
     double worst = 0.0;
     for (int b = 0; b <= s.nb; ++b)
         for (int a = 0; a <= s.na; ++a) {
             const std::size_t n = s.index(a, b);
-            Eigen::Matrix2d jac;
-            jac << derivative(s.x, a, s.na, n, sa), derivative(s.x, b, s.nb, n, sb),
-                derivative(s.y, a, s.na, n, sa), derivative(s.y, b, s.nb, n, sb);
-            const double det = jac.determinant();
-            const double scale = jac.cwiseAbs().maxCoeff();
-            if (std::abs(det) <= 1e-14 * scale * scale) continue;
-            const Eigen::Vector2d c = jac.inverse() * Eigen::Vector2d(u[n].x() - v[n].x(), u[n].y() - v[n].y());
+            Eigen::Matrix2d inv;
+            if (!inverseJacobian(s, a, b, inv)) continue;
+            const Eigen::Vector2d c = indexVelocity(inv, u[n], v[n]);
             worst = std::max(worst, dt * (std::abs(c.x()) + std::abs(c.y())));
         }
     return worst;
