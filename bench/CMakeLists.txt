@@ -5,6 +5,8 @@ add_executable(bench_flow_turbulent_plate bench_flow_turbulent_plate.cpp)
 target_link_libraries(bench_flow_turbulent_plate PRIVATE sailtank_solver)
 add_executable(bench_grid_regeneration bench_grid_regeneration.cpp)
 target_link_libraries(bench_grid_regeneration PRIVATE sailtank_solver)
+add_executable(bench_tank_wigley bench_tank_wigley.cpp)
+target_link_libraries(bench_tank_wigley PRIVATE sailtank_solver)
 
 find_package(benchmark REQUIRED)
 add_executable(bench_motion_step bench_motion_step.cpp)

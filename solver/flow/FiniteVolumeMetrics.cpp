@@ -50,11 +50,14 @@ FiniteVolumeMetrics::FiniteVolumeMetrics(const StructuredGrid& grid, const std::
         for (int k = 0; k < n2; ++k)
             for (int j = 0; j < n1; ++j)
                 for (int i = 0; i < n0; ++i) {
+                    const std::size_t f = grid.faceIndex(d, i, j, k);
+                    // A degenerate face (the O-O grid's pole lines) carries no flux: its metric
+                    // stays zero rather than the inverse of a singular cell-to-cell Jacobian.
+                    if (areas[f].squaredNorm() == 0.0) continue;
                     const auto fc = faceCells(d, i, j, k);
                     const auto dx = faceDifferences(d, fc, centres_);
                     Mat3 J;
                     for (int m = 0; m < 3; ++m) J.col(m) = dx[m];
-                    const std::size_t f = grid.faceIndex(d, i, j, k);
                     const Mat3 inv = J.inverse();
                     faceMetric_[d][f] = inv.transpose();
                     faceAlpha_[d][f] = inv * areas[f];

@@ -396,9 +396,9 @@ FaceBlock OOGrid::aftPoleFaces() const {
     return {0, {grid.ni(), 0, 0}, {grid.ni() + 1, grid.nj(), grid.nk()}};
 }
 
-GridMotion gridMotion(const StructuredGrid& before, const StructuredGrid& after, double dt) {
+GridNodeMotion gridMotion(const StructuredGrid& before, const StructuredGrid& after, double dt) {
     if (!(dt > 0.0)) throw std::invalid_argument("gridMotion: dt must be > 0");
-    GridMotion m;
+    GridNodeMotion m;
     m.swept = sweptVolumes(before, after);  // checks the sizes
     m.nodeVelocity.resize(before.nodeCount());
     for (std::size_t n = 0; n < m.nodeVelocity.size(); ++n)

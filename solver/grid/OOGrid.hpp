@@ -129,11 +129,11 @@ private:
 
 // Node velocities and face swept volumes between two successive grids of the same size: the
 // inputs the flow solver's moving-grid finite-volume terms need (GCL exact, see StructuredGrid).
-struct GridMotion {
+struct GridNodeMotion {
     std::vector<Vec3> nodeVelocity;               // (x_after - x_before) / dt, node order
     std::array<std::vector<double>, 3> swept;     // as sweptVolumes(before, after)
 };
-GridMotion gridMotion(const StructuredGrid& before, const StructuredGrid& after, double dt);
+GridNodeMotion gridMotion(const StructuredGrid& before, const StructuredGrid& after, double dt);
 
 // Cell quality over the whole grid.
 //   skewness: largest deviation from 90 degrees of the angles between a cell's mean i, j and k

@@ -400,7 +400,7 @@ TEST(OOGrid, GeometricConservationWhileRolling) {
     for (int step = 1; step <= 20; ++step) {
         const double t = step * dt;
         const OOGrid after = gen.generate(attitude(30.0 * t, 0, 0, 0, L), wavySurface(L, t));
-        const GridMotion m = gridMotion(before.grid, after.grid, dt);
+        const GridNodeMotion m = gridMotion(before.grid, after.grid, dt);
         const StructuredGrid& a = before.grid;
         const StructuredGrid& b = after.grid;
         for (int k = 0; k < a.nk(); ++k)
