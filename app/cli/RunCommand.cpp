@@ -7,7 +7,6 @@
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
-#include <omp.h>
 #include <ostream>
 #include <sstream>
 
@@ -164,11 +163,6 @@ int runRun(const ParsedArguments& args, Streams& io) {
     HistoryRow last = yacht.record(state);
     if (!resume) history.write(last);
 
-    // The fast model's buoyancy integrals (41 x 81 points, five a step) are smaller than the cost
-    // of OpenMP's fork and join: on one thread the step loop runs 2 to 3 times faster (the same
-    // history).
-    const int threads = omp_get_max_threads();
-    omp_set_num_threads(1);
     using Clock = std::chrono::steady_clock;
     const auto started = Clock::now();
     auto reported = started;
@@ -191,7 +185,6 @@ int runRun(const ParsedArguments& args, Streams& io) {
                    << " s  ETA " << std::lround(eta) << " s\n";
         }
     }
-    omp_set_num_threads(threads);
     history.flush();
     const double wall = std::chrono::duration<double>(Clock::now() - started).count();
     writeJson(out / "summary.json", summary(last, state.stepCount, wall, hullSource, interrupted));

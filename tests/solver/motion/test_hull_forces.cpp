@@ -6,7 +6,6 @@
 #include <vector>
 
 #include <gtest/gtest.h>
-#include <omp.h>
 
 #include "IaccYacht.hpp"
 
@@ -110,9 +109,6 @@ TEST(FastHullModel, HeaveAndRollDecayPeriods) {
 TEST(FastHullModel, DecayWithHullHydrostaticsOfAWigleyHull) {
     // The geometric restoring (solver/geometry Hydrostatics) of a Wigley hull, L/B 5, B/T 6,
     // floating at its design draft; periods against GM and A_wp from the same hydrostatics.
-    // Thousands of small hydrostatic evaluations: one thread, since the cost of an OpenMP
-    // parallel region per evaluation exceeds the work (22 s instead of 2 s on a loaded machine).
-    omp_set_num_threads(1);
     const double L = 17.8, B = 3.56, T = 0.6;
     HydrostaticsOptions opt;
     opt.stations = 41;
