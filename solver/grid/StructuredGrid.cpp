@@ -8,42 +8,13 @@ Vec3 quadArea(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d) {
     return 0.5 * (c - a).cross(d - b);
 }
 
-double quadVolumeFlux(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d) {
+double quadVolumeFlux(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d, const Vec3& area) {
     const Vec3 centre = 0.25 * (a + b + c + d);
-    return centre.dot(quadArea(a, b, c, d)) / 3.0;
+    return centre.dot(area) / 3.0;
 }
 
-namespace {
-
-// Local corner (a, b, c) -> slot in an 8-node array.
-constexpr int corner(int a, int b, int c) { return a + 2 * b + 4 * c; }
-
-// The face of a hexahedron normal to local direction d at side s (0 or 1), in the cyclic order
-// (b, c) = the two directions after d, so that its area vector points along +d.
-std::array<int, 4> hexFace(int d, int s) {
-    std::array<int, 4> out{};
-    const int order[4][2] = {{0, 0}, {1, 0}, {1, 1}, {0, 1}};
-    for (int n = 0; n < 4; ++n) {
-        int idx[3];
-        idx[d] = s;
-        idx[(d + 1) % 3] = order[n][0];
-        idx[(d + 2) % 3] = order[n][1];
-        out[n] = corner(idx[0], idx[1], idx[2]);
-    }
-    return out;
-}
-
-}  // namespace
-
-double hexahedronVolume(const std::array<Vec3, 8>& h) {
-    double v = 0.0;
-    for (int d = 0; d < 3; ++d) {
-        const auto hi = hexFace(d, 1);
-        const auto lo = hexFace(d, 0);
-        v += quadVolumeFlux(h[hi[0]], h[hi[1]], h[hi[2]], h[hi[3]]);
-        v -= quadVolumeFlux(h[lo[0]], h[lo[1]], h[lo[2]], h[lo[3]]);
-    }
-    return v;
+double quadVolumeFlux(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d) {
+    return quadVolumeFlux(a, b, c, d, quadArea(a, b, c, d));
 }
 
 StructuredGrid::StructuredGrid(int ni, int nj, int nk) : ni_(ni), nj_(nj), nk_(nk) {
@@ -81,71 +52,117 @@ Vec3 StructuredGrid::faceCentre(int d, int i, int j, int k) const {
     return 0.25 * (q[0] + q[1] + q[2] + q[3]);
 }
 
+namespace {
+
+// Node index strides along i, j, k.
+std::array<std::size_t, 3> nodeStrides(const StructuredGrid& g) {
+    return {1, std::size_t(g.ni() + 1), std::size_t(g.ni() + 1) * std::size_t(g.nj() + 1)};
+}
+
+// Calls f(face index, node index of the face's first node) for every face of direction
+// d, on all threads for a large grid (faces in index order, k-j rows split among the threads).
+template <class F>
+void forEachFaceOf(const StructuredGrid& g, int d, F&& f) {
+    const int n0 = g.ni() + (d == 0), n1 = g.nj() + (d == 1), n2 = g.nk() + (d == 2);
+    const bool parallelWorth = g.faceCount(d) >= kGridParallelMinimum;
+#pragma omp parallel for collapse(2) schedule(static) if (parallelWorth)
+    for (int k = 0; k < n2; ++k)
+        for (int j = 0; j < n1; ++j) {
+            std::size_t face = g.faceIndex(d, 0, j, k), node = g.nodeIndex(0, j, k);
+            for (int i = 0; i < n0; ++i, ++face, ++node) f(face, node);
+        }
+}
+
+// Area vectors and phi of the faces of direction d of `nodes` (the grid's layout).
+void faceMetrics(const StructuredGrid& g, const std::vector<Vec3>& nodes, int d, std::vector<Vec3>* area,
+                 std::vector<double>& phi) {
+    const auto stride = nodeStrides(g);
+    const std::size_t s1 = stride[(d + 1) % 3], s2 = stride[(d + 2) % 3];
+    forEachFaceOf(g, d, [&](std::size_t f, std::size_t n) {
+        const Vec3 &a = nodes[n], &b = nodes[n + s1], &c = nodes[n + s1 + s2], &e = nodes[n + s2];
+        const Vec3 S = quadArea(a, b, c, e);
+        if (area) (*area)[f] = S;
+        phi[f] = quadVolumeFlux(a, b, c, e, S);
+    });
+}
+
+}  // namespace
+
 void StructuredGrid::computeMetrics() {
-    std::array<std::vector<double>, 3> phi;
     for (int d = 0; d < 3; ++d) {
-        faceArea_[d].assign(faceCount(d), Vec3::Zero());
-        phi[d].assign(faceCount(d), 0.0);
-        const int n0 = d == 0 ? ni_ + 1 : ni_;
-        const int n1 = d == 1 ? nj_ + 1 : nj_;
-        const int n2 = d == 2 ? nk_ + 1 : nk_;
-#pragma omp parallel for collapse(2) schedule(static)
-        for (int k = 0; k < n2; ++k)
-            for (int j = 0; j < n1; ++j)
-                for (int i = 0; i < n0; ++i) {
-                    const auto q = faceNodes(d, i, j, k);
-                    const std::size_t f = faceIndex(d, i, j, k);
-                    faceArea_[d][f] = quadArea(q[0], q[1], q[2], q[3]);
-                    phi[d][f] = quadVolumeFlux(q[0], q[1], q[2], q[3]);
-                }
+        faceArea_[d].resize(faceCount(d));
+        faceVolumeFlux_[d].resize(faceCount(d));
+        faceMetrics(*this, nodes_, d, &faceArea_[d], faceVolumeFlux_[d]);
     }
-    volume_.assign(cellCount(), 0.0);
-    centre_.assign(cellCount(), Vec3::Zero());
-#pragma omp parallel for collapse(2) schedule(static)
+    volume_.resize(cellCount());
+    centre_.resize(cellCount());
+    const auto& phi = faceVolumeFlux_;
+    const auto stride = nodeStrides(*this);
+    const bool parallelWorth = cellCount() >= kGridParallelMinimum;
+#pragma omp parallel for collapse(2) schedule(static) if (parallelWorth)
     for (int k = 0; k < nk_; ++k)
-        for (int j = 0; j < nj_; ++j)
-            for (int i = 0; i < ni_; ++i) {
-                const std::size_t c = cellIndex(i, j, k);
-                volume_[c] = phi[0][faceIndex(0, i + 1, j, k)] - phi[0][faceIndex(0, i, j, k)] +
-                             phi[1][faceIndex(1, i, j + 1, k)] - phi[1][faceIndex(1, i, j, k)] +
-                             phi[2][faceIndex(2, i, j, k + 1)] - phi[2][faceIndex(2, i, j, k)];
+        for (int j = 0; j < nj_; ++j) {
+            // Face indices of the cell's low faces; the high ones are one stride on.
+            std::size_t c = cellIndex(0, j, k), n = nodeIndex(0, j, k);
+            std::size_t f0 = faceIndex(0, 0, j, k), f1 = faceIndex(1, 0, j, k), f2 = faceIndex(2, 0, j, k);
+            const std::size_t s1 = std::size_t(ni_), s2 = std::size_t(ni_) * nj_;
+            for (int i = 0; i < ni_; ++i, ++c, ++n, ++f0, ++f1, ++f2) {
+                volume_[c] = phi[0][f0 + 1] - phi[0][f0] + phi[1][f1 + s1] - phi[1][f1] + phi[2][f2 + s2] - phi[2][f2];
                 Vec3 sum = Vec3::Zero();
                 for (int a = 0; a < 2; ++a)
                     for (int b = 0; b < 2; ++b)
-                        for (int e = 0; e < 2; ++e) sum += node(i + a, j + b, k + e);
+                        for (int e = 0; e < 2; ++e) sum += nodes_[n + a * stride[0] + b * stride[1] + e * stride[2]];
                 centre_[c] = sum / 8.0;
             }
+        }
 }
 
-std::array<std::vector<double>, 3> sweptVolumes(const StructuredGrid& before,
-                                               const StructuredGrid& after) {
+std::array<std::vector<double>, 3> sweptVolumes(const StructuredGrid& before, const StructuredGrid& after) {
     if (before.ni() != after.ni() || before.nj() != after.nj() || before.nk() != after.nk())
         throw std::invalid_argument("sweptVolumes: grids differ in size");
+    // phi of the old and the new faces, as stored by computeMetrics or computed here.
+    std::array<std::array<std::vector<double>, 3>, 2> own;
+    std::array<std::array<const std::vector<double>*, 3>, 2> phi;
+    for (int t = 0; t < 2; ++t) {
+        const StructuredGrid& g = t == 0 ? before : after;
+        for (int d = 0; d < 3; ++d) {
+            phi[t][d] = &g.faceVolumeFluxes(d);
+            if (phi[t][d]->size() == g.faceCount(d)) continue;
+            own[t][d].resize(g.faceCount(d));
+            faceMetrics(g, g.nodes(), d, nullptr, own[t][d]);
+            phi[t][d] = &own[t][d];
+        }
+    }
+    // Edge sweeps: edge[e][n] is phi of the quadrilateral (P, Q, Q', P') swept by the edge from
+    // node n = P to its neighbour Q along e (P', Q' the same nodes in `after`).
+    const auto stride = nodeStrides(before);
+    const std::vector<Vec3>&x0 = before.nodes(), &x1 = after.nodes();
+    const int n[3] = {before.ni(), before.nj(), before.nk()};
+    std::array<std::vector<double>, 3> edge;
+    for (int e = 0; e < 3; ++e) {
+        edge[e].resize(before.nodeCount());
+        const int n0 = n[0] + (e != 0), n1 = n[1] + (e != 1), n2 = n[2] + (e != 2);
+        const std::size_t s = stride[e];
+        const bool parallelWorth = before.nodeCount() >= kGridParallelMinimum;
+#pragma omp parallel for collapse(2) schedule(static) if (parallelWorth)
+        for (int k = 0; k < n2; ++k)
+            for (int j = 0; j < n1; ++j) {
+                std::size_t p = before.nodeIndex(0, j, k);
+                for (int i = 0; i < n0; ++i, ++p) edge[e][p] = quadVolumeFlux(x0[p], x0[p + s], x1[p + s], x1[p]);
+            }
+    }
+    // Face q0 q1 q2 q3 (q1 along d + 1, q3 along d + 2 from q0): its hexahedron's volume is
+    // phi(new) - phi(old) + E(q0 q1) + E(q1 q2) + E(q2 q3) + E(q3 q0), the last two against
+    // the edges' direction.
     std::array<std::vector<double>, 3> swept;
     for (int d = 0; d < 3; ++d) {
-        swept[d].assign(before.faceCount(d), 0.0);
-        const int n0 = d == 0 ? before.ni() + 1 : before.ni();
-        const int n1 = d == 1 ? before.nj() + 1 : before.nj();
-        const int n2 = d == 2 ? before.nk() + 1 : before.nk();
-#pragma omp parallel for collapse(2) schedule(static)
-        for (int k = 0; k < n2; ++k)
-            for (int j = 0; j < n1; ++j)
-                for (int i = 0; i < n0; ++i) {
-                    // The swept hexahedron: old face at local index 0 of direction d, new face at 1.
-                    // Local direction 0 is the sweep, 1 and 2 follow the face's cyclic order.
-                    const auto q0 = before.faceNodes(d, i, j, k);
-                    const auto q1 = after.faceNodes(d, i, j, k);
-                    std::array<Vec3, 8> h;
-                    h[corner(0, 0, 0)] = q0[0];
-                    h[corner(0, 1, 0)] = q0[1];
-                    h[corner(0, 1, 1)] = q0[2];
-                    h[corner(0, 0, 1)] = q0[3];
-                    h[corner(1, 0, 0)] = q1[0];
-                    h[corner(1, 1, 0)] = q1[1];
-                    h[corner(1, 1, 1)] = q1[2];
-                    h[corner(1, 0, 1)] = q1[3];
-                    swept[d][before.faceIndex(d, i, j, k)] = hexahedronVolume(h);
-                }
+        swept[d].resize(before.faceCount(d));
+        const int e1 = (d + 1) % 3, e2 = (d + 2) % 3;
+        const std::size_t s1 = stride[e1], s2 = stride[e2];
+        const std::vector<double>&p0 = *phi[0][d], &p1 = *phi[1][d], &E1 = edge[e1], &E2 = edge[e2];
+        forEachFaceOf(before, d, [&](std::size_t f, std::size_t q) {
+            swept[d][f] = (p1[f] - p0[f]) + E1[q] + E2[q + s1] - E1[q + s2] - E2[q];
+        });
     }
     return swept;
 }

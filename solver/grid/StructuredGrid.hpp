@@ -12,6 +12,9 @@
 // Consistency: every volume here (cell or swept) is computed by the same face function
 // phi(face) = (1/3) xbar . S with S = (1/2) d1 x d2 from the face diagonals. Hence a cell's volume
 // change equals the sum of its faces' swept volumes to round-off, for any node motion.
+//
+// The loops run on all OpenMP threads from kGridParallelMinimum items on; every item is computed
+// by one thread in a fixed order, so the results do not depend on the thread count.
 #include <array>
 #include <cstddef>
 #include <vector>
@@ -19,6 +22,9 @@
 #include "solver/core/Attitude.hpp"
 
 namespace sailtank {
+
+// Below this many cells (faces, nodes) a grid loop runs on one thread: the fork costs more.
+inline constexpr std::size_t kGridParallelMinimum = 16384;
 
 struct GridIndex {
     int i = 0, j = 0, k = 0;
@@ -50,7 +56,8 @@ public:
     std::vector<Vec3>& nodes() { return nodes_; }
     const std::vector<Vec3>& nodes() const { return nodes_; }
 
-    // Recompute volumes, centres and face areas after the nodes changed.
+    // Recompute volumes, centres, face areas and face volume fluxes after the nodes changed
+    // (in place: no allocation when the sizes are unchanged).
     void computeMetrics();
 
     double volume(int i, int j, int k) const { return volume_[cellIndex(i, j, k)]; }
@@ -59,6 +66,9 @@ public:
     const std::vector<Vec3>& centres() const { return centre_; }
     const Vec3& faceArea(int d, int i, int j, int k) const { return faceArea_[d][faceIndex(d, i, j, k)]; }
     const std::vector<Vec3>& faceAreas(int d) const { return faceArea_[d]; }
+    // phi(face) = quadVolumeFlux of every face, indexed like faceAreas(d): a cell's volume is the
+    // balance of its six, and sweptVolumes reuses them.
+    const std::vector<double>& faceVolumeFluxes(int d) const { return faceVolumeFlux_[d]; }
     // Centroid (node average) of face (d; i, j, k).
     Vec3 faceCentre(int d, int i, int j, int k) const;
 
@@ -71,17 +81,22 @@ private:
     std::vector<double> volume_;
     std::vector<Vec3> centre_;
     std::array<std::vector<Vec3>, 3> faceArea_;
+    std::array<std::vector<double>, 3> faceVolumeFlux_;
 };
 
 // Area vector of the quadrilateral a-b-c-d (cyclic order): half the cross product of the diagonals.
 Vec3 quadArea(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d);
 // phi(face) = (1/3) xbar . S, the face's share of a divergence-theorem volume.
 double quadVolumeFlux(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d);
-// Volume of the hexahedron with nodes h[a + 2b + 4c] at local index (a, b, c).
-double hexahedronVolume(const std::array<Vec3, 8>& h);
+// The same for its area vector already known (quadArea(a, b, c, d)).
+double quadVolumeFlux(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d, const Vec3& area);
 
 // Volume swept by every face from grid `before` to grid `after` (same sizes), positive when the
-// face moves along its area vector. The result is indexed like faceAreas(d).
+// face moves along its area vector: the volume of the hexahedron between the old and the new
+// face, phi(new face) - phi(old face) plus the fluxes of the four quadrilaterals swept by its
+// edges. Each edge's is computed once and shared by the faces that meet at it, so that they
+// cancel exactly in a cell's sum. The result is indexed like faceAreas(d). The face fluxes of
+// a grid whose metrics are computed are taken as stored (so they must be current).
 std::array<std::vector<double>, 3> sweptVolumes(const StructuredGrid& before,
                                                const StructuredGrid& after);
 
