@@ -31,10 +31,18 @@ void splitCellCount(int cells, OOGridOptions& options) {
 namespace {
 
 // Vinokur's one-sided tanh stretching s(zeta) = 1 + tanh(B (zeta - 1)) / tanh(B) on [0, 1],
-// clustered at zeta = 0. B = 0 stands for the uniform distribution.
-double oneSidedStretch(double zeta, double B) {
-    return B == 0.0 ? zeta : 1.0 + std::tanh(B * (zeta - 1.0)) / std::tanh(B);
-}
+// clustered at zeta = 0. B = 0 stands for the uniform distribution. tanh(B) is kept for the
+// nodes of a line.
+class OneSidedStretching {
+public:
+    explicit OneSidedStretching(double B) : B_(B), tanhB_(std::tanh(B)) {}
+    double operator()(double zeta) const { return B_ == 0.0 ? zeta : 1.0 + std::tanh(B_ * (zeta - 1.0)) / tanhB_; }
+
+private:
+    double B_, tanhB_;
+};
+
+double oneSidedStretch(double zeta, double B) { return OneSidedStretching(B)(zeta); }
 
 // Symmetric two-sided tanh stretching, clustered at both ends.
 double twoSidedStretch(double u, double B) {
@@ -42,16 +50,35 @@ double twoSidedStretch(double u, double B) {
 }
 
 // The B for which stretch(1/n, B) = first; 0 if the uniform spacing 1/n is already as fine.
-// The stretch at 1/n falls monotonically with B, so bisection is safe.
+// The stretch at 1/n falls monotonically with B: the root is bracketed by doubling and then
+// found by the Illinois variant of regula falsi, which keeps it bracketed and converges
+// superlinearly (about 10 evaluations to 1e-14 where bisection takes 50; one root per k-line).
 template <class Stretch>
 double stretchingFor(int n, double first, Stretch stretch) {
     const double z1 = 1.0 / n;
     if (first >= z1) return 0.0;
     double lo = 0.0, hi = 1.0;
-    while (stretch(z1, hi) > first) hi *= 2.0;
+    double gLo = z1 - first, gHi = stretch(z1, hi) - first;  // g(B) = stretch(z1, B) - first
+    while (gHi > 0.0) {
+        lo = hi, gLo = gHi;
+        hi *= 2.0;
+        gHi = stretch(z1, hi) - first;
+    }
+    int kept = 0;  // the end kept by the last step: +1 lo, -1 hi
     for (int it = 0; it < 200 && hi - lo > 1e-14 * hi; ++it) {
-        const double mid = 0.5 * (lo + hi);
-        (stretch(z1, mid) > first ? lo : hi) = mid;
+        double mid = (lo * gHi - hi * gLo) / (gHi - gLo);
+        if (!(mid > lo && mid < hi)) mid = 0.5 * (lo + hi);
+        const double g = stretch(z1, mid) - first;
+        if (g == 0.0) return mid;
+        if (g > 0.0) {
+            lo = mid, gLo = g;
+            if (kept == -1) gHi *= 0.5;  // hi kept twice: halve its weight (Illinois)
+            kept = -1;
+        } else {
+            hi = mid, gHi = g;
+            if (kept == +1) gLo *= 0.5;
+            kept = +1;
+        }
     }
     return 0.5 * (lo + hi);
 }
@@ -64,12 +91,11 @@ Vec3 unitOr(const Vec3& v, const Vec3& fallback) {
     return n > 1e-12 ? Vec3(v / n) : Vec3(fallback.normalized());
 }
 
-// Node along the k-line from hull node p0 to outer node p1 at stretched parameter s: it leaves
-// p0 along the unit departure direction d and turns to the chord over the distance `extent`.
-// Exactly p0 at s = 0 and p1 at s = 1; the first cell height is s_1 |p1 - p0|.
-Vec3 linePoint(const Vec3& p0, const Vec3& chord, const Vec3& d, double s, double extent) {
-    const double D = chord.norm();
-    const Vec3 c = chord / D;
+// Node along the k-line from hull node p0 to outer node p1 = p0 + D c (c the unit chord) at
+// stretched parameter s: it leaves p0 along the unit departure direction d and turns to the
+// chord over the distance `extent`. Exactly p0 at s = 0 and p1 at s = 1; the first cell height
+// is s_1 D.
+Vec3 linePoint(const Vec3& p0, double D, const Vec3& c, const Vec3& d, double s, double extent) {
     const double w = (1.0 - s) * std::exp(-s * D / extent);
     return p0 + s * D * (c + w * (d - c));
 }
@@ -253,9 +279,11 @@ void OOGridGenerator::generate(const Attitude& attitude, const FreeSurfaceHeight
     // on a free-surface sheet or pole line (inSurface) its interior nodes get zeta = 0.
     auto fillLine = [&](int i, int j, const Vec3& p0, const Vec3& p1, const Vec3& d, bool inSurface) {
         const Vec3 chord = p1 - p0;
-        const double B = stretchingFor(nk, h1 / chord.norm(), oneSidedStretch);
+        const double D = chord.norm();
+        const Vec3 c = chord / D;
+        const OneSidedStretching stretch(stretchingFor(nk, h1 / D, oneSidedStretch));
         for (int k = 1; k < nk; ++k) {
-            g.node(i, j, k) = linePoint(p0, chord, d, oneSidedStretch(double(k) / nk, B), extent);
+            g.node(i, j, k) = linePoint(p0, D, c, d, stretch(double(k) / nk), extent);
             if (inSurface) g.node(i, j, k).z() = 0.0;
         }
         g.node(i, j, nk) = p1;
