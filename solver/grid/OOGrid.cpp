@@ -131,6 +131,34 @@ OOGridGenerator::OOGridGenerator(const HullSurface& hull, OOGridOptions options)
     require(o.directionSmoothing >= 0, "directionSmoothing must be >= 0");
     require(o.maxEndHalfAngle_deg > 0.0 && o.maxEndHalfAngle_deg < 90.0,
             "maxEndHalfAngle_deg must be in (0, 90)");
+
+    const int ni = o.ni, nj = o.nj;
+    girthFraction_.resize(nj + 1);
+    const double girthB = stretchingFor(nj, o.waterlineSpacing / nj, twoSidedStretch);
+    for (int j = 0; j <= nj; ++j) girthFraction_[j] = twoSidedStretch(double(j) / nj, girthB);
+    girthFraction_[0] = 0.0;
+    girthFraction_[nj] = 1.0;
+    const std::vector<double>& tau = girthFraction_;
+
+    // Outer nodes (flattened space) at R (1 + (dalpha^2 + sin^2 alpha dbeta^2) / 12): bilinear
+    // faces between nodes on a sphere fall short of it by that mean depth, so the outer faces
+    // then enclose the hemisphere's volume (an inscribed polyhedron is 0.57 % short on the
+    // default grid, this 5e-5).
+    const double R = o.outerRadius * o.referenceLength_m;
+    const double dAlpha = kPi / ni;
+    outerDirection_.resize(std::size_t(ni + 1) * (nj + 1));
+    for (int j = 0; j <= nj; ++j)
+        for (int i = 0; i <= ni; ++i) {
+            OuterNodeDirection& n = outerDirection_[i + std::size_t(ni + 1) * j];
+            n.sinAlpha = (i == 0 || i == ni) ? 0.0 : std::sin(dAlpha * i);
+            n.cosAlpha = i == ni ? -1.0 : std::cos(dAlpha * i);
+            const double beta = kPi * tau[j];
+            const double dBeta = kPi * (j == 0 ? tau[1] : j == nj ? 1.0 - tau[nj - 1]
+                                                                  : 0.5 * (tau[j + 1] - tau[j - 1]));
+            n.cosBeta = std::cos(beta);
+            n.sinBeta = std::sin(beta);
+            n.radius = R * (1.0 + (dAlpha * dAlpha + n.sinAlpha * n.sinAlpha * dBeta * dBeta) / 12.0);
+        }
 }
 
 OOGrid OOGridGenerator::generate(const Attitude& attitude, const FreeSurfaceHeight& h) const {
@@ -161,11 +189,7 @@ void OOGridGenerator::generate(const Attitude& attitude, const FreeSurfaceHeight
                                  attitudeText(attitude));
 
     // Girth fractions, shared by the hull (arc length) and the outer sphere (azimuth / pi).
-    std::vector<double> tau(nj + 1);
-    const double girthB = stretchingFor(nj, o.waterlineSpacing / nj, twoSidedStretch);
-    for (int j = 0; j <= nj; ++j) tau[j] = twoSidedStretch(double(j) / nj, girthB);
-    tau[0] = 0.0;
-    tau[nj] = 1.0;
+    const std::vector<double>& tau = girthFraction_;
 
     // Step 2: body surface grid. The stations are the waterline search's, ni + 1 of them at
     // Xs = Xs_mid + Xs_half cos(alpha_i): station i belongs to polar angle alpha_i = pi i / ni of
@@ -248,26 +272,13 @@ void OOGridGenerator::generate(const Attitude& attitude, const FreeSurfaceHeight
     // mapped by z = zeta + h(x, y) (1 + zeta / R), which keeps z = -R and puts the sheets, the
     // pole lines and the rim of the hemisphere exactly on z = h; it is monotone in zeta, so a node
     // below zeta = 0 stays under the free surface however steep the wave.
-    auto toFlat = [&](const Vec3& p) {
-        const double hz = h(p.x(), p.y());
-        return Vec3(p.x(), p.y(), (p.z() - hz) / (1.0 + hz / R));
-    };
+    auto toFlat = [&](const Vec3& p, double hz) { return Vec3(p.x(), p.y(), (p.z() - hz) / (1.0 + hz / R)); };
     auto fromFlat = [&](Vec3& p) { p.z() += h(p.x(), p.y()) * (1.0 + p.z() / R); };
 
-    const double dAlpha = kPi / ni;
-    // Outer nodes (flattened space) at R (1 + (dalpha^2 + sin^2 alpha dbeta^2) / 12): bilinear
-    // faces between nodes on a sphere fall short of it by that mean depth, so the outer faces
-    // then enclose the hemisphere's volume (an inscribed polyhedron is 0.57 % short on the
-    // default grid, this 5e-5).
     auto outerNode = [&](int i, int j) {
-        const double sa = (i == 0 || i == ni) ? 0.0 : std::sin(dAlpha * i);
-        const double ca = i == ni ? -1.0 : std::cos(dAlpha * i);
-        const double beta = kPi * tau[j];
-        const double dBeta = kPi * (j == 0 ? tau[1] : j == nj ? 1.0 - tau[nj - 1]
-                                                                : 0.5 * (tau[j + 1] - tau[j - 1]));
-        const double r = R * (1.0 + (dAlpha * dAlpha + sa * sa * dBeta * dBeta) / 12.0);
-        Vec3 p = centre + r * (ca * axis + sa * (std::cos(beta) * starboard - std::sin(beta) * Vec3::UnitZ()));
-        if (sa == 0.0 || j == 0 || j == nj) p.z() = 0.0;
+        const OuterNodeDirection& n = outerDirection_[i + std::size_t(ni + 1) * j];
+        Vec3 p = centre + n.radius * (n.cosAlpha * axis + n.sinAlpha * (n.cosBeta * starboard - n.sinBeta * Vec3::UnitZ()));
+        if (n.sinAlpha == 0.0 || j == 0 || j == nj) p.z() = 0.0;
         return p;
     };
 
@@ -290,7 +301,12 @@ void OOGridGenerator::generate(const Attitude& attitude, const FreeSurfaceHeight
     };
     auto at = [ni](int i, int j) { return i + std::size_t(ni + 1) * j; };
     std::vector<Vec3> hullFlat(out.hullNodes.size());
-    for (std::size_t n = 0; n < hullFlat.size(); ++n) hullFlat[n] = toFlat(out.hullNodes[n].x);
+    std::vector<double> hullHeight(out.hullNodes.size());  // h at the hull nodes
+    for (std::size_t n = 0; n < hullFlat.size(); ++n) {
+        const Vec3& x = out.hullNodes[n].x;
+        hullHeight[n] = h(x.x(), x.y());
+        hullFlat[n] = toFlat(x, hullHeight[n]);
+    }
 
     // Pole lines: straight along the axis from FP (AP) to the sphere's pole, in the free surface.
     std::vector<Vec3> dir(std::size_t(ni + 1) * (nj + 1));
@@ -321,7 +337,7 @@ void OOGridGenerator::generate(const Attitude& attitude, const FreeSurfaceHeight
             const Vec3& x = hullNode(i, j).x;
             const double hx = (h(x.x() + eps, x.y()) - h(x.x() - eps, x.y())) / (2.0 * eps);
             const double hy = (h(x.x(), x.y() + eps) - h(x.x(), x.y() - eps)) / (2.0 * eps);
-            const double hz = h(x.x(), x.y()), shear = 1.0 + hullFlat[at(i, j)].z() / R;
+            const double hz = hullHeight[at(i, j)], shear = 1.0 + hullFlat[at(i, j)].z() / R;
             normal[j] = Vec3(n.x(), n.y(), (n.z() - shear * (hx * n.x() + hy * n.y())) / (1.0 + hz / R)).normalized();
         }
         // The free-surface sheets leave the waterline along the normal's horizontal part.

@@ -123,8 +123,15 @@ public:
     const OOGridOptions& options() const { return options_; }
 
 private:
+    // The outer node (i, j) relative to the hemisphere's centre and axis: polar angle alpha_i,
+    // azimuth beta_j below the free surface, radius. Constant between steps, like tau.
+    struct OuterNodeDirection {
+        double cosAlpha = 0.0, sinAlpha = 0.0, cosBeta = 0.0, sinBeta = 0.0, radius = 0.0;
+    };
     const HullSurface* hull_;
     OOGridOptions options_;
+    std::vector<double> girthFraction_;  // tau_j: hull arc length and outer azimuth / pi
+    std::vector<OuterNodeDirection> outerDirection_;  // index i + (ni + 1) j
 };
 
 // Node velocities and face swept volumes between two successive grids of the same size: the
