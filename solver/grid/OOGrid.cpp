@@ -286,18 +286,20 @@ void OOGridGenerator::generate(const Attitude& attitude, const FreeSurfaceHeight
     if (g.ni() != ni || g.nj() != nj || g.nk() != nk) g = StructuredGrid(ni, nj, nk);
     const double h1 = o.firstCellHeight * L;
     const double extent = o.normalExtent * L;
-    // One k-line (flattened space): nodes from p0 to p1 with departure d, first cell height h1;
-    // on a free-surface sheet or pole line (inSurface) its interior nodes get zeta = 0.
+    // One k-line: nodes from p0 to p1 (flattened space) with departure d, first cell height h1,
+    // on a free-surface sheet or pole line (inSurface) with zeta = 0, then mapped back to the
+    // physical space.
     auto fillLine = [&](int i, int j, const Vec3& p0, const Vec3& p1, const Vec3& d, bool inSurface) {
         const Vec3 chord = p1 - p0;
         const double D = chord.norm();
         const Vec3 c = chord / D;
         const OneSidedStretching stretch(stretchingFor(nk, h1 / D, oneSidedStretch));
-        for (int k = 1; k < nk; ++k) {
-            g.node(i, j, k) = linePoint(p0, D, c, d, stretch(double(k) / nk), extent);
-            if (inSurface) g.node(i, j, k).z() = 0.0;
+        for (int k = 1; k <= nk; ++k) {
+            Vec3& x = g.node(i, j, k);
+            x = k == nk ? p1 : linePoint(p0, D, c, d, stretch(double(k) / nk), extent);
+            if (inSurface && k < nk) x.z() = 0.0;
+            fromFlat(x);
         }
-        g.node(i, j, nk) = p1;
     };
     auto at = [ni](int i, int j) { return i + std::size_t(ni + 1) * j; };
     std::vector<Vec3> hullFlat(out.hullNodes.size());
@@ -391,14 +393,7 @@ void OOGridGenerator::generate(const Attitude& attitude, const FreeSurfaceHeight
     for (int i = 1; i < ni; ++i)
         for (int j = 0; j <= nj; ++j)
             fillLine(i, j, hullFlat[at(i, j)], outerNode(i, j), dir[at(i, j)], j == 0 || j == nj);
-    // Back to the physical space; the hull nodes exactly as found on the hull.
-#pragma omp parallel for collapse(2) schedule(static)
-    for (int k = 1; k <= nk; ++k)
-        for (int j = 0; j <= nj; ++j)
-            for (int i = 0; i <= ni; ++i) {
-                if ((i == 0 || i == ni) && j > 0) continue;
-                fromFlat(g.node(i, j, k));
-            }
+    // The hull nodes exactly as found on the hull; the pole lines' copies.
     for (int j = 0; j <= nj; ++j)
         for (int i = 0; i <= ni; ++i) {
             g.node(i, j, 0) = hullNode(i, j).x;

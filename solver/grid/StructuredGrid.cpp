@@ -59,27 +59,33 @@ std::array<std::size_t, 3> nodeStrides(const StructuredGrid& g) {
     return {1, std::size_t(g.ni() + 1), std::size_t(g.ni() + 1) * std::size_t(g.nj() + 1)};
 }
 
-// Calls f(face index, node index of the face's first node) for every face of direction
-// d, on all threads for a large grid (faces in index order, k-j rows split among the threads).
+// Calls f(k, j) for the rows [0, n2) x [0, n1) as an OpenMP worksharing loop without a barrier
+// at its end: inside a parallel region each thread runs its static share (a fixed one, so the
+// results do not depend on the thread count), outside one all of them.
 template <class F>
-void forEachFaceOf(const StructuredGrid& g, int d, F&& f) {
-    const int n0 = g.ni() + (d == 0), n1 = g.nj() + (d == 1), n2 = g.nk() + (d == 2);
-    const bool parallelWorth = g.faceCount(d) >= kGridParallelMinimum;
-#pragma omp parallel for collapse(2) schedule(static) if (parallelWorth)
+void forEachRow(int n2, int n1, F&& f) {
+#pragma omp for collapse(2) schedule(static) nowait
     for (int k = 0; k < n2; ++k)
-        for (int j = 0; j < n1; ++j) {
-            std::size_t face = g.faceIndex(d, 0, j, k), node = g.nodeIndex(0, j, k);
-            for (int i = 0; i < n0; ++i, ++face, ++node) f(face, node);
-        }
+        for (int j = 0; j < n1; ++j) f(k, j);
 }
 
-// Area vectors and phi of the faces of direction d of `nodes` (the grid's layout).
-void faceMetrics(const StructuredGrid& g, const std::vector<Vec3>& nodes, int d, std::vector<Vec3>* area,
-                 std::vector<double>& phi) {
+// Calls f(face index, node index of the face's first node) for every face of direction d, as
+// forEachRow.
+template <class F>
+void forEachFaceOf(const StructuredGrid& g, int d, F&& f) {
+    forEachRow(g.nk() + (d == 2), g.nj() + (d == 1), [&](int k, int j) {
+        std::size_t face = g.faceIndex(d, 0, j, k), node = g.nodeIndex(0, j, k);
+        for (int i = 0; i < g.ni() + (d == 0); ++i, ++face, ++node) f(face, node);
+    });
+}
+
+// Area vectors (if asked for) and phi of the faces of direction d, as forEachRow.
+void faceMetrics(const StructuredGrid& g, int d, std::vector<Vec3>* area, std::vector<double>& phi) {
     const auto stride = nodeStrides(g);
     const std::size_t s1 = stride[(d + 1) % 3], s2 = stride[(d + 2) % 3];
+    const std::vector<Vec3>& x = g.nodes();
     forEachFaceOf(g, d, [&](std::size_t f, std::size_t n) {
-        const Vec3 &a = nodes[n], &b = nodes[n + s1], &c = nodes[n + s1 + s2], &e = nodes[n + s2];
+        const Vec3 &a = x[n], &b = x[n + s1], &c = x[n + s1 + s2], &e = x[n + s2];
         const Vec3 S = quadArea(a, b, c, e);
         if (area) (*area)[f] = S;
         phi[f] = quadVolumeFlux(a, b, c, e, S);
@@ -92,16 +98,17 @@ void StructuredGrid::computeMetrics() {
     for (int d = 0; d < 3; ++d) {
         faceArea_[d].resize(faceCount(d));
         faceVolumeFlux_[d].resize(faceCount(d));
-        faceMetrics(*this, nodes_, d, &faceArea_[d], faceVolumeFlux_[d]);
     }
     volume_.resize(cellCount());
     centre_.resize(cellCount());
     const auto& phi = faceVolumeFlux_;
     const auto stride = nodeStrides(*this);
-    const bool parallelWorth = cellCount() >= kGridParallelMinimum;
-#pragma omp parallel for collapse(2) schedule(static) if (parallelWorth)
-    for (int k = 0; k < nk_; ++k)
-        for (int j = 0; j < nj_; ++j) {
+    // One parallel region: a fork costs far more than a barrier on a busy machine.
+#pragma omp parallel if (cellCount() >= kGridParallelMinimum)
+    {
+        for (int d = 0; d < 3; ++d) faceMetrics(*this, d, &faceArea_[d], faceVolumeFlux_[d]);
+#pragma omp barrier
+        forEachRow(nk_, nj_, [&](int k, int j) {
             // Face indices of the cell's low faces; the high ones are one stride on.
             std::size_t c = cellIndex(0, j, k), n = nodeIndex(0, j, k);
             std::size_t f0 = faceIndex(0, 0, j, k), f1 = faceIndex(1, 0, j, k), f2 = faceIndex(2, 0, j, k);
@@ -114,13 +121,14 @@ void StructuredGrid::computeMetrics() {
                         for (int e = 0; e < 2; ++e) sum += nodes_[n + a * stride[0] + b * stride[1] + e * stride[2]];
                 centre_[c] = sum / 8.0;
             }
-        }
+        });
+    }
 }
 
 std::array<std::vector<double>, 3> sweptVolumes(const StructuredGrid& before, const StructuredGrid& after) {
     if (before.ni() != after.ni() || before.nj() != after.nj() || before.nk() != after.nk())
         throw std::invalid_argument("sweptVolumes: grids differ in size");
-    // phi of the old and the new faces, as stored by computeMetrics or computed here.
+    // phi of the old and the new faces, as stored by computeMetrics or computed here (own).
     std::array<std::array<std::vector<double>, 3>, 2> own;
     std::array<std::array<const std::vector<double>*, 3>, 2> phi;
     for (int t = 0; t < 2; ++t) {
@@ -129,7 +137,6 @@ std::array<std::vector<double>, 3> sweptVolumes(const StructuredGrid& before, co
             phi[t][d] = &g.faceVolumeFluxes(d);
             if (phi[t][d]->size() == g.faceCount(d)) continue;
             own[t][d].resize(g.faceCount(d));
-            faceMetrics(g, g.nodes(), d, nullptr, own[t][d]);
             phi[t][d] = &own[t][d];
         }
     }
@@ -138,31 +145,35 @@ std::array<std::vector<double>, 3> sweptVolumes(const StructuredGrid& before, co
     const auto stride = nodeStrides(before);
     const std::vector<Vec3>&x0 = before.nodes(), &x1 = after.nodes();
     const int n[3] = {before.ni(), before.nj(), before.nk()};
-    std::array<std::vector<double>, 3> edge;
-    for (int e = 0; e < 3; ++e) {
-        edge[e].resize(before.nodeCount());
-        const int n0 = n[0] + (e != 0), n1 = n[1] + (e != 1), n2 = n[2] + (e != 2);
-        const std::size_t s = stride[e];
-        const bool parallelWorth = before.nodeCount() >= kGridParallelMinimum;
-#pragma omp parallel for collapse(2) schedule(static) if (parallelWorth)
-        for (int k = 0; k < n2; ++k)
-            for (int j = 0; j < n1; ++j) {
-                std::size_t p = before.nodeIndex(0, j, k);
-                for (int i = 0; i < n0; ++i, ++p) edge[e][p] = quadVolumeFlux(x0[p], x0[p + s], x1[p + s], x1[p]);
-            }
-    }
-    // Face q0 q1 q2 q3 (q1 along d + 1, q3 along d + 2 from q0): its hexahedron's volume is
-    // phi(new) - phi(old) + E(q0 q1) + E(q1 q2) + E(q2 q3) + E(q3 q0), the last two against
-    // the edges' direction.
-    std::array<std::vector<double>, 3> swept;
+    std::array<std::vector<double>, 3> edge, swept;
     for (int d = 0; d < 3; ++d) {
+        edge[d].resize(before.nodeCount());
         swept[d].resize(before.faceCount(d));
-        const int e1 = (d + 1) % 3, e2 = (d + 2) % 3;
-        const std::size_t s1 = stride[e1], s2 = stride[e2];
-        const std::vector<double>&p0 = *phi[0][d], &p1 = *phi[1][d], &E1 = edge[e1], &E2 = edge[e2];
-        forEachFaceOf(before, d, [&](std::size_t f, std::size_t q) {
-            swept[d][f] = (p1[f] - p0[f]) + E1[q] + E2[q + s1] - E1[q + s2] - E2[q];
-        });
+    }
+#pragma omp parallel if (before.cellCount() >= kGridParallelMinimum)
+    {
+        for (int t = 0; t < 2; ++t)
+            for (int d = 0; d < 3; ++d)
+                if (!own[t][d].empty()) faceMetrics(t == 0 ? before : after, d, nullptr, own[t][d]);
+        for (int e = 0; e < 3; ++e) {
+            const std::size_t s = stride[e];
+            forEachRow(n[2] + (e != 2), n[1] + (e != 1), [&](int k, int j) {
+                std::size_t p = before.nodeIndex(0, j, k);
+                for (int i = 0; i < n[0] + (e != 0); ++i, ++p) edge[e][p] = quadVolumeFlux(x0[p], x0[p + s], x1[p + s], x1[p]);
+            });
+        }
+#pragma omp barrier
+        // Face q0 q1 q2 q3 (q1 along d + 1, q3 along d + 2 from q0): its hexahedron's volume is
+        // phi(new) - phi(old) + E(q0 q1) + E(q1 q2) + E(q2 q3) + E(q3 q0), the last two against
+        // the edges' direction.
+        for (int d = 0; d < 3; ++d) {
+            const int e1 = (d + 1) % 3, e2 = (d + 2) % 3;
+            const std::size_t s1 = stride[e1], s2 = stride[e2];
+            const std::vector<double>&p0 = *phi[0][d], &p1 = *phi[1][d], &E1 = edge[e1], &E2 = edge[e2];
+            forEachFaceOf(before, d, [&](std::size_t f, std::size_t q) {
+                swept[d][f] = (p1[f] - p0[f]) + E1[q] + E2[q + s1] - E1[q + s2] - E2[q];
+            });
+        }
     }
     return swept;
 }
