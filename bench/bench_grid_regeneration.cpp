@@ -16,6 +16,7 @@
 #include <vector>
 
 #include "solver/geometry/HullSurface.hpp"
+#include "solver/geometry/WaterlineSearch.hpp"
 #include "solver/grid/OOGrid.hpp"
 #include "solver/tank/TowingTank.hpp"
 
@@ -88,6 +89,9 @@ void generatorTable(bool large) {
 // y+ = 1), heeled 20 deg, over the first steps of the start-up (the free surface no longer
 // flat). Per step: TowingTank's regenerateGrid and flowStep phases, and the swept volumes between
 // the step's old and new grids (the call FlowSolver makes inside flowStep, timed on its own).
+// Then where the regeneration goes, with a generator of the tank's options on the tank's free
+// surface: the height field's set-up, the waterline search and the whole generation, and the
+// number of free-surface heights h(x, y) one generation asks for.
 void tankRatio() {
     const double re = 1e6, fn = 0.316;
     TankModel m;
@@ -100,7 +104,13 @@ void tankRatio() {
     TowingTank tank(m);
     TankState state = tank.initialState();
     const int warmUp = 3, repeats = 7;  // the first step sets up the pressure solver
-    std::vector<double> tRegenerate, tSwept, tFlow;
+    OOGridOptions gridOptions = tank.model().grid;  // referenceLength_m and nondimensional set by the tank
+    const OOGridGenerator generator(m.hull, gridOptions);
+    OOGrid grid;
+    WaterlineOptions waterlineOptions = gridOptions.waterline;
+    waterlineOptions.stations = gridOptions.ni + 1;  // as the generator does
+    std::vector<double> tRegenerate, tSwept, tFlow, tHeightField, tWaterline, tGenerate;
+    long heights = 0;
     for (int s = 0; s < warmUp + repeats; ++s) {
         const StructuredGrid before = state.flow.grid;
         const TankStepReport r = tank.step(state);
@@ -109,6 +119,12 @@ void tankRatio() {
         tRegenerate.push_back(1e3 * r.seconds.regenerateGrid);
         tFlow.push_back(1e3 * r.seconds.flowStep);
         tSwept.push_back(swept);
+        FreeSurfaceHeight h;
+        tHeightField.push_back(timeMs([&] { h = tank.surfaceHeight(state); }));
+        tWaterline.push_back(timeMs([&] { (void)WaterlineSearch(PlacedHull{&m.hull, state.attitude}, h, waterlineOptions).search(); }));
+        tGenerate.push_back(timeMs([&] { generator.generate(state.attitude, h, grid); }));
+        heights = 0;
+        generator.generate(state.attitude, [&](double x, double y) { ++heights; return h(x, y); }, grid);
     }
     const double regenerate = median(tRegenerate), swept = median(tSwept), flow = median(tFlow);
     std::printf("towing tank: Wigley Fn %.3f Re %.0e heel 20 deg, grid %dx%dx%d = %zu cells, %d threads, "
@@ -119,6 +135,9 @@ void tankRatio() {
                 regenerate + swept, flow);
     std::printf("  (regeneration + swept volumes) / flow step = %.1f %% (target < 5 %%)\n",
                 100.0 * (regenerate + swept) / flow);
+    std::printf("  regeneration: height field set-up %.1f ms, waterline search %.1f ms, generation (with the "
+                "search) %.1f ms; %ld evaluations of h(x, y)\n",
+                median(tHeightField), median(tWaterline), median(tGenerate), heights);
 }
 
 }  // namespace

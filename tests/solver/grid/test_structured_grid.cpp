@@ -1,7 +1,9 @@
 // Metrics of StructuredGrid: exact volumes of boxes and sheared boxes, closed cells, and the
-// discrete geometric conservation law for an arbitrary node motion.
+// discrete geometric conservation law for an arbitrary node motion, the exact swept volumes of a
+// translation, and the same swept volumes from stored and from recomputed face fluxes.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <random>
@@ -96,4 +98,48 @@ TEST(StructuredGrid, TranslationSweepsFaceTimesDistance) {
     const auto swept = sweptVolumes(a, b);
     EXPECT_NEAR(swept[0][a.faceIndex(0, 0, 0, 0)], 0.3, 1e-15);
     EXPECT_NEAR(swept[1][a.faceIndex(1, 0, 0, 0)], 0.0, 1e-15);
+}
+
+TEST(StructuredGrid, TranslatedDistortedGridSweepsEveryFaceAreaTimesDistance) {
+    // A rigid translation by t sweeps every face, of any direction and shape, through S . t: the
+    // swept hexahedron's volume phi(new) - phi(old) plus its four edge sweeps, exactly so for the
+    // bilinear faces' diagonal area vector S.
+    const StructuredGrid a = distortedBox(4, 0.04, 0.3);
+    StructuredGrid b = a;
+    const Vec3 t(0.013, -0.007, 0.021);
+    for (auto& x : b.nodes()) x += t;
+    b.computeMetrics();
+    const auto swept = sweptVolumes(a, b);
+    double worst = 0.0, largest = 0.0;
+    for (int d = 0; d < 3; ++d)
+        for (std::size_t f = 0; f < a.faceCount(d); ++f) {
+            const double exact = a.faceAreas(d)[f].dot(t);
+            worst = std::max(worst, std::abs(swept[d][f] - exact));
+            largest = std::max(largest, std::abs(exact));
+        }
+    std::printf("translation: largest |swept - S.t| %.3e over faces with |S.t| up to %.3e (limit 1e-15)\n", worst,
+                largest);
+    EXPECT_LT(worst, 1e-15);
+}
+
+TEST(StructuredGrid, SweptVolumesOfGridsWithAndWithoutMetricsAgree) {
+    // sweptVolumes takes the face fluxes phi that computeMetrics stored, or computes them from
+    // the nodes of a grid without metrics: the two must be the same numbers.
+    const StructuredGrid a = distortedBox(5, 0.03, 0.0);
+    const StructuredGrid b = distortedBox(5, 0.05, 0.7);
+    StructuredGrid aBare(a.ni(), a.nj(), a.nk()), bBare(b.ni(), b.nj(), b.nk());
+    aBare.nodes() = a.nodes();
+    bBare.nodes() = b.nodes();
+    const auto stored = sweptVolumes(a, b);
+    double worst = 0.0, largest = 0.0;
+    for (const auto& other : {sweptVolumes(aBare, bBare), sweptVolumes(a, bBare), sweptVolumes(aBare, b)})
+        for (int d = 0; d < 3; ++d)
+            for (std::size_t f = 0; f < a.faceCount(d); ++f) {
+                worst = std::max(worst, std::abs(other[d][f] - stored[d][f]));
+                largest = std::max(largest, std::abs(stored[d][f]));
+            }
+    std::printf("swept volumes, stored vs recomputed face fluxes: largest difference %.3e (swept up to %.3e)\n",
+                worst, largest);
+    EXPECT_EQ(worst, 0.0);
+    EXPECT_GT(largest, 1e-4);  // the grids do move
 }
