@@ -64,6 +64,7 @@ int run(const TankModel& m, double re, double fn, const TowingRunCriterion& crit
             std::printf("%6ld %8.3f %10.5f %10.5f %10.5f %8.3f %10.3e %10.4f\n", r.step, r.time, r.report.forces.ct,
                         r.report.forces.cf, r.report.forces.cp, r.report.maxCourant, r.report.maxSurfaceHeight,
                         s.regenerateGrid + s.flowStep + s.updateFreeSurface + s.computeForces);
+        if (r.step % print == 0) std::printf("       dt %.3e: %s\n", r.report.timeStep, r.report.timeStepLimit.c_str());
     };
     const auto start = std::chrono::steady_clock::now();
     const TowingRunResult r = runTowingTank(tank, state, criterion, cb);

@@ -39,6 +39,11 @@ struct SchemeOptions {
     double courantNumber = 0.5;   // target for FlowSolver::stableTimeStep
     double viscousNumber = 0.8;   // fraction of the explicit viscous limit
     double blowUpCourant = 5.0;   // a step above this local Courant number is a blow-up
+    // Grid direction (0 i, 1 j, 2 k) whose orthogonal viscous term is implicit (backward Euler,
+    // a tridiagonal solve along each grid line): lifts the explicit viscous limit of cells thin
+    // in that direction, i.e. the wall-normal one next to a no-slip wall at y+ ~ 1, which at
+    // Re 1e6 would otherwise cap the step near 1e-4 L/U. -1: everything explicit (the paper).
+    int implicitViscousDirection = -1;
     PressureSolverKind pressureSolver = PressureSolverKind::HypreBoomerAMG;
     double pressureTolerance = 1e-8;  // relative residual of the pressure equation
     int pressureMaxIterations = 500;

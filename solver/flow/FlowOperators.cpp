@@ -1,5 +1,7 @@
 #include "solver/flow/FlowOperators.hpp"
 
+#include <algorithm>
+
 namespace sailtank {
 
 FaceField makeFaceField(const StructuredGrid& g) {
@@ -56,6 +58,65 @@ void viscousFluxes(const FiniteVolumeMetrics& m, const std::vector<Vec3>& u, con
         }
         flux[d][f] = q;
     });
+}
+
+void implicitLineDiffusion(const FiniteVolumeMetrics& m, int d, const FaceField& nu,
+                           const std::vector<double>& newVolume,
+                           const std::array<std::vector<double>, 2>& boundaryWeight, double dt,
+                           const std::vector<Vec3>& un, std::vector<Vec3>& u) {
+    const auto& g = m.grid();
+    const int e1 = (d + 1) % 3, e2 = (d + 2) % 3;
+    const int n = m.n(d), na = m.n(e1), nb = m.n(e2);
+    const bool parallelWorth = g.cellCount() >= kParallelMinimum;
+#pragma omp parallel if (parallelWorth)
+    {
+        // Per line: coupling coefficients c_f = nu alpha_d of its n + 1 faces, the matrix
+        // (lower, diagonal, upper) and the right-hand side.
+        std::vector<double> c(n + 1), lower(n), diag(n), upper(n);
+        std::vector<Vec3> rhs(n), change(n);
+        std::vector<std::size_t> cell(n);
+#pragma omp for collapse(2) schedule(static)
+        for (int b = 0; b < nb; ++b)
+            for (int a = 0; a < na; ++a) {
+                std::array<int, 3> at{};
+                at[e1] = a;
+                at[e2] = b;
+                for (int q = 0; q <= n; ++q) {
+                    at[d] = q;
+                    const std::size_t f = g.faceIndex(d, at[0], at[1], at[2]);
+                    c[q] = std::max(0.0, nu[d][f] * m.faceAlpha(d, f)[d]);
+                    if (q < n) cell[q] = g.cellIndex(at[0], at[1], at[2]);
+                }
+                const std::size_t t = std::size_t(a) + std::size_t(na) * b;
+                // (A x)_q = c_{q+1} (x_{q+1} - x_q) - c_q (x_q - x_{q-1}), x_{-1} = w0 x_0,
+                // x_n = w1 x_{n-1}.
+                const double w0 = boundaryWeight[0][t], w1 = boundaryWeight[1][t];
+                for (int q = 0; q < n; ++q) {
+                    const double cLow = c[q], cHigh = c[q + 1];
+                    double offLow = q > 0 ? cLow : 0.0, offHigh = q + 1 < n ? cHigh : 0.0;
+                    double centre = -(cLow + cHigh);
+                    if (q == 0) centre += w0 * cLow;
+                    if (q + 1 == n) centre += w1 * cHigh;
+                    const Vec3 x = u[cell[q]] - un[cell[q]];
+                    Vec3 Ax = centre * x;
+                    if (q > 0) Ax += offLow * (u[cell[q - 1]] - un[cell[q - 1]]);
+                    if (q + 1 < n) Ax += offHigh * (u[cell[q + 1]] - un[cell[q + 1]]);
+                    rhs[q] = dt * Ax;
+                    lower[q] = -dt * offLow;
+                    upper[q] = -dt * offHigh;
+                    diag[q] = newVolume[cell[q]] - dt * centre;
+                }
+                // Thomas algorithm: the matrix is diagonally dominant (c >= 0, |w| <= 1).
+                for (int q = 1; q < n; ++q) {
+                    const double r = lower[q] / diag[q - 1];
+                    diag[q] -= r * upper[q - 1];
+                    rhs[q] -= r * rhs[q - 1];
+                }
+                change[n - 1] = rhs[n - 1] / diag[n - 1];
+                for (int q = n - 2; q >= 0; --q) change[q] = (rhs[q] - upper[q] * change[q + 1]) / diag[q];
+                for (int q = 0; q < n; ++q) u[cell[q]] += change[q];
+            }
+    }
 }
 
 void cellGradient(const FiniteVolumeMetrics& m, const std::vector<double>& p, std::vector<Vec3>& grad) {

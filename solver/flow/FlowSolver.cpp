@@ -182,6 +182,10 @@ FlowSolver::FlowSolver(FlowModel model)
     }
     for (const auto& p : c.patches)
         c.prescribedPressure = c.prescribedPressure || p.condition->fluxRule() == FaceFluxRule::PressureDriven;
+    const int d = model_.scheme.implicitViscousDirection;
+    if (d < -1 || d > 2 || (d >= 0 && c.periodic[d]))
+        throw std::invalid_argument("FlowModel: scheme.implicitViscousDirection must be -1 (none) or a "
+                                    "non-periodic grid direction 0, 1 or 2, got " + std::to_string(d));
 }
 
 FlowSolver::~FlowSolver() = default;
@@ -221,11 +225,15 @@ FlowState makeFlowState(const FlowModel& model, const StructuredGrid& grid, cons
     return s;
 }
 
-double FlowSolver::stableTimeStep(const FlowState& s) const {
+double FlowSolver::stableTimeStep(const FlowState& s) const { return timeStepLimit(s).timeStep; }
+
+TimeStepLimit FlowSolver::timeStepLimit(const FlowState& s) const {
     const StructuredGrid& g = s.grid;
-    double dt = std::numeric_limits<double>::infinity();
-    const bool parallelWorth = g.cellCount() >= kParallelMinimum;
-#pragma omp parallel for collapse(2) schedule(static) if (parallelWorth) reduction(min : dt)
+    TimeStepLimit limit;
+    limit.timeStep = std::numeric_limits<double>::infinity();
+    auto consider = [&](double dt, int i, int j, int k, bool viscous) {
+        if (dt < limit.timeStep) limit = {dt, GridIndex{i, j, k}, viscous};
+    };
     for (int k = 0; k < g.nk(); ++k)
         for (int j = 0; j < g.nj(); ++j)
             for (int i = 0; i < g.ni(); ++i) {
@@ -236,15 +244,16 @@ double FlowSolver::stableTimeStep(const FlowState& s) const {
                         std::array<int, 3> f{i, j, k};
                         f[d] += e;
                         const std::size_t fi = g.faceIndex(d, f[0], f[1], f[2]);
-                        flux += std::abs(s.faceFlux[d][fi]);
-                        area2 += g.faceAreas(d)[fi].squaredNorm();
+                        flux += std::abs(s.faceFlux[d][fi] - (s.gridFlux[d].empty() ? 0.0 : s.gridFlux[d][fi]));
+                        // The implicit direction has no viscous limit.
+                        if (d != model_.scheme.implicitViscousDirection) area2 += g.faceAreas(d)[fi].squaredNorm();
                     }
                 const double V = g.volumes()[c];
                 const double nu = 1.0 / model_.reynolds + s.eddyViscosity[c];
-                if (flux > 0.0) dt = std::min(dt, model_.scheme.courantNumber * 2.0 * V / flux);
-                dt = std::min(dt, model_.scheme.viscousNumber * V * V / (nu * area2));
+                if (flux > 0.0) consider(model_.scheme.courantNumber * 2.0 * V / flux, i, j, k, false);
+                consider(model_.scheme.viscousNumber * V * V / (nu * area2), i, j, k, true);
             }
-    return dt;
+    return limit;
 }
 
 std::vector<Mat3> FlowSolver::velocityGradient(const FlowState& s) const {
@@ -390,6 +399,22 @@ StepReport FlowSolver::advance(FlowState& s, double dt, const GridMotion* next) 
         if (next) R += gridTransport[q];
         uStar[q] = (gn.volumes()[q] * s.velocity[q] + dt * R) / g1.volumes()[q];
     }
+    if (const int d = model_.scheme.implicitViscousDirection; d >= 0) {
+        // The dummy weight of each boundary face of direction d (a scalar: the mean of the
+        // diagonal of the condition's weight; -1 at a no-slip wall, +1 at an outlet).
+        std::array<std::vector<double>, 2> weight;
+        const int na = tangentialCount(g1, d, 0), nb = tangentialCount(g1, d, 1);
+        for (int side = 0; side < 2; ++side) {
+            weight[side].resize(std::size_t(na) * nb);
+            for (int b = 0; b < nb; ++b)
+                for (int a = 0; a < na; ++a) {
+                    const BoundaryFace bf = c.face(g1, d, side, a, b, t1, bodies1, s);
+                    const VelocityGhost vg = c.patchAt(d, side, a, b, na).condition->velocityGhost(bf);
+                    weight[side][std::size_t(a) + std::size_t(na) * b] = vg.weight.trace() / 3.0;
+                }
+        }
+        implicitLineDiffusion(mn, d, nu, g1.volumes(), weight, dt, s.velocity, uStar);
+    }
 
     // --- Face fluxes of u* on grid n+1 (momentum interpolation; boundary rules).
     std::vector<Vec3>& us = ws.us;
@@ -528,6 +553,12 @@ StepReport FlowSolver::advance(FlowState& s, double dt, const GridMotion* next) 
         s.grid = next->grid;
         s.bodies = next->bodies;
         c.current = std::move(nextLevel);
+        for (int d = 0; d < 3; ++d) {
+            s.gridFlux[d].resize(swept[d].size());
+            for (std::size_t f = 0; f < swept[d].size(); ++f) s.gridFlux[d][f] = swept[d][f] / dt;
+        }
+    } else {
+        for (auto& g : s.gridFlux) g.clear();
     }
     return report;
 }

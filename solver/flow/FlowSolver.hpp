@@ -23,6 +23,14 @@ struct GridMotion {
     std::vector<RigidBodyMotion> bodies;
 };
 
+// The stable time step and what sets it: the cell, and whether the viscous (else the
+// convective Courant) limit.
+struct TimeStepLimit {
+    double timeStep = 0.0;
+    GridIndex cell;
+    bool viscous = false;
+};
+
 struct StepReport {
     double timeStep = 0.0;
     double maxCourant = 0.0;     // dt sum_f |F_f - dV_f/dt| / (2 V), after the step
@@ -56,6 +64,8 @@ public:
 
     // The time step of the Courant and viscous limits of SchemeOptions for the state's fluxes.
     double stableTimeStep(const FlowState& state) const;
+    // The same, with the cell that sets it and which limit it is.
+    TimeStepLimit timeStepLimit(const FlowState& state) const;
     // One step on a fixed grid with fixed body motion.
     StepReport step(FlowState& state, double dt);
     // One step to a new grid (same topology) and body motion at t + dt.

@@ -18,6 +18,10 @@ struct FlowState {
     // Volume flux u.S through every face, momentum-interpolated and divergence-free after the
     // projection; the convective transport uses it.
     std::array<std::vector<double>, 3> faceFlux;
+    // The volume swept by every face per unit time in the last step (the grid's share of the
+    // flux; empty after a step on a fixed grid). The Courant limit of the next step is on the
+    // relative flux faceFlux - gridFlux.
+    std::array<std::vector<double>, 3> gridFlux;
     // Kinematic eddy viscosity nu_t per cell (non-dimensional, in units of U L); a turbulence
     // model fills it before each step, zero means laminar.
     std::vector<double> eddyViscosity;

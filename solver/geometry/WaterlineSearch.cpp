@@ -45,6 +45,8 @@ WaterlineSearch::WaterlineSearch(const PlacedHull& hull, FreeSurfaceHeight h,
         throw std::runtime_error(m.str());
     }
     if (!(options_.tolerance > 0.0)) throw std::runtime_error("WaterlineSearch: tolerance must be > 0");
+    if (!(options_.endStationSpacing >= 0.0 && options_.endStationSpacing < 0.5))
+        throw std::runtime_error("WaterlineSearch: endStationSpacing must be in [0, 0.5) (fraction of FP-AP)");
 }
 
 double WaterlineSearch::height(double xs, double theta) const {
@@ -209,6 +211,16 @@ void WaterlineSearch::checkOnShell(const HullPoint& p) const {
                                  at(p.xs));
 }
 
+double stationFraction(int i, int n, double endSpacing) {
+    const double cosine = 0.5 * (1.0 - std::cos(kPi * i / (n - 1)));
+    const double uniform = double(i) / (n - 1);
+    const double cosineFirst = 0.5 * (1.0 - std::cos(kPi / (n - 1))), uniformFirst = 1.0 / (n - 1);
+    if (endSpacing <= cosineFirst) return cosine;
+    // Weight of the cosine in the blend that puts station 1 at endSpacing (uniform beyond it).
+    const double w = std::max(0.0, (uniformFirst - endSpacing) / (uniformFirst - cosineFirst));
+    return w * cosine + (1.0 - w) * uniform;
+}
+
 Waterlines WaterlineSearch::search() const {
     const HullSurface& hull = *hull_.hull;
     const double span = hull.xsMax() - hull.xsMin();
@@ -246,9 +258,8 @@ Waterlines WaterlineSearch::search() const {
     w.starboard.front() = w.foreOnEndFace ? fore.faceCrossings->second : w.fore;
     w.port.back() = w.aftOnEndFace ? aft.faceCrossings->first : w.aft;
     w.starboard.back() = w.aftOnEndFace ? aft.faceCrossings->second : w.aft;
-    // Cosine spacing: stations crowd towards FP and AP where the waterline turns round the ends.
     for (int i = 1; i + 1 < n; ++i) {
-        const double u = 0.5 * (1.0 - std::cos(kPi * i / (n - 1)));
+        const double u = stationFraction(i, n, options_.endStationSpacing);
         const double xs = w.fore.xs + (w.aft.xs - w.fore.xs) * u;
         const SectionWaterline s = sectionWaterline(xs);
         if (s.anyWet && !s.anyDry)

@@ -36,7 +36,17 @@ struct Waterlines {
 struct WaterlineOptions {
     int stations = 101;           // points along each waterline, FP and AP included
     double tolerance = 1e-10;     // bisection stops when the bracket is below this [m]
+    // Spacing of the first station from FP (and of the last from AP) as a fraction of the FP-AP
+    // distance; 0: pure cosine spacing. See stationFraction().
+    double endStationSpacing = 0.0;
 };
+
+// Station i of n (0 = FP, n - 1 = AP) as a fraction u of the way from FP to AP: cosine spacing,
+// which crowds the stations towards the ends where the waterline turns, blended with uniform
+// spacing so that the first interval is `endSpacing` when that is wider than the cosine's
+// (a flow solver's time step scales with the smallest cell, the one at the stem). Symmetric:
+// u(n - 1 - i) = 1 - u(i).
+double stationFraction(int i, int n, double endSpacing);
 
 class WaterlineSearch {
 public:

@@ -228,14 +228,20 @@ void OOGridGenerator::generate(const Attitude& attitude, const FreeSurfaceHeight
     };
     auto fromFlat = [&](Vec3& p) { p.z() += h(p.x(), p.y()) * (1.0 + p.z() / R); };
 
-    const double dAlpha = kPi / ni;
+    // Polar angle of station i: cos(alpha_i) = 1 - 2 u_i for the station fractions u_i of the
+    // waterline search (alpha_i = pi i / ni for cosine spacing).
+    std::vector<double> alpha(ni + 1);
+    for (int i = 0; i <= ni; ++i)
+        alpha[i] = std::acos(std::clamp(1.0 - 2.0 * stationFraction(i, ni + 1, waterlineOptions.endStationSpacing),
+                                        -1.0, 1.0));
     // Outer nodes (flattened space) at R (1 + (dalpha^2 + sin^2 alpha dbeta^2) / 12): bilinear
     // faces between nodes on a sphere fall short of it by that mean depth, so the outer faces
     // then enclose the hemisphere's volume (an inscribed polyhedron is 0.57 % short on the
     // default grid, this 5e-5).
     auto outerNode = [&](int i, int j) {
-        const double sa = (i == 0 || i == ni) ? 0.0 : std::sin(dAlpha * i);
-        const double ca = i == ni ? -1.0 : std::cos(dAlpha * i);
+        const double sa = (i == 0 || i == ni) ? 0.0 : std::sin(alpha[i]);
+        const double ca = i == ni ? -1.0 : std::cos(alpha[i]);
+        const double dAlpha = i == 0 ? alpha[1] : i == ni ? kPi - alpha[ni - 1] : 0.5 * (alpha[i + 1] - alpha[i - 1]);
         const double beta = kPi * tau[j];
         const double dBeta = kPi * (j == 0 ? tau[1] : j == nj ? 1.0 - tau[nj - 1]
                                                                 : 0.5 * (tau[j + 1] - tau[j - 1]));
@@ -273,7 +279,10 @@ void OOGridGenerator::generate(const Attitude& attitude, const FreeSurfaceHeight
     }
 
     // Departure directions of the k-lines at every other hull node, in the flattened space.
-    const double eps = 1e-7 * L;
+    // The surface slope at a hull node by central differences over 0.005 L: wider than the
+    // free-surface cells next to the hull (a y+ ~ 1 first cell is 1e-5 L), whose height
+    // differences, divided by their own width, would tilt the lines from step to step.
+    const double eps = 5e-3 * L;
 #pragma omp parallel for schedule(static)
     for (int i = 1; i < ni; ++i) {
         // Outward normals of the surface grid: the mean of the unit normals of the faces round

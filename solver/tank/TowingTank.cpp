@@ -90,13 +90,19 @@ public:
             if (x >= q.x0 && x <= q.x1 && y >= q.y0 && y <= q.y1 &&
                 insideQuad(*sheets_[q.sheet], q.a, q.b, x, y, h))
                 return h;
-        // Inside the waterplane (the hull's waterline probes): the nearest waterline node (a = 0).
+        // Inside the waterplane (the hull's waterline probes): h at the nearest point of the
+        // waterlines (the a = 0 rows), linear along them. Continuous, so that the grid
+        // generator's finite-difference surface slopes at the waterline stay bounded (a nearest-
+        // node value jumps between nodes and tilted the k-lines there from step to step).
         double best = std::numeric_limits<double>::infinity();
         for (const FreeSurfaceSheet* s : sheets_)
-            for (int b = 0; b <= s->nb; ++b) {
-                const std::size_t m = s->index(0, b);
-                const double d2 = (s->x[m] - x) * (s->x[m] - x) + (s->y[m] - y) * (s->y[m] - y);
-                if (d2 < best) best = d2, h = s->h[m];
+            for (int b = 0; b < s->nb; ++b) {
+                const std::size_t m0 = s->index(0, b), m1 = s->index(0, b + 1);
+                const Eigen::Vector2d p0(s->x[m0], s->y[m0]), e(s->x[m1] - s->x[m0], s->y[m1] - s->y[m0]);
+                const double len2 = e.squaredNorm();
+                const double t = len2 > 0.0 ? std::clamp((Eigen::Vector2d(x, y) - p0).dot(e) / len2, 0.0, 1.0) : 0.0;
+                const double d2 = (p0 + t * e - Eigen::Vector2d(x, y)).squaredNorm();
+                if (d2 < best) best = d2, h = (1.0 - t) * s->h[m0] + t * s->h[m1];
             }
         return h;
     }
@@ -146,6 +152,7 @@ TowingTank::TowingTank(TankModel model) : model_(std::move(model)) {
     flow.nk = model_.grid.nk;
     flow.reynolds = model_.scales.reynoldsNumber();
     flow.scheme = model_.scheme;
+    if (model_.implicitWallNormalViscosity) flow.scheme.implicitViscousDirection = 2;
     auto pole = std::make_shared<SlipWall>();  // the pole faces have zero area: no flux, no force
     flow.patches.push_back({GridSide::iMin, pole});
     flow.patches.push_back({GridSide::iMax, pole});
@@ -307,8 +314,19 @@ TankForces TowingTank::computeForces(const TankState& state) const {
     return out;
 }
 
-double TowingTank::stableTimeStep(const TankState& state) const {
-    double dt = std::min(model_.maxTimeStep, solver_->stableTimeStep(state.flow));
+double TowingTank::stableTimeStep(const TankState& state) const { return timeStepLimit(state).timeStep; }
+
+TankTimeStepLimit TowingTank::timeStepLimit(const TankState& state) const {
+    TankTimeStepLimit limit;
+    limit.timeStep = model_.maxTimeStep;
+    limit.reason = "the model's maxTimeStep";
+    const TimeStepLimit flow = solver_->timeStepLimit(state.flow);
+    if (flow.timeStep < limit.timeStep) {
+        limit.timeStep = flow.timeStep;
+        limit.reason = std::string(flow.viscous ? "viscous" : "Courant") + " limit of cell (" +
+                       std::to_string(flow.cell.i) + ", " + std::to_string(flow.cell.j) + ", " +
+                       std::to_string(flow.cell.k) + ")";
+    }
     // Eq. 9's transport on the sheets at the surface Courant number of the scheme; the sheet
     // nodes travel with the hull (their velocity taken as the hull's for this bound).
     const Vec3 carriage = state.flow.bodies.empty() ? Vec3::Zero() : state.flow.bodies.front().velocity;
@@ -316,14 +334,22 @@ double TowingTank::stableTimeStep(const TankState& state) const {
         const FreeSurfaceSheet& sheet = side == GridSide::jMin ? state.starboard : state.port;
         const auto u = surfaceNodeVelocity(state.flow.grid, side, state.flow.velocity, state.flow.faceFlux);
         const double perUnitTime = surfaceCourant(sheet, u, std::vector<Vec3>(u.size(), carriage), 1.0);
-        if (perUnitTime > 0.0) dt = std::min(dt, model_.scheme.courantNumber / perUnitTime);
+        if (perUnitTime > 0.0 && model_.scheme.courantNumber / perUnitTime < limit.timeStep) {
+            limit.timeStep = model_.scheme.courantNumber / perUnitTime;
+            limit.reason = std::string("free-surface Courant limit on the ") +
+                           (side == GridSide::jMin ? "starboard" : "port") + " sheet";
+        }
     }
-    return dt;
+    return limit;
 }
 
 TankStepReport TowingTank::step(TankState& state, double dt) {
     TankStepReport report;
-    if (!(dt > 0.0)) dt = stableTimeStep(state);
+    if (!(dt > 0.0)) {
+        const TankTimeStepLimit limit = timeStepLimit(state);
+        dt = limit.timeStep;
+        report.timeStepLimit = limit.reason;
+    }
     auto t0 = Clock::now();
     regenerateGrid(state, dt);
     report.seconds.regenerateGrid = secondsSince(t0);

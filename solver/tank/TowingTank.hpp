@@ -49,8 +49,18 @@ struct TankModel {
     // The carriage starts from rest and reaches towSpeed over startupTime (in L / U) along
     // 0.5 (1 - cos(pi t / startupTime)): an impulsive start throws up a bow wave over the deck.
     double startupTime = 1.0;
-    OOGridOptions grid;  // referenceLength_m is set from scales, nodes non-dimensional
+    // referenceLength_m is set from scales, nodes non-dimensional. The stations are spaced no
+    // closer than 0.01 FP-AP at the ends: the cells between a stem and its pole line set the
+    // time step (a cosine spacing of 60 stations puts the first at 7e-4).
+    OOGridOptions grid = [] {
+        OOGridOptions o;
+        o.waterline.endStationSpacing = 0.01;
+        return o;
+    }();
     SchemeOptions scheme;
+    // The wall-normal (k) part of the viscous term implicit (SchemeOptions::implicitViscousDirection):
+    // the first cell at y+ ~ 1 would otherwise limit the step, not the flow.
+    bool implicitWallNormalViscosity = true;
     TankFreeSurfaceOptions freeSurface;
     Attitude attitude;  // the attitude at t = 0 (ground frame, metres)
     // The prescribed attitude at time t [s] relative to the carriage (the towed distance is added
@@ -84,8 +94,14 @@ struct TankPhaseTimings {
     double regenerateGrid = 0.0, flowStep = 0.0, updateFreeSurface = 0.0, computeForces = 0.0;
 };
 
+struct TankTimeStepLimit {
+    double timeStep = 0.0;
+    std::string reason;  // which limit sets it, and where
+};
+
 struct TankStepReport {
     double timeStep = 0.0;
+    std::string timeStepLimit;  // what set timeStep when step() chose it; empty when given
     double maxCourant = 0.0;
     double maxDivergence = 0.0;
     int pressureIterations = 0;
@@ -111,6 +127,7 @@ public:
     // The flow solver's stable step, the free surface's (Eq. 9 transport at the scheme's Courant
     // number) and maxTimeStep, whichever is smallest.
     double stableTimeStep(const TankState& state) const;
+    TankTimeStepLimit timeStepLimit(const TankState& state) const;
     // One time step (dt <= 0: stableTimeStep).
     TankStepReport step(TankState& state, double dt = 0.0);
 

@@ -247,3 +247,57 @@ TEST(FlowCases, CouetteFlowOnCylindricalOGrid) {
     EXPECT_LT(worst, 0.015 * omega * r1);
     EXPECT_LT(worstRadial, 1e-3 * omega * r1);
 }
+
+TEST(FlowCases, StokesFirstProblemWithImplicitWallNormalViscosity) {
+    // A plate started impulsively to U = 1 under fluid at rest: u = U erfc(y / (2 sqrt(nu t))).
+    // First cell 1e-4 (the y+ ~ 1 spacing of Re 1e6): explicit diffusion would need dt < 5e-6;
+    // here dt is 1e3-4e3 times that with the wall-normal term implicit (scheme option), and the
+    // error at t = 1 falls at first order with dt (backward Euler) until the grid's own error
+    // (about 5e-4 at 48 cells) shows.
+    const double Re = 1000.0, tEnd = 1.0, h1 = 1e-4;
+    const int nx = 4, ny = 48;
+    auto wallNormal = [&](double b) {  // tanh stretching from h1 at the wall to y = 1
+        double lo = 0.0, hi = 20.0;
+        for (int it = 0; it < 200; ++it) {
+            const double B = 0.5 * (lo + hi);
+            (1.0 + std::tanh(B * (1.0 / ny - 1.0)) / std::tanh(B) > h1 ? lo : hi) = B;
+        }
+        return 1.0 + std::tanh(lo * (b - 1.0)) / std::tanh(lo);
+    };
+    std::printf("%10s %12s %14s %8s\n", "dt", "dt / limit", "max |u - exact|", "order");
+    double previous = 0.0, finest = 1.0, coarseOrder = 0.0;
+    for (const double dt : {0.02, 0.01, 0.005}) {
+        FlowModel model = twoDimensionalModel(nx, ny, Re);
+        model.scheme.implicitViscousDirection = 1;
+        model.patches.push_back(patch(GridSide::iMin, std::make_shared<PeriodicBoundary>()));
+        model.patches.push_back(patch(GridSide::iMax, std::make_shared<PeriodicBoundary>()));
+        model.patches.push_back(patch(GridSide::jMin, std::make_shared<NoSlipWall>(0)));
+        model.patches.push_back(patch(GridSide::jMax, std::make_shared<SlipWall>()));
+        FlowSolver solver(model);
+        FlowState state = makeFlowState(
+            model, mappedGrid(nx, ny, 1, [&](double a, double b, double c) { return Vec3(0.1 * a, wallNormal(b), 0.1 * c); }),
+            [](const Vec3&) { return Vec3::Zero(); });
+        RigidBodyMotion plate;
+        plate.velocity = Vec3(1.0, 0.0, 0.0);
+        state.bodies = {plate};
+        FlowModel explicitModel = model;
+        explicitModel.scheme.implicitViscousDirection = -1;
+        const double limit = FlowSolver(explicitModel).stableTimeStep(state);
+        const int steps = int(std::lround(tEnd / dt));
+        for (int n = 0; n < steps; ++n) solver.step(state, dt);
+        double worst = 0.0;
+        for (std::size_t c = 0; c < state.velocity.size(); ++c) {
+            const double y = state.grid.centres()[c].y();
+            worst = std::max(worst, std::abs(state.velocity[c].x() - std::erfc(y / (2.0 * std::sqrt(tEnd / Re)))));
+        }
+        const double order = previous > 0.0 ? observedOrder(previous, worst) : 0.0;
+        if (dt == 0.01) coarseOrder = order;
+        std::printf("%10.4f %12.0f %14.3e %8s\n", dt, dt / limit, worst,
+                    previous > 0.0 ? std::to_string(order).substr(0, 5).c_str() : "-");
+        EXPECT_GT(dt / limit, 500.0);
+        previous = worst;
+        finest = worst;
+    }
+    EXPECT_LT(finest, 1.5e-3);
+    EXPECT_GT(coarseOrder, 0.8);
+}
