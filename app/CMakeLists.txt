@@ -1,11 +1,11 @@
 # Application core (session model, run controller) and the headless CLI. No widgets; VTK only for
 # writing files (IOXML), never for rendering.
-find_package(VTK 9.1 REQUIRED COMPONENTS CommonCore CommonDataModel IOXML)
+find_package(VTK 9.1 REQUIRED COMPONENTS CommonCore CommonDataModel FiltersGeometry IOXML)
 
 add_library(sailtank_app STATIC)
 target_include_directories(sailtank_app PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
 target_link_libraries(sailtank_app PUBLIC sailtank_solver nlohmann_json::nlohmann_json
-                      PRIVATE VTK::CommonCore VTK::CommonDataModel VTK::IOXML)
+                      PUBLIC VTK::CommonCore VTK::CommonDataModel PRIVATE VTK::FiltersGeometry VTK::IOXML)
 target_compile_definitions(sailtank_app PUBLIC SAILTANK_VERSION="${PROJECT_VERSION}")
 # Where relative hull file names are looked up last (after the session's folder and $SAILTANK_HULLS_DIR).
 target_compile_definitions(sailtank_app PRIVATE SAILTANK_HULLS_DIR="${PROJECT_SOURCE_DIR}/hulls")
@@ -19,6 +19,10 @@ target_sources(sailtank_app PRIVATE
   SessionGrid.cpp
   SessionYacht.cpp
   SessionRestart.cpp
+  results/SurfacePolyData.cpp
+  results/ResultDirectory.cpp
+  results/TankResults.cpp
+  SessionTank.cpp
   cli/CommandLine.cpp
   cli/CommandTable.cpp
   cli/SessionArguments.cpp

@@ -34,6 +34,8 @@ int main(int argc, char** argv) {
     m.scales.constants.kinematic_viscosity = m.scales.speed_mps * L / re;
     m.grid.firstCellHeight = argc > 8 ? std::atof(argv[8]) : firstCellHeightForYPlus(1.0, re);
     if (argc > 9) m.grid.outerRadius = std::atof(argv[9]);
+    if (getenv("STARTUP")) m.startupTime = std::atof(getenv("STARTUP"));
+    if (getenv("ENDSP")) m.grid.waterline.endStationSpacing = std::atof(getenv("ENDSP"));
     try {
         return run(m, re, fn, criterion, argc > 7 ? argv[7] : nullptr);
     } catch (const std::exception& e) {
@@ -78,6 +80,6 @@ int run(const TankModel& m, double re, double fn, const TowingRunCriterion& crit
     std::printf("Ct %.5f  Cf %.5f (ITTC-1957 %.5f)  Cp %.5f (Michell Cw %.5f)  S = %.4f m^2\n", r.ct, r.cf,
                 ittc1957Cf(re), r.cp, cw, S);
     std::printf("wave profile x/L, h/L starboard, h/L port:\n");
-    for (const auto& p : waveProfile(state)) std::printf("%8.4f %10.5f %10.5f\n", p.x, p.starboard, p.port);
+    for (const auto& p : waveProfile(state, L)) std::printf("%8.4f %10.5f %10.5f\n", p.x, p.starboard, p.port);
     return 0;
 }

@@ -20,8 +20,7 @@ set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS
 configure_file(scene/ColourMapSources.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated/ColourMapSources.hpp @ONLY)
 
 add_library(sailtank_scene STATIC
-  scene/ColourMaps.cpp scene/ImageFiles.cpp scene/ResultDirectory.cpp scene/SessionScene.cpp
-  scene/SurfacePolyData.cpp scene/TankScene.cpp)
+  scene/ColourMaps.cpp scene/ImageFiles.cpp scene/SessionScene.cpp scene/TankScene.cpp)
 target_include_directories(sailtank_scene PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..
   PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
 target_link_libraries(sailtank_scene PUBLIC sailtank_app ${VTK_LIBRARIES}

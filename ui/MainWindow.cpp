@@ -25,7 +25,7 @@
 #include "app/SessionJson.hpp"
 #include "app/Version.hpp"
 #include "solver/core/Scales.hpp"
-#include "ui/scene/ResultDirectory.hpp"
+#include "app/results/ResultDirectory.hpp"
 #include "ui/scene/SessionScene.hpp"
 #include "ui/widgets/SessionForm.hpp"
 #include "ui/widgets/TankView.hpp"

@@ -42,7 +42,7 @@ public:
     // Loads a session; on failure shows the error (non-modal dialog, errorShown) and keeps the
     // session that was open. Asks before discarding unsaved changes unless `force`.
     bool openSession(const QString& file, bool force = false);
-    // Shows a result directory (ui/scene/ResultDirectory.hpp) in the 3-D view: the given step,
+    // Shows a result directory (app/results/ResultDirectory.hpp) in the 3-D view: the given step,
     // or the last; errors as for openSession. The session stays as it is.
     bool openResults(const QString& dir, std::optional<int> step = std::nullopt);
     bool save();

@@ -1,6 +1,7 @@
 // sailtank-cli run SESSION --out DIR: the session's procedure with the coupled boat of
-// solver/motion and the fast hull model (not CFD); history.csv, summary.json, and on SIGINT (or
-// --stop-after-steps) restart.json, from which --resume continues bit for bit.
+// solver/motion and the fast hull model (not CFD), or with --hull-forces cfd the CFD towing tank
+// (solver/tank); history.csv, summary.json, and on SIGINT (or --stop-after-steps) restart.json,
+// from which --resume continues bit for bit.
 #include <chrono>
 #include <cmath>
 #include <csignal>
@@ -13,7 +14,10 @@
 #include "app/SessionError.hpp"
 #include "app/SessionFile.hpp"
 #include "app/SessionRestart.hpp"
+#include "app/SessionTank.hpp"
 #include "app/SessionYacht.hpp"
+#include "app/results/TankResults.hpp"
+#include "solver/tank/TankStateFile.hpp"
 #include "app/cli/Commands.hpp"
 #include "app/cli/SessionArguments.hpp"
 
@@ -102,13 +106,161 @@ Session withoutRestart(Session s) {
     return s;
 }
 
+void writeWaveProfile(const std::filesystem::path& path, const TankState& state, const ReferenceScales& scales) {
+    std::ofstream f(path);
+    f << "x_over_L,h_over_L_starboard,h_over_L_port\n";
+    char line[128];
+    for (const WaveProfilePoint& p : waveProfile(state, scales.length_m)) {
+        std::snprintf(line, sizeof line, "%.8g,%.8g,%.8g\n", p.x, p.starboard, p.port);
+        f << line;
+    }
+    if (!f) throw ComputationError("cannot write " + path.string());
+}
+
+// The CFD towing tank: the hull towed at the session's attitude (issue 5).
+int runTank(const ParsedArguments& args, Streams& io, const InterruptFlag& interrupt) {
+    const auto outText = args.text("--out");
+    if (!outText) throw UsageError("run: --out DIR is required");
+    const std::filesystem::path out(*outText);
+    const std::filesystem::path file = args.positional(0);
+    const Session session = loadSessionArgument(args, io).session;
+    const TankModel model = sessionTankModel(session, file);
+    TowingRunCriterion criterion = sessionTowingCriterion(session, model);
+    TowingTank tank(model);
+    TankState state = tank.initialState();
+    const auto resume = args.text("--resume");
+    if (resume) {
+        const LoadedSession restart = loadSession(*resume);
+        const auto& section = restart.session.restart;
+        if (!section || !section->contains("tank_state") || !(*section)["tank_state"].is_string())
+            throw SessionError(*resume, "/restart/tank_state", "the tank state file of an interrupted CFD run");
+        if (!(withoutRestart(restart.session) == withoutRestart(session)))
+            throw SessionError(*resume, "", "the restart state of " + file.string() +
+                                                " (this file was written for another session)");
+        const std::filesystem::path stateFile =
+            std::filesystem::path(*resume).parent_path() / (*section)["tank_state"].get<std::string>();
+        try {
+            state = readTankState(stateFile, model.grid.ni, model.grid.nj, model.grid.nk);
+        } catch (const std::runtime_error& e) {
+            throw SessionError(*resume, "/restart/tank_state", std::string("a readable tank state: ") + e.what());
+        }
+    }
+    if (const auto n = args.integer("--steps", 1, 1000000000)) criterion.maxSteps = *n;
+    if (const auto d = args.number("--duration")) criterion.maxTime = *d / model.scales.timeScale_s();
+    const std::optional<int> stopAfter = args.integer("--stop-after-steps", 0, 1000000000);
+    const std::optional<int> snapshotEvery = args.integer("--snapshot-every", 1, 1000000000);
+
+    std::filesystem::create_directories(out);
+    const std::filesystem::path historyPath = out / "history.csv";
+    const bool append = resume && std::filesystem::exists(historyPath);
+    std::ofstream history(historyPath, append ? std::ios::app : std::ios::trunc);
+    if (!history) throw ComputationError("cannot write " + historyPath.string());
+    if (!append) history << towingHistoryHeader() << "\n";
+    const ReferenceScales& scales = model.scales;
+    io.err << "run: CFD towing tank, Fn " << tank.froudeNumber() << ", Re " << scales.reynoldsNumber() << ", "
+           << model.grid.ni << " x " << model.grid.nj << " x " << model.grid.nk << " = "
+           << model.grid.ni * model.grid.nj * model.grid.nk << " cells\n";
+
+    using Clock = std::chrono::steady_clock;
+    const auto started = Clock::now();
+    auto reported = started;
+    const long firstStep = state.step;
+    std::vector<SnapshotEntry> snapshots;
+    TankStepReport last;
+    TowingRunCallbacks cb;
+    cb.history = [&](const TankHistoryRow& row) {
+        history << towingHistoryLine(row) << "\n";
+        last = row.report;
+        const auto now = Clock::now();
+        if (now - reported >= std::chrono::seconds(1)) {
+            reported = now;
+            history.flush();
+            const double wall = std::chrono::duration<double>(now - started).count();
+            const double eta = wall / double(row.step - firstStep) * double(criterion.maxSteps - row.step);
+            io.err << "step " << row.step << "/" << criterion.maxSteps << "  t = " << row.time << " L/U  Ct "
+                   << row.report.forces.ct << "  div " << row.report.maxDivergence << "  Courant "
+                   << row.report.maxCourant << "  dt " << row.report.timeStep << " (" << row.report.timeStepLimit
+                   << ")  ETA <= " << std::lround(eta) << " s\n";
+        }
+    };
+    if (snapshotEvery) {
+        cb.snapshotInterval = *snapshotEvery;
+        cb.snapshot = [&](const TankState& s) {
+            if (!snapshots.empty() && snapshots.back().step == s.step) return;
+            writeTankSnapshot(out / snapshotFolder(s.step), s, scales);
+            snapshots.push_back({s.step, s.time * scales.timeScale_s()});
+            writeSnapshotCollections(out, snapshots);
+        };
+    }
+    cb.stopRequested = [&] { return interrupt.raised() || (stopAfter && state.step >= *stopAfter); };
+    TowingRunResult result;
+    try {
+        result = runTowingTank(tank, state, criterion, cb);
+    } catch (const std::exception& e) {
+        // The state is the last good one: keep it for a look (and a resume with other numerics).
+        history.flush();
+        writeTankSnapshot(out, state, scales);
+        throw ComputationError(std::string("run: the CFD towing tank stopped at step ") + std::to_string(state.step) +
+                               ": " + e.what() + " (last good state in " + out.string() + ")");
+    }
+    history.flush();
+    const double wall = std::chrono::duration<double>(Clock::now() - started).count();
+    writeTankSnapshot(out, state, scales);
+    writeWaveProfile(out / "wave_profile.csv", state, scales);
+
+    const TankForces forces = tank.computeForces(state);
+    nlohmann::ordered_json summary;
+    summary["ct"] = forces.ct;
+    summary["cf"] = forces.cf;
+    summary["cp"] = forces.cp;
+    summary["fx_n"] = forces.force_n.x();
+    summary["fy_n"] = forces.force_n.y();
+    summary["fz_n"] = forces.force_n.z();
+    summary["mx_nm"] = forces.moment_nm.x();
+    summary["my_nm"] = forces.moment_nm.y();
+    summary["mz_nm"] = forces.moment_nm.z();
+    summary["steps"] = state.step;
+    summary["cells"] = model.grid.ni * model.grid.nj * model.grid.nk;
+    summary["wall_s"] = wall;
+    summary["converged"] = result.steady;
+    writeJson(out / "summary.json", summary);
+    // The rest of what a naval architect asks for, beside the fixed summary keys.
+    const FrictionScaling friction = sessionFrictionScaling(session);
+    nlohmann::ordered_json info;
+    info["hull_forces"] = "cfd";
+    info["froude_number"] = tank.froudeNumber();
+    info["reynolds_number"] = scales.reynoldsNumber();
+    info["time_L_over_U"] = state.time;
+    info["stop_reason"] = result.stopReason;
+    info["time_step_limit"] = last.timeStepLimit;
+    info["wetted_area_rest_m2"] = forces.restWettedArea * scales.length_m * scales.length_m;
+    info["cf_ittc1957"] = friction.cfSimulation();
+    info["form_factor_1_plus_k"] = forces.cf / friction.cfSimulation();
+    info["reynolds_number_full_scale"] = friction.reynoldsFullScale;
+    info["cf_full_scale_ittc1957"] = friction.cfFullScale();
+    info["ct_full_scale"] = forces.cp + forces.cf * friction.ratio();  // Eq. 16
+    writeJson(out / "run_info.json", info);
+
+    if (result.interrupted) {
+        writeTankState(out / "restart_tank.bin", state);
+        Session restart = session;
+        restart.restart = nlohmann::json{{"hull_forces", "cfd"}, {"tank_state", "restart_tank.bin"}, {"step", state.step}};
+        saveSession(restart, out / "restart.json");
+        io.err << "run: interrupted at step " << state.step << " (t = " << state.time
+               << " L/U); resume with: sailtank-cli run " << file.string() << " --hull-forces cfd --out " << out.string()
+               << " --resume " << (out / "restart.json").string() << "\n";
+        return kExitInterrupted;
+    }
+    io.out << "run: CFD towing tank, " << result.stopReason << " after " << state.step << " steps (t = " << state.time
+           << " L/U, " << wall << " s): Ct " << forces.ct << ", Cf " << forces.cf << " (ITTC-1957 "
+           << friction.cfSimulation() << "), Cp " << forces.cp << "; " << (out / "summary.json").string() << "\n";
+    return kExitOk;
+}
+
 int runRun(const ParsedArguments& args, Streams& io) {
     const InterruptFlag interrupt;
     const std::string source = args.text("--hull-forces").value_or("fast");
-    if (source == "cfd")
-        throw UsageError(
-            "run: --hull-forces cfd: not available yet: the CFD towing tank (issue 5) is not "
-            "implemented; use --hull-forces fast");
+    if (source == "cfd") return runTank(args, io, interrupt);
     if (source != "fast")
         throw UsageError("run: --hull-forces: expected fast or cfd, got '" + source + "'");
     const auto outText = args.text("--out");
@@ -211,19 +363,24 @@ int runRun(const ParsedArguments& args, Streams& io) {
 const Command& runCommand() {
     static const Command command{
         "run",
-        "run the session's procedure with the coupled boat (fast hull model, not CFD)",
+        "run the session's procedure: the coupled boat (fast hull model) or the CFD towing tank",
         {"SESSION"},
         {{"--out", "DIR", "write DIR/history.csv, DIR/summary.json (and DIR/restart.json)"},
          {"--hull-forces", "SOURCE", "fast (DSYHS + ITTC-57 + hydrostatics; default) or cfd"},
          {"--steps", "N", "stop at step N (counted from the start of the run)"},
          {"--duration", "S", "stop at time S seconds"},
          {"--resume", "FILE", "continue from FILE, the restart.json of an interrupted run"},
-         {"--stop-after-steps", "K", "stop at step K as SIGINT would (restart.json, exit 130)"}},
+         {"--stop-after-steps", "K", "stop at step K as SIGINT would (restart.json, exit 130)"},
+         {"--snapshot-every", "N", "cfd: ParaView snapshots DIR/step_NNNNNN/ every N steps (*.pvd)"}},
         "Runs free-running, forced-motion and towed procedures with SailingYacht. Without\n"
         "--steps or --duration it stops at the session's procedure duration_s, else at its\n"
         "numerics max_steps. The time step is numerics time_step_s, or the Courant number times\n"
         "L / ni over U. Progress on stderr at most once a second. SIGINT stops after the current\n"
-        "step: DIR/restart.json is the session with its restart section filled, exit code 130.",
+        "step: DIR/restart.json is the session with its restart section filled, exit code 130.\n"
+        "--hull-forces cfd runs the CFD towing tank (a towing procedure, every DOF fixed):\n"
+        "DIR/history.csv every step, summary.json (ct, cf, cp, forces, moments, steps, cells,\n"
+        "wall_s, converged), run_info.json (Fn, Re, ITTC-1957, form factor, full scale),\n"
+        "wave_profile.csv, and hull.vtp, free_surface.vtp, volume.vts for ParaView.",
         runRun};
     return command;
 }

@@ -101,12 +101,33 @@ std::vector<double> kinematicRate(const FreeSurfaceSheet& s, const std::vector<V
     return rate;
 }
 
+namespace {
+
+void requireRows(const FreeSurfaceSheet& s, const std::vector<int>& firstRow, const char* who) {
+    if (!firstRow.empty() && firstRow.size() != std::size_t(s.nb + 1))
+        throw std::invalid_argument(std::string(who) + ": firstRow needs one entry per sheet column");
+}
+
+}  // namespace
+
+std::vector<int> wallLayerRows(const FreeSurfaceSheet& s, double thickness) {
+    std::vector<int> first(std::size_t(s.nb) + 1, 0);
+    for (int b = 0; b <= s.nb; ++b) {
+        const std::size_t w = s.index(0, b);
+        int a = 0;
+        while (a < s.na && std::hypot(s.x[s.index(a, b)] - s.x[w], s.y[s.index(a, b)] - s.y[w]) < thickness) ++a;
+        first[b] = a;
+    }
+    return first;
+}
+
 double surfaceCourant(const FreeSurfaceSheet& s, const std::vector<Vec3>& u, const std::vector<Vec3>& v,
-                      double dt) {
+                      double dt, const std::vector<int>& firstRow) {
     requireSheet(s, u.size(), v.size(), "surfaceCourant");
+    requireRows(s, firstRow, "surfaceCourant");
     double worst = 0.0;
     for (int b = 0; b <= s.nb; ++b)
-        for (int a = 0; a <= s.na; ++a) {
+        for (int a = firstRow.empty() ? 0 : firstRow[b]; a <= s.na; ++a) {
             const std::size_t n = s.index(a, b);
             Eigen::Matrix2d inv;
             if (!inverseJacobian(s, a, b, inv)) continue;
@@ -125,10 +146,14 @@ double WaveDampingZone::coefficient(double x, double y) const {
 }
 
 void advanceFreeSurface(FreeSurfaceSheet& s, const std::vector<Vec3>& u, const std::vector<Vec3>& v,
-                        const WaveDampingZone& damping, double dt) {
+                        const WaveDampingZone& damping, double dt, const std::vector<int>& firstRow) {
+    requireRows(s, firstRow, "advanceFreeSurface");
     const auto rate = kinematicRate(s, u, v);
     for (std::size_t n = 0; n < rate.size(); ++n)
         s.h[n] += dt * (rate[n] - damping.coefficient(s.x[n], s.y[n]) * s.h[n]);
+    if (firstRow.empty()) return;
+    for (int b = 0; b <= s.nb; ++b)
+        for (int a = 0; a < firstRow[b]; ++a) s.h[s.index(a, b)] = s.h[s.index(firstRow[b], b)];
 }
 
 }  // namespace sailtank

@@ -32,10 +32,20 @@ std::vector<Eigen::Vector2d> heightGradient(const FreeSurfaceSheet& sheet);
 std::vector<double> kinematicRate(const FreeSurfaceSheet& sheet, const std::vector<Vec3>& fluidVelocity,
                                   const std::vector<Vec3>& nodeVelocity);
 
+// The hull's wall layer on a sheet whose rows a = 0 lie on the hull (the waterline): per column b,
+// the first row a whose node is at least `thickness` from the column's node a = 0 (in x, y).
+// The rows below it are spaced for the boundary layer (a y+ ~ 1 first cell is 1e-5 L), not for
+// waves, and at the no-slip wall itself Eq. 9 is singular (the moving contact line): there h is
+// not transported but taken from that first row (zero slope normal to the hull), and the rows do
+// not limit the time step.
+std::vector<int> wallLayerRows(const FreeSurfaceSheet& sheet, double thickness);
+
 // Largest dt (|c_a| + |c_b|) over the nodes, c the relative velocity in index units per time: the
-// Courant number of Eq. 9's transport for time step dt.
+// Courant number of Eq. 9's transport for time step dt. Rows a < firstRow[b] are skipped
+// (wallLayerRows; empty: none).
 double surfaceCourant(const FreeSurfaceSheet& sheet, const std::vector<Vec3>& fluidVelocity,
-                      const std::vector<Vec3>& nodeVelocity, double dt);
+                      const std::vector<Vec3>& nodeVelocity, double dt,
+                      const std::vector<int>& firstRow = {});
 
 // Relaxation of h towards the undisturbed level in an annulus r0 < r < r1 about `centre`:
 // dh/dt += -mu(r) h, mu = strength * ((r - r0) / (r1 - r0))^2 (zero inside r0).
@@ -48,9 +58,10 @@ struct WaveDampingZone {
     double coefficient(double x, double y) const;
 };
 
-// One explicit Euler step of Eq. 9 with damping (the paper's first-order time discretisation).
+// One explicit Euler step of Eq. 9 with damping (the paper's first-order time discretisation);
+// rows a < firstRow[b] then take the height of row firstRow[b] (wallLayerRows; empty: none).
 void advanceFreeSurface(FreeSurfaceSheet& sheet, const std::vector<Vec3>& fluidVelocity,
                         const std::vector<Vec3>& nodeVelocity, const WaveDampingZone& damping,
-                        double dt);
+                        double dt, const std::vector<int>& firstRow = {});
 
 }  // namespace sailtank

@@ -2,16 +2,20 @@
 
 #include <cmath>
 #include <cstdio>
-#include <deque>
+#include <algorithm>
 
 namespace sailtank {
 
-std::vector<WaveProfilePoint> waveProfile(const TankState& s) {
-    // Sheet node (a = 0, b) is the waterline node of station i = b (FP at b = 0).
+std::vector<WaveProfilePoint> waveProfile(const TankState& s, double referenceLength_m) {
+    // Sheet node (a = 0, b) is the waterline node of station i = b (FP at b = 0); x along the
+    // hull from its origin, in the horizontal plane of its heading.
+    const Vec3 axis(std::cos(s.attitude.heading_rad), std::sin(s.attitude.heading_rad), 0.0);
+    const Vec3 origin = s.attitude.origin / referenceLength_m;
     std::vector<WaveProfilePoint> out(std::size_t(s.port.nb) + 1);
     for (int b = 0; b <= s.port.nb; ++b) {
         const std::size_t m = s.port.index(0, b);
-        out[b] = {0.5 * (s.port.x[m] + s.starboard.x[m]), s.starboard.h[m], s.port.h[m]};
+        const Vec3 mid(0.5 * (s.port.x[m] + s.starboard.x[m]), 0.5 * (s.port.y[m] + s.starboard.y[m]), 0.0);
+        out[b] = {axis.dot(mid - Vec3(origin.x(), origin.y(), 0.0)), s.starboard.h[m], s.port.h[m]};
     }
     return out;
 }
@@ -19,18 +23,31 @@ std::vector<WaveProfilePoint> waveProfile(const TankState& s) {
 TowingRunResult runTowingTank(TowingTank& tank, TankState& state, const TowingRunCriterion& c,
                               const TowingRunCallbacks& cb) {
     TowingRunResult result;
-    std::deque<std::pair<double, double>> ctHistory;  // (time, Ct) over the last window
+    auto& window = state.resistanceWindow;  // (time, Ct)
     TankStepReport report;
-    for (long n = 0; n < c.maxSteps; ++n) {
+    bool stepped = false;
+    while (state.step < c.maxSteps && state.time < c.maxTime) {
+        if (cb.stopRequested && cb.stopRequested()) {
+            result.interrupted = true;
+            break;
+        }
         report = tank.step(state, c.timeStep);
+        stepped = true;
         ++result.steps;
         if (cb.history) cb.history({state.step, state.time, report});
         if (cb.snapshot && cb.snapshotInterval > 0 && state.step % cb.snapshotInterval == 0) cb.snapshot(state);
-        ctHistory.emplace_back(state.time, report.forces.ct);
-        while (ctHistory.size() > 2 && ctHistory[1].first <= state.time - c.window) ctHistory.pop_front();
-        if (state.time >= c.minimumTime && ctHistory.front().first <= state.time - c.window) {
-            double lo = ctHistory.front().second, hi = lo;
-            for (const auto& e : ctHistory) lo = std::min(lo, e.second), hi = std::max(hi, e.second);
+        window.push_back({state.time, report.forces.ct});
+        bool windowFull = false;
+        if (c.windowSteps > 0) {
+            while (long(window.size()) > c.windowSteps + 1) window.erase(window.begin());
+            windowFull = long(window.size()) == c.windowSteps + 1;
+        } else {
+            while (window.size() > 2 && window[1][0] <= state.time - c.window) window.erase(window.begin());
+            windowFull = window.front()[0] <= state.time - c.window;
+        }
+        if (state.time >= c.minimumTime && windowFull) {
+            double lo = window.front()[1], hi = lo;
+            for (const auto& e : window) lo = std::min(lo, e[1]), hi = std::max(hi, e[1]);
             if (hi - lo < c.ctTolerance * std::abs(report.forces.ct)) {
                 result.steady = true;
                 result.stopReason = "Ct steady within the tolerance over the window";
@@ -38,10 +55,14 @@ TowingRunResult runTowingTank(TowingTank& tank, TankState& state, const TowingRu
             }
         }
     }
-    if (!result.steady) result.stopReason = "step limit";
-    result.ct = report.forces.ct;
-    result.cf = report.forces.cf;
-    result.cp = report.forces.cp;
+    if (!result.steady)
+        result.stopReason = result.interrupted ? "interrupted"
+                            : state.time >= c.maxTime ? "time limit"
+                                                       : "step limit";
+    const TankForces forces = stepped ? report.forces : tank.computeForces(state);
+    result.ct = forces.ct;
+    result.cf = forces.cf;
+    result.cp = forces.cp;
     if (cb.snapshot) cb.snapshot(state);
     return result;
 }

@@ -15,20 +15,23 @@ struct TankHistoryRow {
     TankStepReport report;
 };
 
-// Wave height along the hull: the waterline nodes of both sheets (x / L, h / L), bow to stern.
+// Wave height along the hull: the waterline nodes of both sheets (x / L from the hull's origin
+// along its heading, h / L), bow to stern.
 struct WaveProfilePoint {
     double x = 0.0;
     double starboard = 0.0;
     double port = 0.0;
 };
-std::vector<WaveProfilePoint> waveProfile(const TankState& state);
+std::vector<WaveProfilePoint> waveProfile(const TankState& state, double referenceLength_m);
 
 struct TowingRunCriterion {
     long maxSteps = 1000;
+    double maxTime = 1e300;  // stop at this time (L / U) too
     // Steady when Ct changes by less than ctTolerance (relative) over `window` (in L / U), after
     // at least minimumTime (the start-up transient).
     double ctTolerance = 0.005;
     double window = 1.0;
+    long windowSteps = 0;  // > 0: the window is this many steps instead of `window`
     double minimumTime = 2.0;
     double timeStep = 0.0;  // <= 0: TowingTank's stable step
 };
@@ -37,17 +40,21 @@ struct TowingRunCallbacks {
     std::function<void(const TankHistoryRow&)> history;      // every step
     std::function<void(const TankState&)> snapshot;           // every snapshotInterval steps, and at the end
     long snapshotInterval = 0;                                // 0: only at the end
+    std::function<bool()> stopRequested;                      // checked before every step
 };
 
 struct TowingRunResult {
-    long steps = 0;
+    long steps = 0;          // steps taken by this call
     bool steady = false;
+    bool interrupted = false;  // stopRequested said so
     double ct = 0.0, cf = 0.0, cp = 0.0;
     std::string stopReason;
 };
 
-// Steps `state` until the criterion holds or maxSteps; FlowBlowUp and grid failures propagate
-// with their messages (the state is then the last good one).
+// Steps `state` until the criterion holds, its step count reaches maxSteps or its time maxTime,
+// or stopRequested; FlowBlowUp and grid failures propagate with their messages (the state is then
+// the last good one). The steady-state window lives in state.resistanceWindow, so a run resumed
+// from a saved state stops where the uninterrupted one would.
 TowingRunResult runTowingTank(TowingTank& tank, TankState& state, const TowingRunCriterion& criterion,
                               const TowingRunCallbacks& callbacks = {});
 

@@ -142,6 +142,7 @@ TowingTank::TowingTank(TankModel model) : model_(std::move(model)) {
     require(model_.freeSurface.dampingStart > 0.0 && model_.freeSurface.dampingStart < 1.0,
             "freeSurface.dampingStart must be in (0, 1) (fraction of the outer radius)");
     require(model_.freeSurface.dampingStrength >= 0.0, "freeSurface.dampingStrength must be >= 0");
+    require(model_.freeSurface.wallLayer >= 0.0, "freeSurface.wallLayer must be >= 0 (in L)");
     model_.grid.referenceLength_m = model_.scales.length_m;
     model_.grid.nondimensional = true;
     generator_ = std::make_unique<OOGridGenerator>(model_.hull, model_.grid);
@@ -175,6 +176,58 @@ TowingTank::TowingTank(TankModel model) : model_(std::move(model)) {
     const Hydrostatics hydro(model_.hull);
     const double L = model_.scales.length_m;
     restWettedArea_ = hydro.compute(model_.attitude, model_.centreOfGravity).wettedArea_m2 / (L * L);
+
+    // Sectional areas of the upright hull below z = 0: the section's polygon with the part above
+    // the waterline cut off (shoelace formula).
+    const int stations = 101, girth = 400;
+    for (int n = 0; n < stations; ++n) {
+        const double xs = model_.hull.xsMin() + (model_.hull.xsMax() - model_.hull.xsMin()) * n / (stations - 1);
+        double area = 0.0;
+        Vec3 prev = model_.hull.point(xs, -0.5 * kPi);
+        for (int m = 1; m <= girth; ++m) {
+            const Vec3 p = model_.hull.point(xs, -0.5 * kPi + 2.0 * kPi * m / girth);
+            area += prev.y() * std::min(p.z(), 0.0) - p.y() * std::min(prev.z(), 0.0);
+            prev = p;
+        }
+        sectionStations_.push_back(xs);
+        sectionAreas_.push_back(0.5 * std::abs(area));
+    }
+}
+
+void TowingTank::updateEddyViscosity(TankState& state) const {
+    if (model_.turbulence.model == turbulence::TurbulenceModel::Laminar) return;
+    const StructuredGrid& g = state.flow.grid;
+    const RigidBodyMotion& body = state.flow.bodies.front();
+    std::vector<Vec3> wallVelocity(std::size_t(g.ni()) * g.nj());
+    for (int j = 0; j < g.nj(); ++j)
+        for (int i = 0; i < g.ni(); ++i)
+            wallVelocity[std::size_t(i) + std::size_t(g.ni()) * j] = body.velocityAt(g.faceCentre(2, i, j, 0));
+    turbulence::TurbulenceOptions options = model_.turbulence;
+    if (options.model == turbulence::TurbulenceModel::Hybrid) {
+        // Eq. 11's stations along the hull's heading through FP and AP of the grid (ground frame,
+        // x / L), s(x) from the upright sections at the matching hull station.
+        const double L = model_.scales.length_m, psi = state.attitude.heading_rad;
+        const Vec3 axis(std::cos(psi), std::sin(psi), 0.0);
+        const double xFP = axis.dot(g.node(0, 0, 0)), xAP = axis.dot(g.node(g.ni(), 0, 0));
+        options.stations.axis = axis;
+        options.stations.xFP = xFP;
+        options.stations.xAP = xAP;
+        options.stations.xMID = 0.5 * (xFP + xAP);
+        const double xsFP = axis.dot(state.attitude.toGround(Vec3(model_.hull.xsMax(), 0.0, 0.0))) / L;
+        const double xsAP = axis.dot(state.attitude.toGround(Vec3(model_.hull.xsMin(), 0.0, 0.0))) / L;
+        options.stations.sectionalArea = [this, xsFP, xsAP](double x) {
+            const double u = std::clamp((x - xsAP) / (xsFP - xsAP), 0.0, 1.0);
+            const double xs = model_.hull.xsMin() + u * (model_.hull.xsMax() - model_.hull.xsMin());
+            const auto hi = std::upper_bound(sectionStations_.begin() + 1, sectionStations_.end() - 1, xs);
+            const std::size_t n = std::size_t(hi - sectionStations_.begin());
+            const double f = (xs - sectionStations_[n - 1]) / (sectionStations_[n] - sectionStations_[n - 1]);
+            return (1.0 - f) * sectionAreas_[n - 1] + f * sectionAreas_[n];
+        };
+    }
+    state.flow.eddyViscosity = turbulence::computeEddyViscosity(g, turbulence::WallSide{}, solver_->velocityGradient(state.flow),
+                                                                state.flow.velocity, wallVelocity,
+                                                                model_.scales.reynoldsNumber(), options)
+                                   .nuT;
 }
 
 TowingTank::~TowingTank() = default;
@@ -260,7 +313,8 @@ void TowingTank::updateFreeSurface(TankState& state, double dt) {
         if (model_.freeSurface.enabled) {
             const auto u = surfaceNodeVelocity(g, side, state.flow.velocity, state.flow.faceFlux);
             const auto v = sheetNodeVelocity(sheet, moved, dt);
-            advanceFreeSurface(sheet, u, v, damping, dt);  // Eq. 9 following the nodes
+            // Eq. 9 following the nodes
+            advanceFreeSurface(sheet, u, v, damping, dt, wallLayerRows(moved, model_.freeSurface.wallLayer));
             moved.h = sheet.h;
         } else {
             std::fill(moved.h.begin(), moved.h.end(), 0.0);
@@ -333,7 +387,8 @@ TankTimeStepLimit TowingTank::timeStepLimit(const TankState& state) const {
     for (GridSide side : {GridSide::jMin, GridSide::jMax}) {
         const FreeSurfaceSheet& sheet = side == GridSide::jMin ? state.starboard : state.port;
         const auto u = surfaceNodeVelocity(state.flow.grid, side, state.flow.velocity, state.flow.faceFlux);
-        const double perUnitTime = surfaceCourant(sheet, u, std::vector<Vec3>(u.size(), carriage), 1.0);
+        const double perUnitTime = surfaceCourant(sheet, u, std::vector<Vec3>(u.size(), carriage), 1.0,
+                                                  wallLayerRows(sheet, model_.freeSurface.wallLayer));
         if (perUnitTime > 0.0 && model_.scheme.courantNumber / perUnitTime < limit.timeStep) {
             limit.timeStep = model_.scheme.courantNumber / perUnitTime;
             limit.reason = std::string("free-surface Courant limit on the ") +
@@ -354,6 +409,7 @@ TankStepReport TowingTank::step(TankState& state, double dt) {
     regenerateGrid(state, dt);
     report.seconds.regenerateGrid = secondsSince(t0);
     t0 = Clock::now();
+    updateEddyViscosity(state);
     flowStep(state, dt, report);
     report.seconds.flowStep = secondsSince(t0);
     t0 = Clock::now();

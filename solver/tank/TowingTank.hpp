@@ -13,8 +13,10 @@
 //   updateFreeSurface() Eq. 9 from the surface velocity and the node velocity, with a damping
 //                       zone next to the outer boundary
 //   computeForces()     Eqs. 14-15 from the hull faces' P and wall shear
+// (before flowStep the eddy viscosity of the turbulence model, Eq. 11, from the current flow)
 //   [motion]            here a fixed or prescribed attitude; the 6-DOF coupling comes later.
 // Non-dimensional inside (L, U: x / L, u / U, t U / L); SI at the boundary through Scales.hpp.
+#include <array>
 #include <functional>
 #include <memory>
 #include <string>
@@ -22,6 +24,7 @@
 #include "solver/core/Attitude.hpp"
 #include "solver/core/Scales.hpp"
 #include "solver/flow/FlowState.hpp"
+#include "solver/flow/turbulence/EddyViscosity.hpp"
 #include "solver/geometry/HullSurface.hpp"
 #include "solver/grid/OOGrid.hpp"
 #include "solver/tank/FreeSurface.hpp"
@@ -38,6 +41,9 @@ struct TankFreeSurfaceOptions {
     // relaxation rate `dampingStrength` (in U / L) at the rim (WaveDampingZone).
     double dampingStart = 0.6;
     double dampingStrength = 2.0;
+    // The hull's wall layer on the sheets (wallLayerRows), / L: h there is taken from the first
+    // row outside it instead of Eq. 9.
+    double wallLayer = 0.002;
 };
 
 struct TankModel {
@@ -54,13 +60,21 @@ struct TankModel {
     // time step (a cosine spacing of 60 stations puts the first at 7e-4).
     OOGridOptions grid = [] {
         OOGridOptions o;
-        o.waterline.endStationSpacing = 0.01;
+        o.waterline.endStationSpacing = 0.02;
         return o;
     }();
     SchemeOptions scheme;
     // The wall-normal (k) part of the viscous term implicit (SchemeOptions::implicitViscousDirection):
     // the first cell at y+ ~ 1 would otherwise limit the step, not the flow.
     bool implicitWallNormalViscosity = true;
+    // The eddy viscosity on the hull's grid lines (k from the hull), recomputed before every
+    // flow step: laminar, Baldwin-Lomax, Smagorinsky or the paper's Eq. 11 hybrid (whose blend
+    // follows the hull's sectional-area curve).
+    turbulence::TurbulenceOptions turbulence = [] {
+        turbulence::TurbulenceOptions t;
+        t.model = turbulence::TurbulenceModel::Laminar;
+        return t;
+    }();
     TankFreeSurfaceOptions freeSurface;
     Attitude attitude;  // the attitude at t = 0 (ground frame, metres)
     // The prescribed attitude at time t [s] relative to the carriage (the towed distance is added
@@ -80,6 +94,8 @@ struct TankState {
     FlowState flow;  // grid, velocity, P, fluxes at `time`
     double time = 0.0;  // t U / L
     long step = 0;
+    // (t U / L, Ct) over the steady-state window of a towing run (TowingRun).
+    std::vector<std::array<double, 2>> resistanceWindow;
 };
 
 // Hull loads with the resistance coefficients on 0.5 rho U^2 S, S the wetted area at rest.
@@ -145,12 +161,15 @@ private:
     Attitude attitudeAt(double time) const;
     double towedDistance(double time) const;  // / L
     RigidBodyMotion hullMotion(double time, double dt) const;
+    void updateEddyViscosity(TankState& state) const;
 
     TankModel model_;
     std::unique_ptr<OOGridGenerator> generator_;
     std::unique_ptr<FlowSolver> solver_;
     OOGrid next_;                // the grid regenerateGrid() built for t + dt
     double restWettedArea_ = 0.0;
+    // The upright hull's sectional area below z = 0 at stations xs [m] (Eq. 11's s(x)).
+    std::vector<double> sectionStations_, sectionAreas_;
     std::size_t starboardPatch_ = 0, portPatch_ = 0;
 };
 

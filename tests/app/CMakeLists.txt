@@ -12,3 +12,7 @@ add_dependencies(test_app_cli sailtank-cli)
 sailtank_add_test(test_app_run SOURCES test_cli_run.cpp LIBS sailtank_app LABELS app)
 target_compile_definitions(test_app_run PRIVATE SAILTANK_CLI="$<TARGET_FILE:sailtank-cli>")
 add_dependencies(test_app_run sailtank-cli)
+
+sailtank_add_test(test_app_tank SOURCES test_cli_tank.cpp LIBS sailtank_app VTK::IOXML VTK::CommonDataModel LABELS app tank)
+target_compile_definitions(test_app_tank PRIVATE SAILTANK_CLI="$<TARGET_FILE:sailtank-cli>")
+add_dependencies(test_app_tank sailtank-cli)

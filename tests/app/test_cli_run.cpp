@@ -1,7 +1,7 @@
 // sailtank-cli run through the real binary: a run stopped (by --stop-after-steps and by a real
 // SIGINT) and resumed matches the uninterrupted run; the paper's course-change cases settle on
 // the new heading; the forced roll follows its history with the righting moment of the hull's
-// GZ curve; the CFD source and a bare hull give clear errors.
+// GZ curve; a CFD run of a procedure the tank cannot run and a bare hull give clear errors.
 #include <fcntl.h>
 #include <gtest/gtest.h>
 #include <signal.h>
@@ -258,9 +258,8 @@ TEST(CliRun, CfdSourceAndBareHullAreClearErrors) {
     CliResult r = runCli("run '" + kSessions + "iacc-forced-roll.json' --hull-forces cfd --out '" +
                          dir.string() + "'");
     EXPECT_EQ(r.exitCode, 2);
-    EXPECT_NE(r.err.find("not available yet: the CFD towing tank (issue 5) is not implemented"),
-              std::string::npos)
-        << r.err;
+    EXPECT_NE(r.err.find("/procedure/type: \"towing\" for the CFD towing tank"), std::string::npos) << r.err;
+    std::printf("forced roll with --hull-forces cfd: %s", r.err.c_str());
     r = runCli("run '" + kSessions + "wigley-fn0316.json' --out '" + dir.string() + "'");
     EXPECT_EQ(r.exitCode, 2);
     EXPECT_NE(r.err.find("/appendages/keel"), std::string::npos) << r.err;

@@ -7,7 +7,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "ui/scene/SceneData.hpp"
+#include "app/results/SceneData.hpp"
 
 namespace sailtank::testscene {
 

@@ -24,7 +24,7 @@
 
 #include "AnalyticScene.hpp"
 #include "TestSessions.hpp"
-#include "ui/scene/ResultDirectory.hpp"
+#include "app/results/ResultDirectory.hpp"
 #include "app/SessionFile.hpp"
 #include "ui/MainWindow.hpp"
 #include "ui/widgets/SessionForm.hpp"

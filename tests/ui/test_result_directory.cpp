@@ -18,7 +18,7 @@
 #include "AnalyticScene.hpp"
 #include "ui/headless/RenderCommand.hpp"
 #include "ui/scene/ImageFiles.hpp"
-#include "ui/scene/ResultDirectory.hpp"
+#include "app/results/ResultDirectory.hpp"
 
 namespace sailtank {
 namespace {

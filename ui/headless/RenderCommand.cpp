@@ -12,7 +12,7 @@
 #include "app/SessionFile.hpp"
 #include "ui/headless/OffscreenRender.hpp"
 #include "ui/scene/ImageFiles.hpp"
-#include "ui/scene/ResultDirectory.hpp"
+#include "app/results/ResultDirectory.hpp"
 #include "ui/scene/SessionScene.hpp"
 #include "ui/scene/TankScene.hpp"
 

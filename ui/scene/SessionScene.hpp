@@ -6,7 +6,7 @@
 
 #include "app/Session.hpp"
 #include "solver/geometry/HullSurface.hpp"
-#include "ui/scene/SceneData.hpp"
+#include "app/results/SceneData.hpp"
 #include "ui/scene/TankScene.hpp"
 
 namespace sailtank {

@@ -25,7 +25,7 @@
 #include <vtkTextProperty.h>
 
 #include "ui/scene/ColourMaps.hpp"
-#include "ui/scene/SurfacePolyData.hpp"
+#include "app/results/SurfacePolyData.hpp"
 
 namespace sailtank {
 

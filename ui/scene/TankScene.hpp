@@ -8,7 +8,7 @@
 #include <optional>
 #include <string>
 
-#include "ui/scene/SceneData.hpp"
+#include "app/results/SceneData.hpp"
 
 class vtkRenderer;
 

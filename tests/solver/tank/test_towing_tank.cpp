@@ -31,6 +31,9 @@ TankModel coarseWigleyTank(const HullSurface& hull, double froude, double towSpe
     m.grid.nk = nk;
     m.grid.outerRadius = 2.0;
     m.grid.firstCellHeight = 5e-3;
+    // Cosine station spacing, the grid's own: nothing flows, so the cells at the stem do not
+    // limit the step (the tank's default spaces the end stations wider for towing).
+    m.grid.waterline.endStationSpacing = 0.0;
     return m;
 }
 

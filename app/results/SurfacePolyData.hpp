@@ -5,7 +5,7 @@
 
 #include <vtkSmartPointer.h>
 
-#include "ui/scene/SceneData.hpp"
+#include "app/results/SceneData.hpp"
 
 class vtkPolyData;
 

@@ -1,4 +1,4 @@
-#include "ui/scene/SurfacePolyData.hpp"
+#include "app/results/SurfacePolyData.hpp"
 
 #include <stdexcept>
 

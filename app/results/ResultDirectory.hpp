@@ -8,7 +8,7 @@
 #include <optional>
 #include <vector>
 
-#include "ui/scene/SceneData.hpp"
+#include "app/results/SceneData.hpp"
 
 namespace sailtank {
 

@@ -1,4 +1,4 @@
-#include "ui/scene/ResultDirectory.hpp"
+#include "app/results/ResultDirectory.hpp"
 
 #include <algorithm>
 #include <cstdio>
@@ -13,7 +13,7 @@
 #include <vtkXMLPolyDataWriter.h>
 #include <vtkXMLStructuredGridReader.h>
 
-#include "ui/scene/SurfacePolyData.hpp"
+#include "app/results/SurfacePolyData.hpp"
 
 namespace sailtank {
 

@@ -1,0 +1,81 @@
+#include "app/SessionTank.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <string>
+
+#include "app/SessionError.hpp"
+#include "app/SessionGrid.hpp"
+#include "app/SessionHull.hpp"
+#include "app/SessionYacht.hpp"
+
+namespace sailtank {
+
+namespace {
+
+turbulence::TurbulenceModel tankTurbulenceModel(TurbulenceModel m) {
+    switch (m) {
+        case TurbulenceModel::Laminar: return turbulence::TurbulenceModel::Laminar;
+        case TurbulenceModel::BaldwinLomax: return turbulence::TurbulenceModel::BaldwinLomax;
+        case TurbulenceModel::Smagorinsky: return turbulence::TurbulenceModel::Smagorinsky;
+        case TurbulenceModel::Hybrid: break;
+    }
+    return turbulence::TurbulenceModel::Hybrid;
+}
+
+}  // namespace
+
+TankModel sessionTankModel(const Session& s, const std::filesystem::path& file) {
+    const std::string f = file.string();
+    if (s.procedure.type != ProcedureType::Towing)
+        throw SessionError(f, "/procedure/type",
+                           "\"towing\" for the CFD towing tank (--hull-forces cfd runs a hull towed at a "
+                           "fixed attitude; use --hull-forces fast for the other procedures)");
+    for (int d = 0; d < kDofCount; ++d)
+        if (s.procedure.dofs[d].mode != DofBinding::Fixed)
+            throw SessionError(f, "/procedure/dofs", "every DOF fixed for the CFD towing tank");
+    TankModel m;
+    m.hull = sessionHullSurface(s, file);
+    m.scales = sessionScales(s);
+    if (!(m.scales.speed_mps > 0.0))
+        throw SessionError(f, "/procedure/speed", "a towing speed above 0 for the CFD towing tank");
+    // The simulation's Reynolds number (paper: 1e5-1e6) through the viscosity; the real water's
+    // viscosity stays in sessionFrictionScaling for the full-size friction (Eq. 16).
+    m.scales.constants.kinematic_viscosity = m.scales.speed_mps * m.scales.length_m / s.numerics.reynolds_number;
+    const GridDimensions grid = sessionGridDimensions(s.numerics);
+    if (grid.ni < 8 || grid.nj < 4 || grid.nk < 4)
+        throw SessionError(f, "/numerics/grid", "at least 8 x 4 x 4 cells for the O-O grid");
+    m.grid.ni = grid.ni;
+    m.grid.nj = grid.nj;
+    m.grid.nk = grid.nk;
+    m.grid.firstCellHeight = firstCellHeightForYPlus(1.0, s.numerics.reynolds_number);
+    m.attitude = toAttitude(s.hull.attitude);
+    m.centreOfGravity = s.mass.cg_m;
+    const double T = m.scales.timeScale_s();
+    m.startupTime = s.procedure.speed_ramp_time_s / T;
+    if (s.numerics.time_step.kind == TimeStepSpec::Kind::Cfl)
+        m.scheme.courantNumber = s.numerics.time_step.value;
+    m.turbulence.model = tankTurbulenceModel(s.numerics.turbulence_model);
+    return m;
+}
+
+TowingRunCriterion sessionTowingCriterion(const Session& s, const TankModel& m) {
+    TowingRunCriterion c;
+    c.maxSteps = s.numerics.max_steps;
+    c.ctTolerance = s.numerics.steady_state.force_tolerance;
+    c.windowSteps = s.numerics.steady_state.window_steps;
+    c.minimumTime = m.startupTime + 1.0;
+    if (s.numerics.time_step.kind == TimeStepSpec::Kind::Fixed) c.timeStep = s.numerics.time_step.value / m.scales.timeScale_s();
+    if (s.procedure.duration_s) c.maxTime = *s.procedure.duration_s / m.scales.timeScale_s();
+    return c;
+}
+
+FrictionScaling sessionFrictionScaling(const Session& s) {
+    const ReferenceScales real = sessionScales(s);
+    FrictionScaling f;
+    f.reynoldsSimulation = s.numerics.reynolds_number;
+    f.reynoldsFullScale = real.reynoldsNumber();
+    return f;
+}
+
+}  // namespace sailtank

@@ -1,0 +1,24 @@
+#pragma once
+// The CFD towing tank a session describes (issue 5): the hull towed at the session's attitude and
+// speed, the simulation at the session's Reynolds number (the viscosity set to U L / Re), the O-O
+// grid and time step of its numerics, and the steady-state criterion of the run.
+#include <filesystem>
+
+#include "app/Session.hpp"
+#include "solver/tank/TowingRun.hpp"
+
+namespace sailtank {
+
+// Throws SessionError (file, JSON pointer, expectation) for what the tank cannot run: a
+// procedure other than towing, a DOF that is not fixed, a zero speed, too small a grid.
+TankModel sessionTankModel(const Session& session, const std::filesystem::path& sessionFile);
+
+// Steady when Ct changes by less than numerics/steady_state/force_tolerance over window_steps
+// steps, after the speed ramp and one L / U; at most numerics/max_steps steps.
+TowingRunCriterion sessionTowingCriterion(const Session& session, const TankModel& model);
+
+// The ITTC-1957 friction coefficients at the simulation's and the full-size (real water)
+// Reynolds numbers, for Eq. 16.
+FrictionScaling sessionFrictionScaling(const Session& session);
+
+}  // namespace sailtank

@@ -1,0 +1,181 @@
+// sailtank-cli run --hull-forces cfd through the real binary: the CFD towing tank's files (the
+// summary's exact keys, the history, the wave profile, ParaView files with their fields), a run
+// stopped at step k and resumed matching the uninterrupted one bit for bit, and bad input.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include <vtkCellData.h>
+#include <vtkDataArray.h>
+#include <vtkNew.h>
+#include <vtkPointData.h>
+#include <vtkPolyData.h>
+#include <vtkStructuredGrid.h>
+#include <vtkXMLPolyDataReader.h>
+#include <vtkXMLStructuredGridReader.h>
+
+#include "CliRunner.hpp"
+
+using sailtank::test::CliResult;
+using sailtank::test::runCli;
+using sailtank::test::slurp;
+
+namespace {
+
+const std::string kSessions = std::string(SAILTANK_SOURCE_DIR) + "/resources/sessions/";
+constexpr int kNi = 24, kNj = 10, kNk = 12, kSteps = 24;
+
+std::filesystem::path outDir(const std::string& name) {
+    const auto d = std::filesystem::path(SAILTANK_TEST_OUTPUT_DIR) / "app" / "tank" / name;
+    std::filesystem::remove_all(d);
+    std::filesystem::create_directories(d);
+    return d;
+}
+
+// The Wigley session on a coarse grid, a short run at Re 1e5 with Baldwin-Lomax.
+std::filesystem::path smallWigleySession(const std::filesystem::path& dir) {
+    std::ifstream in(kSessions + "wigley-fn0316.json");
+    nlohmann::json s = nlohmann::json::parse(in);
+    s["hull"]["wigley"]["length_m"] = 4.0;
+    s["numerics"]["grid"] = {{"ni", kNi}, {"nj", kNj}, {"nk", kNk}};
+    s["numerics"]["max_steps"] = kSteps;
+    s["numerics"]["reynolds_number"] = 1e5;
+    s["numerics"]["turbulence_model"] = "baldwin_lomax";
+    s["procedure"]["speed_ramp_time_s"] = 1.0;
+    const auto path = dir / "small-wigley.json";
+    std::ofstream(path) << s.dump(2);
+    return path;
+}
+
+std::vector<std::string> lines(const std::filesystem::path& p) {
+    std::istringstream in(slurp(p));
+    std::vector<std::string> out;
+    for (std::string l; std::getline(in, l);) out.push_back(l);
+    return out;
+}
+
+// The history columns up to the phase timings (which differ between runs).
+std::string withoutTimings(const std::string& line) {
+    std::size_t at = 0;
+    for (int c = 0; c < 17 && at != std::string::npos; ++c) at = line.find(',', at + 1);
+    return line.substr(0, at);
+}
+
+}  // namespace
+
+TEST(CliTank, TowingRunWritesItsFiles) {
+    const auto dir = outDir("files");
+    const auto session = smallWigleySession(dir);
+    const CliResult r = runCli("run '" + session.string() + "' --hull-forces cfd --snapshot-every 12 --out '" +
+                               (dir / "out").string() + "'");
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+    std::printf("%s", r.out.c_str());
+
+    const nlohmann::ordered_json summary = nlohmann::ordered_json::parse(slurp(dir / "out" / "summary.json"));
+    std::vector<std::string> keys;
+    for (auto it = summary.begin(); it != summary.end(); ++it) keys.push_back(it.key());
+    EXPECT_EQ(keys, (std::vector<std::string>{"ct", "cf", "cp", "fx_n", "fy_n", "fz_n", "mx_nm", "my_nm", "mz_nm",
+                                              "steps", "cells", "wall_s", "converged"}));
+    EXPECT_EQ(summary["steps"].get<long>(), kSteps);
+    EXPECT_EQ(summary["cells"].get<long>(), kNi * kNj * kNk);
+    const double ct = summary["ct"], cf = summary["cf"], cp = summary["cp"];
+    std::printf("Ct %.6f = Cf %.6f + Cp %.6f (difference %.2e)\n", ct, cf, cp, ct - cf - cp);
+    EXPECT_NEAR(ct, cf + cp, 1e-12);
+    EXPECT_GT(cf, 0.0);
+
+    // One history row per step, the last one the summary's.
+    const auto history = lines(dir / "out" / "history.csv");
+    ASSERT_EQ(history.size(), std::size_t(kSteps + 1));
+    EXPECT_EQ(history[0].substr(0, 10), "step,time,");
+    double lastCt = 0.0;
+    {
+        std::istringstream row(history.back());
+        std::string cell;
+        for (int c = 0; c <= 8 && std::getline(row, cell, ','); ++c) lastCt = std::stod(cell);
+    }
+    std::printf("last history Ct %.8g, summary Ct %.8g\n", lastCt, ct);
+    EXPECT_NEAR(lastCt, ct, 1e-7 * std::abs(ct));
+
+    // Wave profile: one row per station FP..AP, x/L from +0.5 to -0.5.
+    const auto profile = lines(dir / "out" / "wave_profile.csv");
+    ASSERT_EQ(profile.size(), std::size_t(kNi + 2));
+    EXPECT_EQ(profile[0], "x_over_L,h_over_L_starboard,h_over_L_port");
+    EXPECT_NEAR(std::stod(profile[1]), 0.5, 0.02);
+    EXPECT_NEAR(std::stod(profile.back()), -0.5, 0.02);
+
+    // ParaView: the volume with its three cell fields, the hull with Cp, the snapshot series.
+    vtkNew<vtkXMLStructuredGridReader> volume;
+    volume->SetFileName((dir / "out" / "volume.vts").c_str());
+    volume->Update();
+    vtkStructuredGrid* grid = volume->GetOutput();
+    ASSERT_NE(grid, nullptr);
+    EXPECT_EQ(grid->GetNumberOfCells(), vtkIdType(kNi * kNj * kNk));
+    for (const char* field : {"velocity", "Cp", "nu_t"})
+        EXPECT_NE(grid->GetCellData()->GetArray(field), nullptr) << field;
+    double range[2];
+    grid->GetCellData()->GetArray("nu_t")->GetRange(range);
+    std::printf("volume.vts: %lld cells, nu_t %.3g .. %.3g m^2/s\n", (long long)grid->GetNumberOfCells(), range[0],
+                range[1]);
+    EXPECT_GT(range[1], 0.0) << "Baldwin-Lomax gave no eddy viscosity";
+    vtkNew<vtkXMLPolyDataReader> hull;
+    hull->SetFileName((dir / "out" / "hull.vtp").c_str());
+    hull->Update();
+    EXPECT_EQ(hull->GetOutput()->GetNumberOfPoints(), vtkIdType((kNi + 1) * (kNj + 1)));
+    EXPECT_NE(hull->GetOutput()->GetPointData()->GetArray("Cp"), nullptr);
+    for (const char* pvd : {"hull.pvd", "free_surface.pvd", "volume.pvd"}) {
+        const std::string text = slurp(dir / "out" / pvd);
+        EXPECT_NE(text.find("step_000012/"), std::string::npos) << pvd;
+        EXPECT_NE(text.find("step_000024/"), std::string::npos) << pvd;
+    }
+    EXPECT_TRUE(std::filesystem::exists(dir / "out" / "step_000012" / "volume.vts"));
+    const nlohmann::json info = nlohmann::json::parse(slurp(dir / "out" / "run_info.json"));
+    EXPECT_EQ(info["hull_forces"], "cfd");
+    EXPECT_NEAR(info["froude_number"].get<double>(), 0.316, 1e-9);
+}
+
+TEST(CliTank, StoppedAndResumedRunMatchesTheUninterruptedOne) {
+    const auto dir = outDir("resume");
+    const auto session = smallWigleySession(dir);
+    const std::string base = "run '" + session.string() + "' --hull-forces cfd --out '";
+    CliResult r = runCli(base + (dir / "whole").string() + "'");
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+    r = runCli(base + (dir / "parts").string() + "' --stop-after-steps 10");
+    ASSERT_EQ(r.exitCode, 130) << r.err;
+    EXPECT_NE(r.err.find("--resume"), std::string::npos) << r.err;
+    r = runCli(base + (dir / "parts").string() + "' --resume '" + (dir / "parts" / "restart.json").string() + "'");
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+    const auto whole = lines(dir / "whole" / "history.csv"), parts = lines(dir / "parts" / "history.csv");
+    ASSERT_EQ(whole.size(), parts.size());
+    int differing = 0;
+    for (std::size_t n = 0; n < whole.size(); ++n) differing += withoutTimings(whole[n]) != withoutTimings(parts[n]);
+    std::printf("%zu history rows, %d differ between the whole run and the run stopped at step 10 and resumed\n",
+                whole.size(), differing);
+    EXPECT_EQ(differing, 0);
+}
+
+TEST(CliTank, BadInputIsAClearError) {
+    const auto dir = outDir("bad");
+    const auto session = smallWigleySession(dir);
+    // A restart file that is not a tank state.
+    CliResult r = runCli("run '" + session.string() + "' --hull-forces cfd --out '" + dir.string() + "' --resume '" +
+                         session.string() + "'");
+    EXPECT_EQ(r.exitCode, 2);
+    EXPECT_NE(r.err.find("/restart/tank_state"), std::string::npos) << r.err;
+    std::printf("resume from a session without a tank state: %s", r.err.c_str());
+    // A free DOF.
+    std::ifstream in(session);
+    nlohmann::json s = nlohmann::json::parse(in);
+    s["procedure"]["dofs"]["heave"]["mode"] = "free";
+    std::ofstream(dir / "free-heave.json") << s.dump(2);
+    r = runCli("run '" + (dir / "free-heave.json").string() + "' --hull-forces cfd --out '" + dir.string() + "'");
+    EXPECT_EQ(r.exitCode, 2);
+    EXPECT_NE(r.err.find("/procedure/dofs"), std::string::npos) << r.err;
+    std::printf("free heave: %s", r.err.c_str());
+}
