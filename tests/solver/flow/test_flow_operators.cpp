@@ -7,6 +7,7 @@
 #include <random>
 
 #include "FlowTestGrids.hpp"
+#include "solver/core/GaussLegendre.hpp"
 #include "solver/flow/FlowOperators.hpp"
 #include "solver/flow/FlowSolver.hpp"
 #include "solver/flow/PressureEquation.hpp"
@@ -101,11 +102,18 @@ TEST(FlowOperators, FreeStreamPreservedOnMovingDeformingGrid) {
 }
 
 TEST(FlowOperators, ConvectionSecondOrderOnDistortedGrid) {
-    // The operator is second order (midpoint flux quadrature, face values from cell values at
-    // node-averaged centres); its order approaches 2 from below on this grid (1.99 from 48^3 to
-    // 96^3), so the 32 -> 64 pair is asserted at 1.9.
+    // A finite-volume operator approximates the cell average (1/V) int_V div(u u) dV =
+    // (1/V) sum_faces int_face u (u.n) dS (divergence theorem), which is what it is measured
+    // against: the surface integrals on the cell's bilinear faces by 3 x 3 Gauss-Legendre points
+    // (exact to ~h^6). The operator's own error (midpoint flux quadrature, third-order upwind face
+    // values) then converges at 2.04, 2.02 (and 2.01 from 64^3 to 96^3), from above. Compared
+    // with the point value at the cell centre instead, the order was 1.84, 1.94 (1.99 from 48^3
+    // to 96^3): the O(h^2) difference between a cell's average and its centre value is no error
+    // of the operator, and on this grid it partly cancels the operator's leading error, so the
+    // higher-order terms of the sum pulled the observed order below 2.
     std::vector<int> ns{16, 32, 64};
     std::vector<double> errors;
+    const QuadratureRule gauss = gaussLegendre(3);
     for (int n : ns) {
         const StructuredGrid g = mappedGrid(n, n, n, [](double a, double b, double c) { return distortedUnitCube(a, b, c); });
         const FiniteVolumeMetrics m(g, kNotPeriodic);
@@ -120,21 +128,47 @@ TEST(FlowOperators, ConvectionSecondOrderOnDistortedGrid) {
             for (std::size_t f = 0; f < uf[d].size(); ++f) uf[d][f] *= F[d][f];
         std::vector<Vec3> div;
         faceBalance(g, uf, div);
+        // int u (u.dS) over face (d; i, j, k), the bilinear patch of its four nodes, along +d.
+        auto faceIntegral = [&](int d, const std::array<int, 3>& face) {
+            const int d1 = (d + 1) % 3, d2 = (d + 2) % 3;
+            auto node = [&](int a, int b) {
+                std::array<int, 3> q = face;
+                q[d1] += a;
+                q[d2] += b;
+                return g.node(q[0], q[1], q[2]);
+            };
+            const Vec3 x00 = node(0, 0), x10 = node(1, 0), x01 = node(0, 1), x11 = node(1, 1);
+            Vec3 sum = Vec3::Zero();
+            for (std::size_t a = 0; a < gauss.node.size(); ++a)
+                for (std::size_t b = 0; b < gauss.node.size(); ++b) {
+                    const double s = 0.5 * (1.0 + gauss.node[a]), t = 0.5 * (1.0 + gauss.node[b]);
+                    const Vec3 x = (1 - s) * (1 - t) * x00 + s * (1 - t) * x10 + (1 - s) * t * x01 + s * t * x11;
+                    const Vec3 dS = ((1 - t) * (x10 - x00) + t * (x11 - x01)).cross((1 - s) * (x01 - x00) + s * (x11 - x10));
+                    const Vec3 uq = manufacturedVelocity(x);
+                    sum += (0.25 * gauss.weight[a] * gauss.weight[b]) * uq * uq.dot(dS);
+                }
+            return sum;
+        };
         double worst = 0.0;
         for (int k = 0; k < n; ++k)
             for (int j = 0; j < n; ++j)
                 for (int i = 0; i < n; ++i) {
                     if (!inCore(g, i, j, k, 2)) continue;
-                    const Vec3& x = g.centre(i, j, k);
-                    const Mat3 J = jacobianOf(manufacturedVelocity, x);
-                    const Vec3 uu = manufacturedVelocity(x);
-                    const Vec3 exact = J * uu + uu * J.trace();  // div(u u) = (u.grad)u + u div u
+                    Vec3 outflow = Vec3::Zero();
+                    for (int d = 0; d < 3; ++d) {
+                        std::array<int, 3> high{i, j, k};
+                        high[d] += 1;
+                        outflow += faceIntegral(d, high) - faceIntegral(d, {i, j, k});
+                    }
                     const std::size_t c = g.cellIndex(i, j, k);
-                    worst = std::max(worst, (div[c] / g.volumes()[c] - exact).cwiseAbs().maxCoeff());
+                    worst = std::max(worst, ((div[c] - outflow) / g.volumes()[c]).cwiseAbs().maxCoeff());
                 }
         errors.push_back(worst);
     }
-    printOrders("convection div(u u), third-order upwind, distorted grid (cells 2 from the boundary)", ns, errors, 1.9);
+    printOrders("convection div(u u), third-order upwind, distorted grid, against the exact cell average "
+                "(cells 2 from the boundary)",
+                ns, errors, 2.0);
+    EXPECT_GE(observedOrder(errors[0], errors[1]), 2.0) << "16 -> 32";
 }
 
 TEST(FlowOperators, DiffusionSecondOrderOnDistortedGrid) {
