@@ -6,6 +6,8 @@
 #include <stdexcept>
 #include <string>
 
+#include "solver/flow/FiniteVolumeMetrics.hpp"
+
 namespace sailtank::turbulence {
 
 namespace {
@@ -96,7 +98,8 @@ EddyViscosityField computeEddyViscosity(const StructuredGrid& grid, const WallSi
     const int nLine = wall.lineLength(grid), nA = wall.faceCountA(grid);
     const long long nLines = static_cast<long long>(nFaces);
 
-#pragma omp parallel
+    // Lines are threaded only where the grid is large enough to pay for it (FiniteVolumeMetrics).
+#pragma omp parallel if (nCells >= kParallelMinimum)
     {
         std::vector<double> y(nLine), vort(nLine), speed(nLine), nuBL(nLine);
         std::vector<std::size_t> cellOf(nLine);
