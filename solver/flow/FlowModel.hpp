@@ -47,6 +47,11 @@ struct SchemeOptions {
     PressureSolverKind pressureSolver = PressureSolverKind::HypreBoomerAMG;
     double pressureTolerance = 1e-8;  // relative residual of the pressure equation
     int pressureMaxIterations = 500;
+    // hypre: how many new pressure matrices (one per step on a moving grid) may keep the AMG
+    // hierarchy built on an earlier one (HyprePressureSolver). Saves the set-up that dominates a
+    // moving-grid step; a resumed run then agrees with an uninterrupted one to the pressure
+    // tolerance, not bit for bit (the hierarchy is not part of the state). 0: rebuilt every step.
+    int pressurePreconditionerReuse = 0;
 };
 
 struct FlowModel {

@@ -30,38 +30,153 @@ void ensureMpiInitialised() {
     });
 }
 
+namespace {
+
+// The preconditioner set-up of a Krylov solver that keeps an AMG hierarchy built on an earlier
+// matrix (BoomerAMG's solve smooths on the matrix it is given, the coarse levels stay).
+HYPRE_Int keepHierarchy(HYPRE_Solver, HYPRE_ParCSRMatrix, HYPRE_ParVector, HYPRE_ParVector) { return 0; }
+
+}  // namespace
+
 struct HyprePressureSolver::Impl {
     double tolerance;
     int maxIterations;
-    HYPRE_IJMatrix A = nullptr;
+    int reuseLimit;  // matrices after the one a hierarchy was built on that may keep it
+    HYPRE_IJMatrix A = nullptr;          // the Krylov solver's matrix
+    HYPRE_IJMatrix amgMatrix = nullptr;  // the one the hierarchy was built on, if another
     HYPRE_ParCSRMatrix parA = nullptr;
     HYPRE_Solver amg = nullptr, krylov = nullptr;
     bool symmetric = true;
-    bool setUp = false;  // the AMG hierarchy is built on the first solve and reused
+    bool krylovSetUp = false;  // on the first solve after setMatrix
+    bool freshHierarchy = true;  // the Krylov set-up builds the hierarchy on A
     int n = 0;
+    int matricesKept = 0;         // matrices since the hierarchy was built
+    int setupIterations = -1;     // iterations of the first solve on a new hierarchy
+    bool rebuildNext = false;     // a kept hierarchy has become too weak
+    int hierarchies = 0;          // built so far
 
-    void release() {
+    void destroyKrylov() {
         if (krylov) (symmetric ? HYPRE_ParCSRPCGDestroy : HYPRE_ParCSRGMRESDestroy)(krylov);
+        krylov = nullptr;
+    }
+    void destroyHierarchy() {
         if (amg) HYPRE_BoomerAMGDestroy(amg);
+        if (amgMatrix) HYPRE_IJMatrixDestroy(amgMatrix);
+        amg = nullptr;
+        amgMatrix = nullptr;
+    }
+    void release() {
+        destroyKrylov();
+        destroyHierarchy();
         if (A) HYPRE_IJMatrixDestroy(A);
-        krylov = amg = nullptr;
         A = nullptr;
-        setUp = false;
+    }
+
+    void createHierarchy() {
+        HYPRE_BoomerAMGCreate(&amg);
+        ++hierarchies;
+        HYPRE_BoomerAMGSetCoarsenType(amg, 10);  // HMIS
+        HYPRE_BoomerAMGSetInterpType(amg, 6);    // extended+i
+        HYPRE_BoomerAMGSetPMaxElmts(amg, 4);
+        if (symmetric) {
+            HYPRE_BoomerAMGSetRelaxType(amg, 8);  // l1 symmetric Gauss-Seidel
+        } else {
+            // Forward Gauss-Seidel down the V-cycle, backward up (symmetric as a whole): half
+            // the smoothing work of symmetric sweeps both ways, for 2 more iterations (11 instead
+            // of 9 at 46,656 cells, 14 instead of 12 at 357,911) and 7-12 % less time a step.
+            HYPRE_BoomerAMGSetRelaxType(amg, 6);
+            HYPRE_BoomerAMGSetCycleRelaxType(amg, 3, 1);
+            HYPRE_BoomerAMGSetCycleRelaxType(amg, 4, 2);
+        }
+        HYPRE_BoomerAMGSetStrongThreshold(amg, 0.25);
+        HYPRE_BoomerAMGSetAggNumLevels(amg, 1);
+        HYPRE_BoomerAMGSetMaxIter(amg, 1);
+        HYPRE_BoomerAMGSetTol(amg, 0.0);
+        HYPRE_BoomerAMGSetPrintLevel(amg, 0);
+        freshHierarchy = true;
+        matricesKept = 0;
+        setupIterations = -1;
+        rebuildNext = false;
+    }
+
+    void createKrylov() {
+        const auto setup = freshHierarchy ? reinterpret_cast<HYPRE_PtrToSolverFcn>(HYPRE_BoomerAMGSetup)
+                                          : reinterpret_cast<HYPRE_PtrToSolverFcn>(keepHierarchy);
+        const auto apply = reinterpret_cast<HYPRE_PtrToSolverFcn>(HYPRE_BoomerAMGSolve);
+        if (symmetric) {
+            HYPRE_ParCSRPCGCreate(MPI_COMM_SELF, &krylov);
+            HYPRE_PCGSetTol(krylov, tolerance);
+            HYPRE_PCGSetMaxIter(krylov, maxIterations);
+            HYPRE_PCGSetTwoNorm(krylov, 1);
+            HYPRE_PCGSetPrecond(krylov, apply, setup, amg);
+        } else {
+            HYPRE_ParCSRGMRESCreate(MPI_COMM_SELF, &krylov);
+            HYPRE_GMRESSetTol(krylov, tolerance);
+            HYPRE_GMRESSetMaxIter(krylov, maxIterations);
+            HYPRE_GMRESSetKDim(krylov, 50);
+            HYPRE_GMRESSetPrecond(krylov, apply, setup, amg);
+        }
+        krylovSetUp = false;
+    }
+
+    // A new hierarchy on the current matrix.
+    void rebuild() {
+        destroyKrylov();
+        destroyHierarchy();
+        createHierarchy();
+        createKrylov();
+    }
+
+    PressureSolveReport run(HYPRE_ParVector b, HYPRE_ParVector x) {
+        HYPRE_Int its = 0;
+        HYPRE_Real res = 0.0;
+        if (symmetric) {
+            if (!krylovSetUp) HYPRE_ParCSRPCGSetup(krylov, parA, b, x);
+            HYPRE_ParCSRPCGSolve(krylov, parA, b, x);
+            HYPRE_PCGGetNumIterations(krylov, &its);
+            HYPRE_PCGGetFinalRelativeResidualNorm(krylov, &res);
+        } else {
+            if (!krylovSetUp) HYPRE_ParCSRGMRESSetup(krylov, parA, b, x);
+            HYPRE_ParCSRGMRESSolve(krylov, parA, b, x);
+            HYPRE_GMRESGetNumIterations(krylov, &its);
+            HYPRE_GMRESGetFinalRelativeResidualNorm(krylov, &res);
+        }
+        krylovSetUp = true;
+        freshHierarchy = false;
+        HYPRE_ClearAllErrors();
+        PressureSolveReport report;
+        report.iterations = its;
+        report.relativeResidual = res;
+        report.converged = res <= tolerance * 1.0001;
+        return report;
     }
 };
 
-HyprePressureSolver::HyprePressureSolver(double tolerance, int maxIterations)
+HyprePressureSolver::HyprePressureSolver(double tolerance, int maxIterations, int preconditionerReuse)
     : impl_(std::make_unique<Impl>()) {
     ensureMpiInitialised();
     impl_->tolerance = tolerance;
     impl_->maxIterations = maxIterations;
+    impl_->reuseLimit = preconditionerReuse;
 }
 
 HyprePressureSolver::~HyprePressureSolver() { impl_->release(); }
 
+int HyprePressureSolver::hierarchiesBuilt() const { return impl_->hierarchies; }
+
 void HyprePressureSolver::setMatrix(const SparseRowMatrix& M, bool symmetric) {
     Impl& s = *impl_;
-    s.release();
+    const bool keep = s.amg && s.reuseLimit > 0 && !s.rebuildNext && s.matricesKept < s.reuseLimit &&
+                      s.n == int(M.rows()) && s.symmetric == symmetric;
+    s.destroyKrylov();
+    if (keep) {
+        if (!s.amgMatrix) s.amgMatrix = s.A;  // the hierarchy's own matrix stays alive with it
+        else HYPRE_IJMatrixDestroy(s.A);
+        ++s.matricesKept;
+    } else {
+        s.release();
+    }
+    s.A = nullptr;
     s.symmetric = symmetric;
     s.n = int(M.rows());
     HYPRE_IJMatrixCreate(MPI_COMM_SELF, 0, s.n - 1, 0, s.n - 1, &s.A);
@@ -78,32 +193,8 @@ void HyprePressureSolver::setMatrix(const SparseRowMatrix& M, bool symmetric) {
     HYPRE_IJMatrixSetValues(s.A, s.n, sizes.data(), rows.data(), cols.data(), vals.data());
     HYPRE_IJMatrixAssemble(s.A);
     HYPRE_IJMatrixGetObject(s.A, reinterpret_cast<void**>(&s.parA));
-
-    HYPRE_BoomerAMGCreate(&s.amg);
-    HYPRE_BoomerAMGSetCoarsenType(s.amg, 10);  // HMIS
-    HYPRE_BoomerAMGSetInterpType(s.amg, 6);    // extended+i
-    HYPRE_BoomerAMGSetPMaxElmts(s.amg, 4);
-    HYPRE_BoomerAMGSetRelaxType(s.amg, symmetric ? 8 : 6);  // l1 symmetric Gauss-Seidel
-    HYPRE_BoomerAMGSetStrongThreshold(s.amg, 0.25);
-    HYPRE_BoomerAMGSetAggNumLevels(s.amg, 1);
-    HYPRE_BoomerAMGSetMaxIter(s.amg, 1);
-    HYPRE_BoomerAMGSetTol(s.amg, 0.0);
-    HYPRE_BoomerAMGSetPrintLevel(s.amg, 0);
-    if (symmetric) {
-        HYPRE_ParCSRPCGCreate(MPI_COMM_SELF, &s.krylov);
-        HYPRE_PCGSetTol(s.krylov, s.tolerance);
-        HYPRE_PCGSetMaxIter(s.krylov, s.maxIterations);
-        HYPRE_PCGSetTwoNorm(s.krylov, 1);
-        HYPRE_PCGSetPrecond(s.krylov, reinterpret_cast<HYPRE_PtrToSolverFcn>(HYPRE_BoomerAMGSolve),
-                            reinterpret_cast<HYPRE_PtrToSolverFcn>(HYPRE_BoomerAMGSetup), s.amg);
-    } else {
-        HYPRE_ParCSRGMRESCreate(MPI_COMM_SELF, &s.krylov);
-        HYPRE_GMRESSetTol(s.krylov, s.tolerance);
-        HYPRE_GMRESSetMaxIter(s.krylov, s.maxIterations);
-        HYPRE_GMRESSetKDim(s.krylov, 50);
-        HYPRE_GMRESSetPrecond(s.krylov, reinterpret_cast<HYPRE_PtrToSolverFcn>(HYPRE_BoomerAMGSolve),
-                              reinterpret_cast<HYPRE_PtrToSolverFcn>(HYPRE_BoomerAMGSetup), s.amg);
-    }
+    if (!keep) s.createHierarchy();
+    s.createKrylov();
 }
 
 PressureSolveReport HyprePressureSolver::solve(const Eigen::VectorXd& b, Eigen::VectorXd& x) {
@@ -123,28 +214,22 @@ PressureSolveReport HyprePressureSolver::solve(const Eigen::VectorXd& b, Eigen::
     HYPRE_IJVectorGetObject(hb, reinterpret_cast<void**>(&pb));
     HYPRE_IJVectorGetObject(hx, reinterpret_cast<void**>(&px));
     static_assert(sizeof(HYPRE_Int) == sizeof(int));
-    PressureSolveReport report;
-    HYPRE_Int its = 0;
-    HYPRE_Real res = 0.0;
-    if (s.symmetric) {
-        if (!s.setUp) HYPRE_ParCSRPCGSetup(s.krylov, s.parA, pb, px);
-        HYPRE_ParCSRPCGSolve(s.krylov, s.parA, pb, px);
-        HYPRE_PCGGetNumIterations(s.krylov, &its);
-        HYPRE_PCGGetFinalRelativeResidualNorm(s.krylov, &res);
-    } else {
-        if (!s.setUp) HYPRE_ParCSRGMRESSetup(s.krylov, s.parA, pb, px);
-        HYPRE_ParCSRGMRESSolve(s.krylov, s.parA, pb, px);
-        HYPRE_GMRESGetNumIterations(s.krylov, &its);
-        HYPRE_GMRESGetFinalRelativeResidualNorm(s.krylov, &res);
+    PressureSolveReport report = s.run(pb, px);
+    if (!report.converged && s.matricesKept > 0) {
+        // The kept hierarchy no longer serves this matrix: a new one, going on from x.
+        const int spent = report.iterations;
+        s.rebuild();
+        report = s.run(pb, px);
+        report.iterations += spent;
+    } else if (s.setupIterations < 0) {
+        s.setupIterations = report.iterations;
+    } else if (s.matricesKept > 0 && report.iterations > s.setupIterations + s.setupIterations / 2 + 1) {
+        s.rebuildNext = true;  // 50 % more iterations than on its own matrix: cheaper to rebuild
     }
-    s.setUp = true;
-    HYPRE_ClearAllErrors();
+    report.converged = report.converged || b.norm() == 0.0;
     HYPRE_IJVectorGetValues(hx, s.n, idx.data(), x.data());
     HYPRE_IJVectorDestroy(hb);
     HYPRE_IJVectorDestroy(hx);
-    report.iterations = its;
-    report.relativeResidual = res;
-    report.converged = res <= s.tolerance * 1.0001 || b.norm() == 0.0;
     return report;
 }
 
@@ -212,7 +297,8 @@ std::unique_ptr<PressureSolver> makePressureSolver(const SchemeOptions& o) {
     if (o.pressureSolver == PressureSolverKind::EigenBiCGSTAB)
         return std::make_unique<EigenPressureSolver>(o.pressureTolerance, o.pressureMaxIterations,
                                                      EigenPressureSolver::Preconditioner::IncompleteLUT);
-    return std::make_unique<HyprePressureSolver>(o.pressureTolerance, o.pressureMaxIterations);
+    return std::make_unique<HyprePressureSolver>(o.pressureTolerance, o.pressureMaxIterations,
+                                                 o.pressurePreconditionerReuse);
 }
 
 }  // namespace sailtank

@@ -30,13 +30,18 @@ public:
 // MPI is initialised once per process, idempotently (a serial program needs no mpirun).
 void ensureMpiInitialised();
 
+// preconditionerReuse = K > 0: a new matrix (the grid moved) keeps the AMG hierarchy of an earlier
+// one for up to K matrices, the Krylov iteration running on the new matrix; it is rebuilt sooner
+// when a solve needs 50 % more iterations than the first on that hierarchy, and at once (the solve
+// going on from where it stopped) when a solve fails to converge. 0: a new hierarchy per matrix.
 class HyprePressureSolver final : public PressureSolver {
 public:
-    HyprePressureSolver(double tolerance, int maxIterations);
+    HyprePressureSolver(double tolerance, int maxIterations, int preconditionerReuse = 0);
     ~HyprePressureSolver() override;
     HyprePressureSolver(const HyprePressureSolver&) = delete;
     HyprePressureSolver& operator=(const HyprePressureSolver&) = delete;
     const char* name() const override { return "hypre BoomerAMG"; }
+    int hierarchiesBuilt() const;  // AMG set-ups so far
     void setMatrix(const SparseRowMatrix& A, bool symmetric) override;
     PressureSolveReport solve(const Eigen::VectorXd& b, Eigen::VectorXd& x) override;
 

@@ -201,3 +201,46 @@ TEST(FlowRobustness, MissingBoundaryConditionIsAClearError) {
     bad.patches.back() = half;  // periodic on one side only
     EXPECT_THROW(FlowSolver{bad}, std::invalid_argument);
 }
+
+TEST(FlowRobustness, KeptPressurePreconditionerOnMovingGridMatchesRebuiltOne) {
+    // A grid regenerated every step (the interior breathes, walls fixed) changes the pressure
+    // matrix every step. Keeping the AMG hierarchy of an earlier matrix (SchemeOptions::
+    // pressurePreconditionerReuse) must give the flow of a hierarchy rebuilt every step to the
+    // pressure tolerance, in about as many iterations, with far fewer set-ups.
+    const int n = 16, steps = 12;
+    auto gridAt = [&](double t) {
+        return mappedGrid(n, n, n, [&](double a, double b, double c) {
+            const double bump = 0.04 * std::sin(4.0 * t) * std::sin(kPi * a) * std::sin(kPi * b) * std::sin(kPi * c);
+            return Vec3(distortedUnitCube(a, b, c) + Vec3(bump, -bump, 0.5 * bump));
+        });
+    };
+    std::vector<std::vector<Vec3>> velocity;
+    std::vector<int> setups, iterations, worstIterations;
+    for (const int reuse : {0, 8}) {
+        FlowModel model = closedBox(n, 200.0, -1);
+        model.patches[5] = patch(GridSide::kMax, std::make_shared<PrescribedPressure>(0.0));
+        model.scheme.pressureTolerance = 1e-10;
+        model.scheme.pressurePreconditionerReuse = reuse;
+        FlowSolver solver(model);
+        FlowState state = makeFlowState(model, gridAt(0.0), swirl);
+        int total = 0, worst = 0;
+        for (int s = 0; s < steps; ++s) {
+            const StepReport r = solver.step(state, 0.01, GridMotion{gridAt(state.time + 0.01), {}});
+            EXPECT_TRUE(r.pressure.converged) << "step " << s << ", reuse " << reuse;
+            total += r.pressure.iterations;
+            worst = std::max(worst, r.pressure.iterations);
+        }
+        velocity.push_back(state.velocity);
+        setups.push_back(dynamic_cast<const HyprePressureSolver&>(solver.pressureSolver()).hierarchiesBuilt());
+        iterations.push_back(total);
+        worstIterations.push_back(worst);
+        std::printf("hierarchy kept for up to %d matrices: %d set-ups in %d steps, %d iterations (at most %d a step)\n",
+                    reuse, setups.back(), steps, total, worst);
+    }
+    const double du = maxDifference(velocity[0], velocity[1]);
+    std::printf("max |u(kept) - u(rebuilt)| after %d steps = %.3e\n", steps, du);
+    EXPECT_LT(du, 1e-8);
+    EXPECT_EQ(setups[0], steps + 1);  // one for the first grid, one per new grid
+    EXPECT_LE(setups[1], 3);
+    EXPECT_LE(iterations[1], iterations[0] + iterations[0] / 4);
+}
