@@ -106,15 +106,18 @@ PressureEquation::PressureEquation(const FiniteVolumeMetrics& m, const PressureG
             for (int i = 0; i < g.ni(); ++i) cellOf[L(i, j, k)] = int(g.cellIndex(i, j, k));
     const std::vector<int> linkOf = ghosts.linkIndex(L.count());
 
-    // Two passes (count, fill) so that rows are built in parallel without a triplet list.
-    std::vector<int> outer(std::size_t(n) + 1, 0);
-    std::vector<int> inner;
-    std::vector<double> values;
+    // Two passes (count, fill) so that rows are built in parallel without a triplet list, into
+    // the compressed arrays of the matrix itself (no copy: the grid may change every step).
+    matrix_.resize(n, n);
+    int* outer = matrix_.outerIndexPtr();  // n + 1 entries, zero
+    int* inner = nullptr;
+    double* values = nullptr;
     for (int pass = 0; pass < 2; ++pass) {
         if (pass == 1) {
-            for (int r = 0; r < n; ++r) outer[std::size_t(r) + 1] += outer[std::size_t(r)];
-            inner.resize(std::size_t(outer[std::size_t(n)]));
-            values.resize(inner.size());
+            for (int r = 0; r < n; ++r) outer[r + 1] += outer[r];
+            matrix_.resizeNonZeros(outer[n]);
+            inner = matrix_.innerIndexPtr();
+            values = matrix_.valuePtr();
         }
 #pragma omp parallel if (parallelWorth)
         {
@@ -143,23 +146,31 @@ PressureEquation::PressureEquation(const FiniteVolumeMetrics& m, const PressureG
                             row.resize(w);
                         }
                         if (pass == 0) {
-                            outer[std::size_t(r) + 1] = int(row.size());
+                            outer[r + 1] = int(row.size());
                         } else {
-                            int at = outer[std::size_t(r)];
+                            int at = outer[r];
                             for (const auto& [col, v] : row) {
-                                inner[std::size_t(at)] = col;
-                                values[std::size_t(at++)] = v;
+                                inner[at] = col;
+                                values[at++] = v;
                             }
                         }
                     }
         }
     }
-    matrix_ = Eigen::Map<const SparseRowMatrix>(n, n, outer[std::size_t(n)], outer.data(), inner.data(),
-                                                values.data());
-    const SparseRowMatrix transpose = matrix_.transpose();
+    // Symmetric when every a_rc matches a_cr (zero where absent) to 1e-12 of the largest entry:
+    // looked up in the sorted row c, without forming the transpose.
     const double scale = matrix_.coeffs().cwiseAbs().maxCoeff();
-    const SparseRowMatrix asymmetry = matrix_ - transpose;
-    symmetric_ = asymmetry.nonZeros() == 0 || asymmetry.coeffs().cwiseAbs().maxCoeff() <= 1e-12 * scale;
+    const auto entry = [&](int r, int c) {
+        const int* at = std::lower_bound(inner + outer[r], inner + outer[r + 1], c);
+        return at != inner + outer[r + 1] && *at == c ? values[at - inner] : 0.0;
+    };
+    symmetric_ = true;
+    for (int r = 0; r < n && symmetric_; ++r)
+        for (int q = outer[r]; q < outer[r + 1]; ++q)
+            if (std::abs(values[q] - entry(inner[q], r)) > 1e-12 * scale) {
+                symmetric_ = false;
+                break;
+            }
 }
 
 double PressureEquation::faceGradientFlux(int d, int i, int j, int k, const std::vector<double>& p) const {
