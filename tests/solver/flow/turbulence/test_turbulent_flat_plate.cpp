@@ -45,7 +45,8 @@ TEST(TurbulentFlatPlate, CoupledBaldwinLomaxFrictionAgainstITTC1957AtRe1e6) {
     EXPECT_NEAR(r.frictionCoefficient / ittc, 1.0, 0.12);
     EXPECT_GT(r.frictionCoefficient, lo);
     EXPECT_LT(r.frictionCoefficient, hi);
-    // Steady: the last time unit (0.8 flow-throughs of the domain) changes C_F by < 0.5 %.
+    // Steady: the last time unit (2/3 of a flow-through of the 1.5 L long domain) changes C_F by
+    // less than 0.5 %.
     EXPECT_NEAR(r.earlierCoefficient / r.frictionCoefficient, 1.0, 0.005);
     // The wall shear is taken from the first cell as u_1 / (Re y_1): the cell must lie in the
     // viscous sublayer.
