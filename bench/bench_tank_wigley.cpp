@@ -34,8 +34,6 @@ int main(int argc, char** argv) {
     m.scales.constants.kinematic_viscosity = m.scales.speed_mps * L / re;
     m.grid.firstCellHeight = argc > 8 ? std::atof(argv[8]) : firstCellHeightForYPlus(1.0, re);
     if (argc > 9) m.grid.outerRadius = std::atof(argv[9]);
-    if (getenv("STARTUP")) m.startupTime = std::atof(getenv("STARTUP"));
-    if (getenv("ENDSP")) m.grid.waterline.endStationSpacing = std::atof(getenv("ENDSP"));
     try {
         return run(m, re, fn, criterion, argc > 7 ? argv[7] : nullptr);
     } catch (const std::exception& e) {

@@ -17,6 +17,7 @@
 #include "app/SessionTank.hpp"
 #include "app/SessionYacht.hpp"
 #include "app/results/TankResults.hpp"
+#include "solver/tank/MichellWaveResistance.hpp"
 #include "solver/tank/TankStateFile.hpp"
 #include "app/cli/Commands.hpp"
 #include "app/cli/SessionArguments.hpp"
@@ -239,6 +240,12 @@ int runTank(const ParsedArguments& args, Streams& io, const InterruptFlag& inter
     info["reynolds_number_full_scale"] = friction.reynoldsFullScale;
     info["cf_full_scale_ittc1957"] = friction.cfFullScale();
     info["ct_full_scale"] = forces.cp + forces.cf * friction.ratio();  // Eq. 16
+    if (const auto* w = std::get_if<WigleyHull>(&session.hull.shape)) {
+        // Michell's thin-ship wave resistance of the same Wigley hull, on the same 0.5 rho U^2 S.
+        const double rho = scales.constants.water_density, U = scales.speed_mps;
+        info["cw_michell"] = michellWaveResistanceWigley(w->length_m, w->beam_m, w->draft_m, U, rho) /
+                             (0.5 * rho * U * U * forces.restWettedArea * scales.length_m * scales.length_m);
+    }
     writeJson(out / "run_info.json", info);
 
     if (result.interrupted) {

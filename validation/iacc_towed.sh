@@ -1,0 +1,46 @@
+#!/usr/bin/env bash
+# The IACC-like yacht (hulls/iacc.hull, LWL 17.8 m) towed at 9 kn (Fn 0.35), fixed at the
+# attitudes of resources/sessions/iacc-upright-9kn.json (upright) and iacc-heel21-leeway2.json
+# (heel 21.3 deg, leeway 2 deg), through `sailtank-cli run --hull-forces cfd` until Ct is steady:
+# side force and heeling / yawing moments in out/validation/iacc/<case>/summary.json.
+#   validation/iacc_towed.sh [NIxNJxNK]   (default 30x12x16; the sessions' own grid is 45,000 cells)
+set -euo pipefail
+cd "$(dirname "$0")/.."
+scripts/build.sh >/dev/null
+mkdir -p out/validation
+cp build/bin/sailtank-cli out/validation/sailtank-cli-iacc
+GRID=${1:-30x12x16}
+MAX_STEPS=${SAILTANK_MAX_STEPS:-3000}
+for case in iacc-upright-9kn iacc-heel21-leeway2; do
+  dir=out/validation/iacc/$GRID/$case
+  mkdir -p "$dir"
+  python3 - "$case" "$GRID" "$MAX_STEPS" "$PWD" > "$dir/session.json" <<'PY'
+import json, math, sys
+case, grid, steps, root = sys.argv[1], sys.argv[2], int(sys.argv[3]), sys.argv[4]
+s = json.load(open(f"{root}/resources/sessions/{case}.json"))
+s.pop("view", None)
+s["hull"]["file"] = f"{root}/hulls/iacc.hull"
+p = s["procedure"]
+p["type"] = "towing"  # the attitude held as given: all six DOFs fixed
+for dof in p["dofs"]:
+    p["dofs"][dof] = {"mode": "fixed"}
+L = s["hull"]["reference_length_m"]
+U = 9.0 * 1852.0 / 3600.0
+p["speed_ramp_time_s"] = L / U  # one L/U
+ni, nj, nk = (int(v) for v in grid.split("x"))
+s["numerics"]["grid"] = {"ni": ni, "nj": nj, "nk": nk}
+s["numerics"]["max_steps"] = steps
+s["numerics"]["steady_state"] = {"force_tolerance": 0.005, "window_steps": 400}
+print(json.dumps(s, indent=2))
+PY
+  OMP_NUM_THREADS=${OMP_NUM_THREADS:-2} out/validation/sailtank-cli-iacc run "$dir/session.json" --hull-forces cfd \
+    --out "$dir" > "$dir/run.log" 2>&1 || echo "$case FAILED: $(tail -1 "$dir/run.log")"
+  python3 - "$dir" <<'PY'
+import json, sys
+d = sys.argv[1]
+s = json.load(open(f"{d}/summary.json"))
+print(f"{d}: Ct {s['ct']:.5f} Cf {s['cf']:.5f} Cp {s['cp']:.5f}; side force Fy {s['fy_n']:.0f} N, "
+      f"heeling Mx {s['mx_nm']:.0f} N m, yawing Mz {s['mz_nm']:.0f} N m, resistance {-s['fx_n']:.0f} N; "
+      f"{s['steps']} steps, steady {s['converged']}")
+PY
+done

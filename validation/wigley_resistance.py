@@ -1,0 +1,126 @@
+#!/usr/bin/env python3
+"""Tabulates and plots the Wigley towing runs of validation/wigley_resistance.sh.
+
+For every grid given (NIxNJxNK) it reads out/validation/wigley/<grid>/fn*/ (summary.json,
+run_info.json, wave_profile.csv, history.csv) and writes
+  out/validation/wigley/resistance.csv          grid, Fn, Ct, Cf, Cp, Michell Cw, ITTC Cf, 1 + k, ...
+  docs/images/wigley-resistance.png             Cp against Michell's Cw, Cf against ITTC-1957
+  docs/images/wigley-wave-profile.png           h/L along the hull at every Fn (finest grid)
+  docs/images/wigley-ct-history.png             Ct against t U/L (the approach to steady state)
+With three grids refined by a constant ratio it adds the observed order of Ct at each Fn."""
+import csv
+import json
+import math
+import sys
+from pathlib import Path
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt
+
+ROOT = Path(__file__).resolve().parent.parent
+BASE = ROOT / "out" / "validation" / "wigley"
+IMAGES = ROOT / "docs" / "images"
+
+
+def read_run(folder):
+    summary = json.loads((folder / "summary.json").read_text())
+    info = json.loads((folder / "run_info.json").read_text())
+    with open(folder / "wave_profile.csv") as f:
+        profile = [(float(r["x_over_L"]), float(r["h_over_L_starboard"])) for r in csv.DictReader(f)]
+    with open(folder / "history.csv") as f:
+        history = [(float(r["time"]), float(r["Ct"])) for r in csv.DictReader(f)]
+    return summary, info, profile, history
+
+
+def main(grids):
+    rows, runs = [], {}
+    for grid in grids:
+        for folder in sorted((BASE / grid).glob("fn*")):
+            if not (folder / "summary.json").exists():
+                print(f"{folder}: no summary.json (run failed or still going)")
+                continue
+            summary, info, profile, history = read_run(folder)
+            fn = info["froude_number"]
+            runs[(grid, fn)] = (summary, info, profile, history)
+            rows.append({"grid": grid, "cells": summary["cells"], "fn": fn, "ct": summary["ct"], "cf": summary["cf"],
+                         "cp": summary["cp"], "cw_michell": info.get("cw_michell", float("nan")),
+                         "cf_ittc1957": info["cf_ittc1957"], "one_plus_k": info["form_factor_1_plus_k"],
+                         "steps": summary["steps"], "t_L_over_U": info["time_L_over_U"],
+                         "converged": summary["converged"], "wall_s": summary["wall_s"]})
+    if not rows:
+        sys.exit("no finished runs under " + str(BASE))
+    BASE.mkdir(parents=True, exist_ok=True)
+    with open(BASE / "resistance.csv", "w", newline="") as f:
+        w = csv.DictWriter(f, fieldnames=list(rows[0].keys()))
+        w.writeheader()
+        w.writerows(rows)
+    print(f"{'grid':>10} {'Fn':>6} {'Ct':>9} {'Cf':>9} {'Cp':>9} {'Cw Mich':>9} {'Cf ITTC':>9} {'1+k':>6} "
+          f"{'t U/L':>6} {'steady':>6}")
+    for r in rows:
+        print(f"{r['grid']:>10} {r['fn']:6.3f} {r['ct']:9.5f} {r['cf']:9.5f} {r['cp']:9.5f} {r['cw_michell']:9.5f} "
+              f"{r['cf_ittc1957']:9.5f} {r['one_plus_k']:6.3f} {r['t_L_over_U']:6.2f} {str(r['converged']):>6}")
+
+    if len(grids) == 3:  # observed order of Ct from three grids (Richardson)
+        cells = [next(r["cells"] for r in rows if r["grid"] == g) for g in grids]
+        ratio = (cells[1] / cells[0]) ** (1 / 3)
+        for fn in sorted({r["fn"] for r in rows}):
+            ct = [next((r["ct"] for r in rows if r["grid"] == g and r["fn"] == fn), None) for g in grids]
+            if None in ct or (ct[1] - ct[0]) * (ct[2] - ct[1]) <= 0:
+                print(f"Fn {fn:.3f}: no monotone convergence of Ct over the three grids: {ct}")
+                continue
+            p = math.log(abs(ct[1] - ct[0]) / abs(ct[2] - ct[1])) / math.log(ratio)
+            print(f"Fn {fn:.3f}: observed order of Ct {p:.2f} (grid ratio {ratio:.2f})")
+
+    IMAGES.mkdir(parents=True, exist_ok=True)
+    fig, (a, b) = plt.subplots(1, 2, figsize=(10, 4))
+    for grid in grids:
+        rs = sorted((r for r in rows if r["grid"] == grid), key=lambda r: r["fn"])
+        fns = [r["fn"] for r in rs]
+        a.plot(fns, [1e3 * r["cp"] for r in rs], "o-", label=f"CFD Cp, {grid}")
+        b.plot(fns, [1e3 * r["cf"] for r in rs], "o-", label=f"CFD Cf, {grid}")
+    rs = sorted(rows, key=lambda r: r["fn"])
+    a.plot([r["fn"] for r in rs], [1e3 * r["cw_michell"] for r in rs], "k--", label="Michell thin ship Cw")
+    b.plot([r["fn"] for r in rs], [1e3 * r["cf_ittc1957"] for r in rs], "k--", label="ITTC-1957 line")
+    a.set_xlabel("Fn")
+    a.set_ylabel("1000 C (on 0.5 rho U^2 S)")
+    a.set_title("Wigley hull: pressure (wave) resistance")
+    b.set_xlabel("Fn")
+    b.set_title("Wigley hull: friction, Re from the session")
+    for ax in (a, b):
+        ax.grid(alpha=0.3)
+        ax.legend(fontsize=8)
+    fig.tight_layout()
+    fig.savefig(IMAGES / "wigley-resistance.png", dpi=120)
+
+    finest = grids[-1]
+    fig, ax = plt.subplots(figsize=(8, 4))
+    for (grid, fn), (_, _, profile, _) in sorted(runs.items()):
+        if grid == finest:
+            ax.plot([p[0] for p in profile], [p[1] for p in profile], label=f"Fn {fn:.3f}")
+    ax.set_xlabel("x / L (bow at +0.5)")
+    ax.set_ylabel("h / L")
+    ax.invert_xaxis()
+    ax.set_title(f"Wigley hull: wave profile along the hull ({finest})")
+    ax.grid(alpha=0.3)
+    ax.legend(fontsize=8)
+    fig.tight_layout()
+    fig.savefig(IMAGES / "wigley-wave-profile.png", dpi=120)
+
+    fig, ax = plt.subplots(figsize=(8, 4))
+    for (grid, fn), (_, _, _, history) in sorted(runs.items()):
+        if grid == finest:
+            ax.plot([h[0] for h in history], [1e3 * h[1] for h in history], label=f"Fn {fn:.3f}")
+    ax.set_xlabel("t U / L")
+    ax.set_ylabel("1000 Ct")
+    ax.set_title(f"Wigley hull: approach to steady resistance ({finest})")
+    ax.grid(alpha=0.3)
+    ax.legend(fontsize=8)
+    fig.tight_layout()
+    fig.savefig(IMAGES / "wigley-ct-history.png", dpi=120)
+    print("wrote", BASE / "resistance.csv", "and docs/images/wigley-*.png")
+
+
+if __name__ == "__main__":
+    main(sys.argv[1:] or ["40x16x20"])

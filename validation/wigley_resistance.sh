@@ -1,0 +1,45 @@
+#!/usr/bin/env bash
+# The Wigley hull (L/B 10, B/T 1.6) towed fixed at Fn 0.25 ... 0.40, Re 1e6, hybrid turbulence,
+# through `sailtank-cli run --hull-forces cfd`: one result folder per Froude number and grid in
+# out/validation/wigley/<grid>/fn<Fn>/, then validation/wigley_resistance.py tabulates Ct, Cf, Cp
+# against ITTC-1957 and Michell's wave resistance and draws docs/images/wigley-*.png.
+#   validation/wigley_resistance.sh [GRID ...]   GRID = NIxNJxNK (default 40x16x20)
+#   SAILTANK_FROUDE="0.25 0.316" SAILTANK_MAX_STEPS=3000 SAILTANK_JOBS=2 to change the sweep.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+scripts/build.sh >/dev/null
+# A copy of the CLI, so that rebuilding during the sweep does not pull the binary from under it.
+mkdir -p out/validation
+cp build/bin/sailtank-cli out/validation/sailtank-cli
+CLI=out/validation/sailtank-cli
+GRIDS=${*:-40x16x20}
+FROUDE=${SAILTANK_FROUDE:-"0.25 0.267 0.289 0.316 0.35 0.40"}
+MAX_STEPS=${SAILTANK_MAX_STEPS:-2500}
+JOBS=${SAILTANK_JOBS:-2}
+run_one() {
+  local grid=$1 fn=$2
+  local dir=out/validation/wigley/$grid/fn$fn
+  mkdir -p "$dir"
+  python3 - "$grid" "$fn" "$MAX_STEPS" > "$dir/session.json" <<'PY'
+import json, math, sys
+ni, nj, nk = (int(v) for v in sys.argv[1].split("x"))
+fn, steps = float(sys.argv[2]), int(sys.argv[3])
+L = 4.0
+s = json.load(open("resources/sessions/wigley-fn0316.json"))
+s.pop("view", None)
+s["procedure"]["froude_number"] = fn
+s["procedure"]["speed_ramp_time_s"] = L / (fn * math.sqrt(9.80665 * L))  # one L/U
+s["numerics"]["grid"] = {"ni": ni, "nj": nj, "nk": nk}
+s["numerics"]["max_steps"] = steps
+s["numerics"]["steady_state"] = {"force_tolerance": 0.005, "window_steps": 400}
+print(json.dumps(s, indent=2))
+PY
+  OMP_NUM_THREADS=1 "$CLI" run "$dir/session.json" --hull-forces cfd --out "$dir" > "$dir/run.log" 2>&1 \
+    && echo "Fn $fn on $grid: $(tail -1 "$dir/run.log")" || echo "Fn $fn on $grid FAILED: $(tail -1 "$dir/run.log")"
+}
+export -f run_one
+export CLI MAX_STEPS
+for grid in $GRIDS; do
+  for fn in $FROUDE; do echo "$grid $fn"; done
+done | xargs -P "$JOBS" -n 2 bash -c 'run_one "$0" "$1"'
+python3 validation/wigley_resistance.py $GRIDS
