@@ -78,6 +78,6 @@ int run(const TankModel& m, double re, double fn, const TowingRunCriterion& crit
     std::printf("Ct %.5f  Cf %.5f (ITTC-1957 %.5f)  Cp %.5f (Michell Cw %.5f)  S = %.4f m^2\n", r.ct, r.cf,
                 ittc1957Cf(re), r.cp, cw, S);
     std::printf("wave profile x/L, h/L starboard, h/L port:\n");
-    for (const auto& p : waveProfile(state)) std::printf("%8.4f %10.5f %10.5f\n", p.x, p.starboard, p.port);
+    for (const auto& p : waveProfile(state, L)) std::printf("%8.4f %10.5f %10.5f\n", p.x, p.starboard, p.port);
     return 0;
 }
