@@ -99,21 +99,28 @@ struct HyprePressureSolver::Impl {
         rebuildNext = false;
     }
 
-    void createKrylov() {
+    // The Krylov solver of the current matrix with the current hierarchy as preconditioner. One
+    // solver object serves every matrix of the same size: its set-up allocates its work vectors
+    // (51 of them for GMRES) only once.
+    void prepareKrylov() {
         const auto setup = freshHierarchy ? reinterpret_cast<HYPRE_PtrToSolverFcn>(HYPRE_BoomerAMGSetup)
                                           : reinterpret_cast<HYPRE_PtrToSolverFcn>(keepHierarchy);
         const auto apply = reinterpret_cast<HYPRE_PtrToSolverFcn>(HYPRE_BoomerAMGSolve);
         if (symmetric) {
-            HYPRE_ParCSRPCGCreate(MPI_COMM_SELF, &krylov);
-            HYPRE_PCGSetTol(krylov, tolerance);
-            HYPRE_PCGSetMaxIter(krylov, maxIterations);
-            HYPRE_PCGSetTwoNorm(krylov, 1);
+            if (!krylov) {
+                HYPRE_ParCSRPCGCreate(MPI_COMM_SELF, &krylov);
+                HYPRE_PCGSetTol(krylov, tolerance);
+                HYPRE_PCGSetMaxIter(krylov, maxIterations);
+                HYPRE_PCGSetTwoNorm(krylov, 1);
+            }
             HYPRE_PCGSetPrecond(krylov, apply, setup, amg);
         } else {
-            HYPRE_ParCSRGMRESCreate(MPI_COMM_SELF, &krylov);
-            HYPRE_GMRESSetTol(krylov, tolerance);
-            HYPRE_GMRESSetMaxIter(krylov, maxIterations);
-            HYPRE_GMRESSetKDim(krylov, 50);
+            if (!krylov) {
+                HYPRE_ParCSRGMRESCreate(MPI_COMM_SELF, &krylov);
+                HYPRE_GMRESSetTol(krylov, tolerance);
+                HYPRE_GMRESSetMaxIter(krylov, maxIterations);
+                HYPRE_GMRESSetKDim(krylov, 50);
+            }
             HYPRE_GMRESSetPrecond(krylov, apply, setup, amg);
         }
         krylovSetUp = false;
@@ -121,10 +128,9 @@ struct HyprePressureSolver::Impl {
 
     // A new hierarchy on the current matrix.
     void rebuild() {
-        destroyKrylov();
         destroyHierarchy();
         createHierarchy();
-        createKrylov();
+        prepareKrylov();
     }
 
     PressureSolveReport run(HYPRE_ParVector b, HYPRE_ParVector x) {
@@ -166,15 +172,16 @@ int HyprePressureSolver::hierarchiesBuilt() const { return impl_->hierarchies; }
 
 void HyprePressureSolver::setMatrix(const SparseRowMatrix& M, bool symmetric) {
     Impl& s = *impl_;
-    const bool keep = s.amg && s.reuseLimit > 0 && !s.rebuildNext && s.matricesKept < s.reuseLimit &&
-                      s.n == int(M.rows()) && s.symmetric == symmetric;
-    s.destroyKrylov();
+    const bool sameShape = s.n == int(M.rows()) && s.symmetric == symmetric;
+    const bool keep = s.amg && s.reuseLimit > 0 && !s.rebuildNext && s.matricesKept < s.reuseLimit && sameShape;
+    if (!sameShape) s.destroyKrylov();
     if (keep) {
         if (!s.amgMatrix) s.amgMatrix = s.A;  // the hierarchy's own matrix stays alive with it
         else HYPRE_IJMatrixDestroy(s.A);
         ++s.matricesKept;
     } else {
-        s.release();
+        s.destroyHierarchy();
+        if (s.A) HYPRE_IJMatrixDestroy(s.A);
     }
     s.A = nullptr;
     s.symmetric = symmetric;
@@ -194,7 +201,7 @@ void HyprePressureSolver::setMatrix(const SparseRowMatrix& M, bool symmetric) {
     HYPRE_IJMatrixAssemble(s.A);
     HYPRE_IJMatrixGetObject(s.A, reinterpret_cast<void**>(&s.parA));
     if (!keep) s.createHierarchy();
-    s.createKrylov();
+    s.prepareKrylov();
 }
 
 PressureSolveReport HyprePressureSolver::solve(const Eigen::VectorXd& b, Eigen::VectorXd& x) {
