@@ -16,10 +16,16 @@ $CLI equilibrium "$SESSION" --json > "$OUT/equilibrium.json"
 $CLI export-hull "$SESSION" --out "$OUT/hull.vtp"
 $CLI grid "$SESSION" --out "$OUT/grid.vts" > "$OUT/grid.json"
 $CLI render "$SESSION" --out "$OUT/hull.png" --width 1280 --height 800
-# The coupled 6-DOF run with the fast hull model (not CFD); the CFD towing tank is not wired yet.
+# The coupled 6-DOF run with the fast hull model (not CFD).
 if $CLI run "$SESSION" --out "$OUT/run"; then
   echo "run: $OUT/run/history.csv, $OUT/run/summary.json"
 else
   echo "run: this session's procedure cannot be run by the fast model (see the message above)"
 fi
+# A short CFD towing-tank run (the Wigley hull at Fn 0.316 on a coarse grid, the first 60 steps of
+# the speed ramp) with its ParaView files, and the hull's pressure rendered from them.
+TANK=$OUT/tank-wigley
+$CLI run resources/sessions/wigley-fn0316-coarse.json --hull-forces cfd --steps 60 --out "$TANK"
+$CLI render "$TANK" --out "$TANK/hull-cp.png" --field cp --width 1280 --height 800 \
+  || echo "render: could not render $TANK (see the message above)"
 echo "results written to $(pwd)/$OUT"

@@ -11,12 +11,14 @@ mkdir -p out/validation
 cp build/bin/sailtank-cli out/validation/sailtank-cli-iacc
 GRID=${1:-30x12x16}
 MAX_STEPS=${SAILTANK_MAX_STEPS:-3000}
-for case in iacc-upright-9kn iacc-heel21-leeway2; do
-  dir=out/validation/iacc/$GRID/$case
+DURATION_LU=${SAILTANK_DURATION_LU:-0}  # > 0: stop at t U / L even if Ct is not steady yet
+run_case() {
+  local case=$1
+  local dir=out/validation/iacc/$GRID/$case
   mkdir -p "$dir"
-  python3 - "$case" "$GRID" "$MAX_STEPS" "$PWD" > "$dir/session.json" <<'PY'
+  python3 - "$case" "$GRID" "$MAX_STEPS" "$PWD" "$DURATION_LU" > "$dir/session.json" <<'PY'
 import json, math, sys
-case, grid, steps, root = sys.argv[1], sys.argv[2], int(sys.argv[3]), sys.argv[4]
+case, grid, steps, root, duration = sys.argv[1], sys.argv[2], int(sys.argv[3]), sys.argv[4], float(sys.argv[5])
 s = json.load(open(f"{root}/resources/sessions/{case}.json"))
 s.pop("view", None)
 s["hull"]["file"] = f"{root}/hulls/iacc.hull"
@@ -31,6 +33,8 @@ ni, nj, nk = (int(v) for v in grid.split("x"))
 s["numerics"]["grid"] = {"ni": ni, "nj": nj, "nk": nk}
 s["numerics"]["max_steps"] = steps
 s["numerics"]["steady_state"] = {"force_tolerance": 0.005, "window_steps": 400}
+if duration > 0:
+    p["duration_s"] = duration * L / U
 print(json.dumps(s, indent=2))
 PY
   OMP_NUM_THREADS=${OMP_NUM_THREADS:-2} out/validation/sailtank-cli-iacc run "$dir/session.json" --hull-forces cfd \
@@ -43,4 +47,7 @@ print(f"{d}: Ct {s['ct']:.5f} Cf {s['cf']:.5f} Cp {s['cp']:.5f}; side force Fy {
       f"heeling Mx {s['mx_nm']:.0f} N m, yawing Mz {s['mz_nm']:.0f} N m, resistance {-s['fx_n']:.0f} N; "
       f"{s['steps']} steps, steady {s['converged']}")
 PY
-done
+}
+run_case iacc-upright-9kn &
+run_case iacc-heel21-leeway2 &
+wait

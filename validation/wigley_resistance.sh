@@ -4,7 +4,8 @@
 # out/validation/wigley/<grid>/fn<Fn>/, then validation/wigley_resistance.py tabulates Ct, Cf, Cp
 # against ITTC-1957 and Michell's wave resistance and draws docs/images/wigley-*.png.
 #   validation/wigley_resistance.sh [GRID ...]   GRID = NIxNJxNK (default 40x16x20)
-#   SAILTANK_FROUDE="0.25 0.316" SAILTANK_MAX_STEPS=3000 SAILTANK_JOBS=2 to change the sweep.
+#   SAILTANK_FROUDE="0.25 0.316" SAILTANK_MAX_STEPS=3000 SAILTANK_DURATION_LU=4 SAILTANK_JOBS=2
+#   to change the sweep (DURATION_LU: stop at t U / L even if Ct is not steady yet).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 scripts/build.sh >/dev/null
@@ -14,16 +15,17 @@ cp build/bin/sailtank-cli out/validation/sailtank-cli
 CLI=out/validation/sailtank-cli
 GRIDS=${*:-40x16x20}
 FROUDE=${SAILTANK_FROUDE:-"0.25 0.267 0.289 0.316 0.35 0.40"}
-MAX_STEPS=${SAILTANK_MAX_STEPS:-2500}
+MAX_STEPS=${SAILTANK_MAX_STEPS:-5000}
+DURATION_LU=${SAILTANK_DURATION_LU:-0}
 JOBS=${SAILTANK_JOBS:-2}
 run_one() {
   local grid=$1 fn=$2
   local dir=out/validation/wigley/$grid/fn$fn
   mkdir -p "$dir"
-  python3 - "$grid" "$fn" "$MAX_STEPS" > "$dir/session.json" <<'PY'
+  python3 - "$grid" "$fn" "$MAX_STEPS" "$DURATION_LU" > "$dir/session.json" <<'PY'
 import json, math, sys
 ni, nj, nk = (int(v) for v in sys.argv[1].split("x"))
-fn, steps = float(sys.argv[2]), int(sys.argv[3])
+fn, steps, duration = float(sys.argv[2]), int(sys.argv[3]), float(sys.argv[4])
 L = 4.0
 s = json.load(open("resources/sessions/wigley-fn0316.json"))
 s.pop("view", None)
@@ -32,13 +34,15 @@ s["procedure"]["speed_ramp_time_s"] = L / (fn * math.sqrt(9.80665 * L))  # one L
 s["numerics"]["grid"] = {"ni": ni, "nj": nj, "nk": nk}
 s["numerics"]["max_steps"] = steps
 s["numerics"]["steady_state"] = {"force_tolerance": 0.005, "window_steps": 400}
+if duration > 0:
+    s["procedure"]["duration_s"] = duration * L / (fn * math.sqrt(9.80665 * L))
 print(json.dumps(s, indent=2))
 PY
   OMP_NUM_THREADS=1 "$CLI" run "$dir/session.json" --hull-forces cfd --out "$dir" > "$dir/run.log" 2>&1 \
     && echo "Fn $fn on $grid: $(tail -1 "$dir/run.log")" || echo "Fn $fn on $grid FAILED: $(tail -1 "$dir/run.log")"
 }
 export -f run_one
-export CLI MAX_STEPS
+export CLI MAX_STEPS DURATION_LU
 for grid in $GRIDS; do
   for fn in $FROUDE; do echo "$grid $fn"; done
 done | xargs -P "$JOBS" -n 2 bash -c 'run_one "$0" "$1"'
