@@ -1,4 +1,4 @@
-#!/usr/bin/env python3
+#!/usr/bin/python3
 """Tabulates and plots the Wigley towing runs of validation/wigley_resistance.sh.
 
 For every grid given (NIxNJxNK) it reads out/validation/wigley/<grid>/fn*/ (summary.json,
@@ -46,7 +46,10 @@ def main(grids):
             runs[(grid, fn)] = (summary, info, profile, history)
             rows.append({"grid": grid, "cells": summary["cells"], "fn": fn, "ct": summary["ct"], "cf": summary["cf"],
                          "cp": summary["cp"], "cw_michell": info.get("cw_michell", float("nan")),
-                         "cf_ittc1957": info["cf_ittc1957"], "one_plus_k": info["form_factor_1_plus_k"],
+                         "cf_ittc1957": info["cf_ittc1957"],
+                         "cf_over_ittc": summary["cf"] / info["cf_ittc1957"],
+                         # the viscous resistance, Ct less the thin-ship wave part, on the ITTC line
+                         "one_plus_k": (summary["ct"] - info.get("cw_michell", float("nan"))) / info["cf_ittc1957"],
                          "steps": summary["steps"], "t_L_over_U": info["time_L_over_U"],
                          "converged": summary["converged"], "wall_s": summary["wall_s"]})
     if not rows:
@@ -57,10 +60,11 @@ def main(grids):
         w.writeheader()
         w.writerows(rows)
     print(f"{'grid':>10} {'Fn':>6} {'Ct':>9} {'Cf':>9} {'Cp':>9} {'Cw Mich':>9} {'Cf ITTC':>9} {'1+k':>6} "
-          f"{'t U/L':>6} {'steady':>6}")
+          f"{'Cf/ITTC':>7} {'t U/L':>6} {'steady':>6}")
     for r in rows:
         print(f"{r['grid']:>10} {r['fn']:6.3f} {r['ct']:9.5f} {r['cf']:9.5f} {r['cp']:9.5f} {r['cw_michell']:9.5f} "
-              f"{r['cf_ittc1957']:9.5f} {r['one_plus_k']:6.3f} {r['t_L_over_U']:6.2f} {str(r['converged']):>6}")
+              f"{r['cf_ittc1957']:9.5f} {r['one_plus_k']:6.3f} {r['cf_over_ittc']:7.3f} {r['t_L_over_U']:6.2f} "
+              f"{str(r['converged']):>6}")
 
     if len(grids) == 3:  # observed order of Ct from three grids (Richardson)
         cells = [next(r["cells"] for r in rows if r["grid"] == g) for g in grids]

@@ -46,4 +46,4 @@ export CLI MAX_STEPS DURATION_LU
 for grid in $GRIDS; do
   for fn in $FROUDE; do echo "$grid $fn"; done
 done | xargs -P "$JOBS" -n 2 bash -c 'run_one "$0" "$1"'
-python3 validation/wigley_resistance.py $GRIDS
+/usr/bin/python3 validation/wigley_resistance.py $GRIDS  # Debian's python3-matplotlib

@@ -236,15 +236,18 @@ int runTank(const ParsedArguments& args, Streams& io, const InterruptFlag& inter
     info["time_step_limit"] = last.timeStepLimit;
     info["wetted_area_rest_m2"] = forces.restWettedArea * scales.length_m * scales.length_m;
     info["cf_ittc1957"] = friction.cfSimulation();
-    info["form_factor_1_plus_k"] = forces.cf / friction.cfSimulation();
+    info["cf_over_ittc1957"] = forces.cf / friction.cfSimulation();
     info["reynolds_number_full_scale"] = friction.reynoldsFullScale;
     info["cf_full_scale_ittc1957"] = friction.cfFullScale();
     info["ct_full_scale"] = forces.cp + forces.cf * friction.ratio();  // Eq. 16
     if (const auto* w = std::get_if<WigleyHull>(&session.hull.shape)) {
         // Michell's thin-ship wave resistance of the same Wigley hull, on the same 0.5 rho U^2 S.
         const double rho = scales.constants.water_density, U = scales.speed_mps;
-        info["cw_michell"] = michellWaveResistanceWigley(w->length_m, w->beam_m, w->draft_m, U, rho) /
-                             (0.5 * rho * U * U * forces.restWettedArea * scales.length_m * scales.length_m);
+        const double cw = michellWaveResistanceWigley(w->length_m, w->beam_m, w->draft_m, U, rho) /
+                          (0.5 * rho * U * U * forces.restWettedArea * scales.length_m * scales.length_m);
+        info["cw_michell"] = cw;
+        // The viscous resistance (Ct less the thin-ship wave part) on the ITTC-1957 line.
+        info["form_factor_1_plus_k"] = (forces.ct - cw) / friction.cfSimulation();
     }
     writeJson(out / "run_info.json", info);
 

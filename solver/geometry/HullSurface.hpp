@@ -70,14 +70,16 @@ private:
 
 // A hull placed in the ground frame by an attitude: the paper's x = E(X(Xs, theta)).
 struct PlacedHull {
+    PlacedHull(const HullSurface* hull_, const Attitude& attitude_)
+        : hull(hull_), attitude(attitude_), rotation(attitude_.rotation()) {}
+
     const HullSurface* hull = nullptr;
     Attitude attitude;
+    Mat3 rotation;  // attitude.rotation(), once: the waterline search asks for ~1e5 points
 
-    Vec3 point(double xs, double theta) const { return attitude.toGround(hull->point(xs, theta)); }
-    Vec3 normal(double xs, double theta) const {
-        return attitude.directionToGround(hull->normal(xs, theta));
-    }
-    bool contains(const Vec3& x) const { return hull->contains(attitude.toHull(x)); }
+    Vec3 point(double xs, double theta) const { return rotation * hull->point(xs, theta) + attitude.origin; }
+    Vec3 normal(double xs, double theta) const { return rotation * hull->normal(xs, theta); }
+    bool contains(const Vec3& x) const { return hull->contains(rotation.transpose() * (x - attitude.origin)); }
 };
 
 }  // namespace sailtank

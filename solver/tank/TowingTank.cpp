@@ -25,13 +25,34 @@ void require(bool ok, const std::string& what) {
     if (!ok) throw std::invalid_argument("TankModel: " + what);
 }
 
-// Inverse of the bilinear map of sheet quad (a, b) at (x, y) by Newton: (s, t) in [0, 1]^2 when
-// the point lies in the quad.
+// Inverse of the bilinear map of sheet quad (a, b) at (x, y) by Newton (to round-off): (s, t) in
+// [0, 1]^2 when the point lies in the quad.
 bool insideQuad(const FreeSurfaceSheet& s, int a, int b, double x, double y, double& h) {
     const std::size_t n00 = s.index(a, b), n10 = s.index(a + 1, b), n01 = s.index(a, b + 1),
                       n11 = s.index(a + 1, b + 1);
     const Eigen::Vector2d p00(s.x[n00], s.y[n00]), p10(s.x[n10], s.y[n10]), p01(s.x[n01], s.y[n01]),
         p11(s.x[n11], s.y[n11]);
+    // A bilinear quad's edges are straight: a point clearly outside one edge of a convex quad
+    // is not in it (the margin is far wider than the tolerance below), no Newton needed.
+    {
+        const Eigen::Vector2d q(x, y);
+        const Eigen::Vector2d c[4] = {p00, p10, p11, p01};
+        double side[4], turn[4];
+        for (int e = 0; e < 4; ++e) {
+            const Eigen::Vector2d edge = c[(e + 1) % 4] - c[e], next = c[(e + 2) % 4] - c[(e + 1) % 4];
+            side[e] = edge.x() * (q.y() - c[e].y()) - edge.y() * (q.x() - c[e].x());
+            turn[e] = edge.x() * next.y() - edge.y() * next.x();
+        }
+        const bool convex = (turn[0] > 0 && turn[1] > 0 && turn[2] > 0 && turn[3] > 0) ||
+                            (turn[0] < 0 && turn[1] < 0 && turn[2] < 0 && turn[3] < 0);
+        if (convex) {
+            const double orientation = turn[0] > 0 ? 1.0 : -1.0;
+            for (int e = 0; e < 4; ++e) {
+                const double len2 = (c[(e + 1) % 4] - c[e]).squaredNorm();
+                if (orientation * side[e] < -1e-6 * len2) return false;
+            }
+        }
+    }
     Eigen::Vector2d st(0.5, 0.5);
     for (int it = 0; it < 8; ++it) {
         const double u = st.x(), v = st.y();
@@ -40,7 +61,9 @@ bool insideQuad(const FreeSurfaceSheet& s, int a, int b, double x, double y, dou
         J.col(0) = (1 - v) * (p10 - p00) + v * (p11 - p01);
         J.col(1) = (1 - u) * (p01 - p00) + u * (p11 - p10);
         if (std::abs(J.determinant()) < 1e-300) return false;
-        st -= J.inverse() * (p - Eigen::Vector2d(x, y));
+        const Eigen::Vector2d step = J.inverse() * (p - Eigen::Vector2d(x, y));
+        st -= step;
+        if (step.cwiseAbs().maxCoeff() < 1e-14) break;  // converged: further steps change nothing
     }
     const double tol = 1e-9;
     if (st.x() < -tol || st.x() > 1 + tol || st.y() < -tol || st.y() > 1 + tol) return false;
@@ -49,7 +72,9 @@ bool insideQuad(const FreeSurfaceSheet& s, int a, int b, double x, double y, dou
     return true;
 }
 
-// h on the two sheets at any (x, y) / L: quads found through a uniform bucket grid.
+// h on the two sheets at any (x, y) / L: quads found through a uniform bucket grid, refined where
+// they crowd (the cells next to the hull are y+ ~ 1 thin: hundreds of quads fall into the
+// buckets there), and inside the waterplane the nearest waterline node.
 class SheetHeightField {
 public:
     SheetHeightField(const FreeSurfaceSheet& starboard, const FreeSurfaceSheet& port, Eigen::Vector2d centre,
@@ -58,53 +83,61 @@ public:
         flat_ = std::all_of(starboard.h.begin(), starboard.h.end(), [](double v) { return v == 0.0; }) &&
                 std::all_of(port.h.begin(), port.h.end(), [](double v) { return v == 0.0; });
         if (flat_) return;
-        lo_ = centre - Eigen::Vector2d(radius, radius);
-        const std::size_t quads = std::size_t(starboard.na) * starboard.nb;
-        n_ = std::max(1, int(std::sqrt(double(quads))));
-        cell_ = 2.0 * radius / n_;
-        buckets_.assign(std::size_t(n_) * n_, {});
         for (int sh = 0; sh < 2; ++sh) {
             const FreeSurfaceSheet& s = *sheets_[sh];
             for (int b = 0; b < s.nb; ++b)
                 for (int a = 0; a < s.na; ++a) {
-                    double x0 = 1e300, x1 = -1e300, y0 = 1e300, y1 = -1e300;
+                    Quad q{sh, a, b, 1e300, -1e300, 1e300, -1e300};
                     for (int db = 0; db < 2; ++db)
                         for (int da = 0; da < 2; ++da) {
                             const std::size_t m = s.index(a + da, b + db);
-                            x0 = std::min(x0, s.x[m]), x1 = std::max(x1, s.x[m]);
-                            y0 = std::min(y0, s.y[m]), y1 = std::max(y1, s.y[m]);
+                            q.x0 = std::min(q.x0, s.x[m]), q.x1 = std::max(q.x1, s.x[m]);
+                            q.y0 = std::min(q.y0, s.y[m]), q.y1 = std::max(q.y1, s.y[m]);
                         }
-                    for (int by = bucket(y0, 1); by <= bucket(y1, 1); ++by)
-                        for (int bx = bucket(x0, 0); bx <= bucket(x1, 0); ++bx)
-                            buckets_[std::size_t(bx) + std::size_t(n_) * by].push_back(
-                                {sh, a, b, x0, x1, y0, y1});
+                    quads_.push_back(q);
                 }
         }
+        std::vector<int> all(quads_.size());
+        for (std::size_t q = 0; q < all.size(); ++q) all[q] = int(q);
+        const int n = std::max(1, int(std::sqrt(double(quads_.size() / 2))));
+        coarse_.build(quads_, all, centre - Eigen::Vector2d(radius, radius), 2.0 * radius / n, n);
+        fineOf_.assign(coarse_.bucketCount(), -1);
+        for (std::size_t c = 0; c < coarse_.bucketCount(); ++c) {
+            const int count = coarse_.start[c + 1] - coarse_.start[c];
+            if (count <= kFineAbove) continue;
+            const std::vector<int> items(coarse_.items.begin() + coarse_.start[c], coarse_.items.begin() + coarse_.start[c + 1]);
+            const int m = int(std::ceil(std::sqrt(count / double(kFineAbove / 4))));
+            const Eigen::Vector2d lo = coarse_.lo + coarse_.cell * Eigen::Vector2d(double(c % n), double(c / n));
+            fineOf_[c] = int(fine_.size());
+            fine_.emplace_back().build(quads_, items, lo, coarse_.cell / m, m);
+        }
+        for (const FreeSurfaceSheet* s : sheets_)
+            for (int b = 0; b < s->nb; ++b) {
+                const std::size_t m0 = s->index(0, b), m1 = s->index(0, b + 1);
+                waterline_.push_back({std::min(s->x[m0], s->x[m1]), std::max(s->x[m0], s->x[m1]),
+                                      std::min(s->y[m0], s->y[m1]), std::max(s->y[m0], s->y[m1]), s, b});
+            }
+        byX0_.resize(waterline_.size());
+        for (std::size_t k = 0; k < byX0_.size(); ++k) {
+            byX0_[k] = int(k);
+            maxSegmentWidth_ = std::max(maxSegmentWidth_, waterline_[k].x1 - waterline_[k].x0);
+        }
+        std::sort(byX0_.begin(), byX0_.end(), [&](int p, int q) { return waterline_[p].x0 < waterline_[q].x0; });
     }
 
     double operator()(double x, double y) const {
         if (flat_) return 0.0;
         if ((Eigen::Vector2d(x, y) - centre_).norm() >= radius_) return 0.0;
         double h = 0.0;
-        for (const Quad& q : buckets_[std::size_t(bucket(x, 0)) + std::size_t(n_) * bucket(y, 1)])
-            if (x >= q.x0 && x <= q.x1 && y >= q.y0 && y <= q.y1 &&
-                insideQuad(*sheets_[q.sheet], q.a, q.b, x, y, h))
+        const std::size_t c = coarse_.bucket(x, y);
+        const Buckets& grid = fineOf_[c] < 0 ? coarse_ : fine_[fineOf_[c]];
+        const std::size_t cell = fineOf_[c] < 0 ? c : grid.bucket(x, y);
+        for (int k = grid.start[cell]; k < grid.start[cell + 1]; ++k) {
+            const Quad& q = quads_[grid.items[k]];
+            if (x >= q.x0 && x <= q.x1 && y >= q.y0 && y <= q.y1 && insideQuad(*sheets_[q.sheet], q.a, q.b, x, y, h))
                 return h;
-        // Inside the waterplane (the hull's waterline probes): h at the nearest point of the
-        // waterlines (the a = 0 rows), linear along them. Continuous, so that the grid
-        // generator's finite-difference surface slopes at the waterline stay bounded (a nearest-
-        // node value jumps between nodes and tilted the k-lines there from step to step).
-        double best = std::numeric_limits<double>::infinity();
-        for (const FreeSurfaceSheet* s : sheets_)
-            for (int b = 0; b < s->nb; ++b) {
-                const std::size_t m0 = s->index(0, b), m1 = s->index(0, b + 1);
-                const Eigen::Vector2d p0(s->x[m0], s->y[m0]), e(s->x[m1] - s->x[m0], s->y[m1] - s->y[m0]);
-                const double len2 = e.squaredNorm();
-                const double t = len2 > 0.0 ? std::clamp((Eigen::Vector2d(x, y) - p0).dot(e) / len2, 0.0, 1.0) : 0.0;
-                const double d2 = (p0 + t * e - Eigen::Vector2d(x, y)).squaredNorm();
-                if (d2 < best) best = d2, h = (1.0 - t) * s->h[m0] + t * s->h[m1];
-            }
-        return h;
+        }
+        return nearestWaterlineHeight(x, y);
     }
 
 private:
@@ -112,17 +145,93 @@ private:
         int sheet, a, b;
         double x0, x1, y0, y1;  // bounding box
     };
-    int bucket(double v, int axis) const { return std::clamp(int((v - lo_[axis]) / cell_), 0, n_ - 1); }
+    // Quads by bucket of a uniform n x n grid of square cells from `lo` (compressed rows).
+    struct Buckets {
+        Eigen::Vector2d lo = Eigen::Vector2d::Zero();
+        double cell = 1.0;
+        int n = 1;
+        std::vector<int> start, items;
+        std::size_t bucketCount() const { return std::size_t(n) * n; }
+        int index(double v, int axis) const { return std::clamp(int((v - lo[axis]) / cell), 0, n - 1); }
+        std::size_t bucket(double x, double y) const { return std::size_t(index(x, 0)) + std::size_t(n) * index(y, 1); }
+        void build(const std::vector<Quad>& quads, const std::vector<int>& subset, Eigen::Vector2d lo_, double cell_, int n_) {
+            lo = lo_, cell = cell_, n = n_;
+            start.assign(bucketCount() + 1, 0);
+            auto visit = [&](const Quad& q, auto&& f) {
+                for (int by = index(q.y0, 1); by <= index(q.y1, 1); ++by)
+                    for (int bx = index(q.x0, 0); bx <= index(q.x1, 0); ++bx) f(std::size_t(bx) + std::size_t(n) * by);
+            };
+            for (int q : subset) visit(quads[q], [&](std::size_t b) { ++start[b + 1]; });
+            for (std::size_t b = 0; b < bucketCount(); ++b) start[b + 1] += start[b];
+            items.resize(start.back());
+            std::vector<int> fill(start.begin(), start.end() - 1);
+            for (int q : subset) visit(quads[q], [&](std::size_t b) { items[fill[b]++] = q; });  // in quad order
+        }
+    };
+    struct WaterlineSegment {
+        double x0, x1, y0, y1;  // bounding box
+        const FreeSurfaceSheet* sheet;
+        int b;  // from node (0, b) to (0, b + 1)
+    };
+    static constexpr int kFineAbove = 32;
+
+    // Inside the waterplane (the hull's waterline probes): h at the nearest point of the
+    // waterlines (the a = 0 rows), linear along them. Continuous, so that the grid generator's
+    // finite-difference surface slopes at the waterline stay bounded (a nearest-node value jumps
+    // between nodes and tilted the k-lines there from step to step). The segments near x (by
+    // their boxes, sorted by x0) bound the distance; those within it are taken in the sheets'
+    // order, so that the first of equally near segments wins as in a plain scan.
+    double nearestWaterlineHeight(double x, double y) const {
+        auto distance2 = [&](const WaterlineSegment& s, double& h) {
+            const std::size_t m0 = s.sheet->index(0, s.b), m1 = s.sheet->index(0, s.b + 1);
+            const Eigen::Vector2d p0(s.sheet->x[m0], s.sheet->y[m0]), e(s.sheet->x[m1] - s.sheet->x[m0], s.sheet->y[m1] - s.sheet->y[m0]);
+            const double len2 = e.squaredNorm();
+            const double t = len2 > 0.0 ? std::clamp((Eigen::Vector2d(x, y) - p0).dot(e) / len2, 0.0, 1.0) : 0.0;
+            h = (1.0 - t) * s.sheet->h[m0] + t * s.sheet->h[m1];
+            return (p0 + t * e - Eigen::Vector2d(x, y)).squaredNorm();
+        };
+        auto firstFrom = [&](double x0) {  // first segment (by x0) with x0 >= the value
+            return std::lower_bound(byX0_.begin(), byX0_.end(), x0, [&](int s, double v) { return waterline_[s].x0 < v; });
+        };
+        // An upper bound from the segments round x.
+        double bound = std::numeric_limits<double>::infinity(), h = 0.0;
+        const auto near = firstFrom(x - maxSegmentWidth_);
+        for (auto it = near == byX0_.begin() ? near : std::prev(near); it != byX0_.end() && it <= near + 1; ++it)
+            bound = std::min(bound, distance2(waterline_[*it], h));
+        // Candidates: every segment whose box is within the bound, in the sheets' order.
+        const double r = std::sqrt(bound) * (1.0 + 1e-9) + 1e-300;
+        std::vector<int>& candidates = candidates_;
+        candidates.clear();
+        for (auto it = firstFrom(x - r - maxSegmentWidth_); it != byX0_.end() && waterline_[*it].x0 <= x + r; ++it) {
+            const WaterlineSegment& s = waterline_[*it];
+            const double dx = std::max({s.x0 - x, 0.0, x - s.x1}), dy = std::max({s.y0 - y, 0.0, y - s.y1});
+            if (dx <= r && dy <= r) candidates.push_back(*it);
+        }
+        std::sort(candidates.begin(), candidates.end());
+        double best = std::numeric_limits<double>::infinity();
+        for (int c : candidates) {
+            double hs = 0.0;
+            const double d2 = distance2(waterline_[c], hs);
+            if (d2 < best) best = d2, h = hs;
+        }
+        return h;
+    }
 
     std::array<const FreeSurfaceSheet*, 2> sheets_;
     Eigen::Vector2d centre_;
     double radius_;
     bool flat_ = true;
-    Eigen::Vector2d lo_ = Eigen::Vector2d::Zero();
-    int n_ = 1;
-    double cell_ = 1.0;
-    std::vector<std::vector<Quad>> buckets_;
+    std::vector<Quad> quads_;
+    Buckets coarse_;
+    std::vector<int> fineOf_;  // per coarse bucket: its refinement in fine_, or -1
+    std::vector<Buckets> fine_;
+    std::vector<WaterlineSegment> waterline_;  // in the sheets' order
+    std::vector<int> byX0_;                    // waterline_ indices sorted by x0
+    double maxSegmentWidth_ = 0.0;             // largest x1 - x0
+    static thread_local std::vector<int> candidates_;
 };
+
+thread_local std::vector<int> SheetHeightField::candidates_;
 
 // Centre and radius of the outer hemisphere of an O-O grid from its nodes (k = nk ring).
 std::pair<Eigen::Vector2d, double> outerRim(const StructuredGrid& g) {
