@@ -46,9 +46,9 @@ set_target_properties(sailtank-render PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAK
 
 # --- Qt application ----------------------------------------------------------------------------
 # The run controller has no Qt (a candidate for app/): its own library.
-add_library(sailtank_run STATIC run/RunController.cpp)
+add_library(sailtank_run STATIC run/RunController.cpp run/RunReportQueue.cpp)
 target_include_directories(sailtank_run PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
-target_link_libraries(sailtank_run PUBLIC Threads::Threads)
+target_link_libraries(sailtank_run PUBLIC Threads::Threads Eigen3::Eigen)
 
 set(CMAKE_AUTOMOC ON)
 add_library(sailtank_ui STATIC

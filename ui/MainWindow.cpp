@@ -16,6 +16,7 @@
 #include <QProgressBar>
 #include <QPushButton>
 #include <QSettings>
+#include <QSlider>
 #include <QSplitter>
 #include <QStatusBar>
 #include <QVBoxLayout>
@@ -61,24 +62,24 @@ QDoubleSpinBox* liveSpinBox(const QString& name, double lo, double hi, double st
 }  // namespace
 
 MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
-    controller_ = std::make_unique<RunController>(RunController::Callbacks{
-        [this](const RunSample& sample) {
-            QMetaObject::invokeMethod(this, [this, sample] { onSample(sample); },
-                                      Qt::QueuedConnection);
-        },
-        [this](RunController::State state, const std::string& message) {
-            const QString text = QString::fromStdString(message);
-            QMetaObject::invokeMethod(this, [this, state, text] { onRunState(state, text); },
-                                      Qt::QueuedConnection);
-        }});
+    // The worker's reports reach this thread through a queue that ThreadSanitizer can follow,
+    // one queued call per batch of steps (ui/run/RunReportQueue.hpp).
+    reports_ = std::make_unique<RunReportQueue>(
+        [this] { QMetaObject::invokeMethod(this, "takeRunReports", Qt::QueuedConnection); });
+    controller_ = std::make_unique<RunController>(reports_->callbacks());
 
     form_ = new SessionForm;
     form_->setMinimumWidth(340);
     view_ = new TankView;
     plot_ = new TimeHistoryPlot;
 
+    auto* viewPane = new QWidget;
+    auto* viewLayout = new QVBoxLayout(viewPane);
+    viewLayout->setContentsMargins(0, 0, 0, 0);
+    viewLayout->addWidget(view_, 1);
+    viewLayout->addWidget(buildHistoryBar());
     auto* right = new QSplitter(Qt::Vertical);
-    right->addWidget(view_);
+    right->addWidget(viewPane);
     right->addWidget(plot_);
     right->setStretchFactor(0, 3);
     right->setStretchFactor(1, 1);
@@ -151,6 +152,15 @@ void MainWindow::buildMenus() {
             view_->scene().setColouredField(f);
             view_->refresh();
         });
+    viewMenu->addSeparator();
+    QAction* rig = viewMenu->addAction(tr("&Appendages and sails"));
+    rig->setObjectName("showAppendagesAndSails");
+    rig->setCheckable(true);
+    rig->setChecked(view_->scene().appendagesAndSailsShown());
+    connect(rig, &QAction::toggled, this, [this](bool shown) {
+        view_->scene().setAppendagesAndSailsShown(shown);
+        view_->refresh();
+    });
 
     QMenu* plotMenu = menuBar()->addMenu(tr("&Plot"));
     plotMenu->addAction(tr("Export &PNG..."), this, [this] {
@@ -269,7 +279,7 @@ bool MainWindow::openResults(const QString& dir, std::optional<int> step) {
         scene.setCaption(steps.empty() ? path.filename().string()
                                        : path.filename().string() + ", step " +
                                              std::to_string(step.value_or(steps.back())));
-        sceneHull_.reset();  // the next valid session edit draws the session again
+        sceneBoat_.reset();  // the next valid session edit draws the session again
         view_->setView(view_->view());
         statusBar()->showMessage(tr("showing results %1").arg(dir), 8000);
         return true;
@@ -379,7 +389,8 @@ void MainWindow::revalidate() {
         session_ = sessionFromJson(form_->document(), file_.empty() ? "untitled" : file_, warnings);
         invalidReason_.reset();
         form_->showError({}, {});
-        if (!sceneHull_ || !(*sceneHull_ == session_.hull)) updateScene();
+        const BoatSpec boat{session_.hull, session_.appendages, session_.sails};
+        if (!sceneBoat_ || !(*sceneBoat_ == boat)) updateScene();
         if (!sceneView_ || !(*sceneView_ == session_.view)) applyViewSpec();
     } catch (const SessionError& e) {
         invalidReason_ = QString::fromStdString(e.what());
@@ -392,6 +403,7 @@ void MainWindow::revalidate() {
 }
 
 void MainWindow::loadDocumentIntoUi() {
+    clearHistory();  // a run of another session
     updateLiveControls();
     updateScene();
     applyViewSpec();
@@ -409,14 +421,27 @@ void MainWindow::applyViewSpec() {
 }
 
 void MainWindow::updateScene() {
-    sceneHull_ = session_.hull;
+    sceneBoat_ = BoatSpec{session_.hull, session_.appendages, session_.sails};
     try {
-        view_->scene().setData(sessionSceneData(session_, file_));
+        boat_ = std::make_unique<SessionBoat>(session_, file_);
+        showBoat(boat_->sessionPose());
         view_->scene().setCaption(session_.description);
     } catch (const std::exception& e) {
+        boat_.reset();
         view_->scene().setData({});
         view_->scene().setCaption(std::string("no hull: ") + e.what());
     }
+    view_->refresh();
+}
+
+void MainWindow::showBoat(const BoatPose& pose) {
+    if (!boat_) return;
+    // The tank is drawn moving with the boat: heel, trim, heading and sinkage as the run has
+    // them, the horizontal position at the centre of the water shown.
+    BoatPose inTank = pose;
+    inTank.attitude.origin.x() = 0.0;
+    inTank.attitude.origin.y() = 0.0;
+    view_->scene().setData(boat_->place(inTank));
     view_->refresh();
 }
 
@@ -501,7 +526,7 @@ void MainWindow::run() {
         return;
     }
     applyControls_ = simulation.applyControls;
-    plot_->clear();
+    clearHistory();
     progress_->setRange(0, static_cast<int>(std::max(1L, simulation.totalSteps)));
     progress_->setValue(0);
     controller_->start(std::move(simulation.step), simulation.totalSteps);
@@ -510,6 +535,72 @@ void MainWindow::run() {
         auto apply = applyControls_;
         controller_->post([apply, controls] { apply(controls); });
     }
+}
+
+void MainWindow::takeRunReports() {
+    // The slider follows the run while it is at its end; moved back, it stays on its step.
+    const bool following = historySlider_->value() == historySlider_->maximum();
+    const std::size_t before = history_.size();
+    for (const RunReport& report : reports_->take()) {
+        if (report.sample) onSample(*report.sample);
+        if (report.state) onRunState(*report.state, QString::fromStdString(report.message));
+    }
+    if (history_.size() == before) return;
+    const QSignalBlocker block(historySlider_);
+    historySlider_->setEnabled(true);
+    historySlider_->setRange(0, static_cast<int>(history_.size()) - 1);
+    // One redraw per batch of steps, not per step.
+    if (following) {
+        historySlider_->setValue(historySlider_->maximum());
+        showHistoryStep(historySlider_->maximum());
+    }
+}
+
+QWidget* MainWindow::buildHistoryBar() {
+    auto* bar = new QWidget;
+    auto* layout = new QHBoxLayout(bar);
+    layout->setContentsMargins(4, 0, 4, 0);
+    layout->addWidget(new QLabel(tr("history")));
+    historySlider_ = new QSlider(Qt::Horizontal);
+    historySlider_->setObjectName("historyStep");
+    historySlider_->setRange(0, 0);
+    historySlider_->setEnabled(false);
+    historySlider_->setToolTip(tr("Scrub through the recorded steps of the run"));
+    layout->addWidget(historySlider_, 1);
+    historyLabel_ = new QLabel(tr("no run yet"));
+    historyLabel_->setObjectName("historyLabel");
+    historyLabel_->setMinimumWidth(200);
+    layout->addWidget(historyLabel_);
+    connect(historySlider_, &QSlider::valueChanged, this, &MainWindow::showHistoryStep);
+    return bar;
+}
+
+void MainWindow::clearHistory() {
+    plot_->clear();
+    history_.clear();
+    const QSignalBlocker block(historySlider_);
+    historySlider_->setRange(0, 0);
+    historySlider_->setEnabled(false);
+    historyLabel_->setText(tr("no run yet"));
+}
+
+std::optional<long> MainWindow::shownStep() const {
+    if (history_.empty()) return std::nullopt;
+    return history_[static_cast<std::size_t>(historySlider_->value())].step;
+}
+
+void MainWindow::showHistoryStep(int index) {
+    if (index < 0 || static_cast<std::size_t>(index) >= history_.size()) return;
+    const RunSample& sample = history_[static_cast<std::size_t>(index)];
+    const bool latest = index == historySlider_->maximum();
+    historyLabel_->setText(tr("step %1 of %2, t = %3 s")
+                               .arg(sample.step)
+                               .arg(history_.back().step)
+                               .arg(sample.time_s, 0, 'f', 2));
+    // The cursor marks a step in the past; at the end of the history the curves speak for
+    // themselves.
+    plot_->setCursorTime(latest ? std::nullopt : std::optional<double>(sample.time_s));
+    if (sample.pose) showBoat(*sample.pose);
 }
 
 void MainWindow::onSample(const RunSample& sample) {

@@ -11,6 +11,7 @@
 
 #include "app/Session.hpp"
 #include "ui/run/RunController.hpp"
+#include "ui/run/RunReportQueue.hpp"
 
 class QAction;
 class QDoubleSpinBox;
@@ -18,9 +19,11 @@ class QLabel;
 class QMenu;
 class QProgressBar;
 class QPushButton;
+class QSlider;
 
 namespace sailtank {
 
+class SessionBoat;
 class SessionForm;
 class TankView;
 class TimeHistoryPlot;
@@ -56,6 +59,10 @@ public:
     TankView* tankView() const { return view_; }
     TimeHistoryPlot* plot() const { return plot_; }
     RunController::State runState() const { return controller_->state(); }
+    // The recorded run: one sample per step since Run, and the one the view and plot show
+    // (the history slider; the latest while it is at its end).
+    const std::vector<RunSample>& history() const { return history_; }
+    std::optional<long> shownStep() const;
 
 signals:
     void errorShown(const QString& message);
@@ -64,10 +71,14 @@ signals:
 protected:
     void closeEvent(QCloseEvent* event) override;
 
+private slots:
+    void takeRunReports();  // on this thread, after the report queue woke it
+
 private:
     void buildMenus();
     QWidget* buildRunPanel();
     QWidget* buildLivePanel();
+    QWidget* buildHistoryBar();
     void newSession();
     void openDialog();
     void saveAsDialog();
@@ -79,6 +90,9 @@ private:
     void revalidate();  // the form's document through the session reader
     void loadDocumentIntoUi();
     void updateScene();
+    void showBoat(const BoatPose& pose);
+    void showHistoryStep(int index);
+    void clearHistory();
     void applyViewSpec();
     void updateLiveControls();
     void liveControlChanged();
@@ -93,7 +107,16 @@ private:
     std::filesystem::path file_;
     bool modified_ = false;
     std::optional<QString> invalidReason_;
-    std::optional<HullSpec> sceneHull_;  // the hull the 3-D view shows: rebuilt when it changes
+    // What the 3-D view's boat is made of: rebuilt when it changes.
+    struct BoatSpec {
+        HullSpec hull;
+        AppendageSpec appendages;
+        std::optional<SailPlanSpec> sails;
+        bool operator==(const BoatSpec&) const = default;
+    };
+    std::optional<BoatSpec> sceneBoat_;
+    std::unique_ptr<SessionBoat> boat_;  // null when the hull cannot be made
+    std::vector<RunSample> history_;
     std::optional<ViewSpec> sceneView_;  // the view section last applied to the 3-D view
     SimulationFactory factory_;
     std::function<void(const LiveControls&)> applyControls_;
@@ -116,7 +139,10 @@ private:
     QDoubleSpinBox* targetHeading_ = nullptr;
     QDoubleSpinBox* windSpeed_ = nullptr;
     QDoubleSpinBox* windAngle_ = nullptr;
-    // Last: destroyed first, so no callback reaches a half-destroyed window.
+    QSlider* historySlider_ = nullptr;
+    QLabel* historyLabel_ = nullptr;
+    std::unique_ptr<RunReportQueue> reports_;
+    // Last: destroyed first (its worker joined), so no report reaches a half-destroyed window.
     std::unique_ptr<RunController> controller_;
 };
 

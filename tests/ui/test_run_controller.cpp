@@ -15,6 +15,7 @@
 #include <gtest/gtest.h>
 
 #include "ui/run/RunController.hpp"
+#include "ui/run/RunReportQueue.hpp"
 
 namespace sailtank {
 namespace {
@@ -165,6 +166,52 @@ TEST(RunController, DestroyingARunningControllerStopsIt) {
         ASSERT_TRUE(r.waitForSamples(10));
     }
     EXPECT_EQ(r.states.back(), State::Stopped);
+}
+
+// Pause and resume test and change the state under one lock: once the worker has finished the
+// run, a late Pause leaves it finished and reports nothing.
+TEST(RunController, APauseAfterTheEndLeavesTheRunFinished) {
+    Recorder r;
+    RunController c(r.callbacks());
+    c.start(decay(5), 5);
+    ASSERT_TRUE(r.waitFor(State::Finished));
+    c.pause();
+    c.resume();
+    EXPECT_EQ(c.state(), State::Finished);
+    std::lock_guard lock(r.mutex);
+    EXPECT_EQ(r.states, (std::vector<State>{State::Running, State::Finished}));
+}
+
+// The GUI's hand-over: one wake-up per batch however many steps the worker makes before the
+// receiver takes them, all reports in order, and a wake-up again for the next batch.
+TEST(RunReportQueue, WakesOncePerBatchAndKeepsTheOrder) {
+    std::atomic<int> wakes{0};
+    RunReportQueue queue([&] { ++wakes; });
+    constexpr int kSteps = 1000;
+    {
+        RunController c(queue.callbacks());
+        c.start(decay(kSteps), kSteps);
+        while (c.state() == State::Running) std::this_thread::sleep_for(1ms);
+    }  // joined
+    const std::vector<RunReport> first = queue.take();
+    std::printf("%d steps: %zu reports, %d wake-up(s) while nobody took them\n", kSteps,
+                first.size(), wakes.load());
+    EXPECT_EQ(wakes.load(), 1);
+    ASSERT_EQ(first.size(), static_cast<std::size_t>(kSteps + 2));  // Running, samples, Finished
+    EXPECT_EQ(first.front().state, State::Running);
+    EXPECT_EQ(first.back().state, State::Finished);
+    for (int k = 1; k <= kSteps; ++k) {
+        ASSERT_TRUE(first[k].sample.has_value());
+        EXPECT_EQ(first[k].sample->step, k);
+    }
+    EXPECT_TRUE(queue.take().empty());
+    // The next report finds the queue empty: it wakes the receiver again.
+    RunController again(queue.callbacks());
+    again.start(decay(1), 1);
+    while (again.state() == State::Running) std::this_thread::sleep_for(1ms);
+    again.stop();
+    EXPECT_EQ(wakes.load(), 2);
+    EXPECT_EQ(queue.take().size(), 3u);
 }
 
 }  // namespace

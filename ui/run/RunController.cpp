@@ -34,21 +34,10 @@ void RunController::start(RunStepper stepper, long totalSteps, bool paused) {
     worker_ = std::thread(&RunController::work, this);
 }
 
-void RunController::pause() {
-    {
-        std::lock_guard lock(mutex_);
-        if (state_ != State::Running) return;
-    }
-    setState(State::Paused);
-}
+void RunController::pause() { changeState(State::Running, State::Paused); }
 
 void RunController::resume() {
-    {
-        std::lock_guard lock(mutex_);
-        if (state_ != State::Paused) return;
-    }
-    setState(State::Running);
-    wake_.notify_all();
+    if (changeState(State::Paused, State::Running)) wake_.notify_all();
 }
 
 void RunController::step() {
@@ -87,10 +76,24 @@ RunController::State RunController::state() const {
 }
 
 void RunController::setState(State s, const std::string& message) {
-    {
-        std::lock_guard lock(mutex_);
-        state_ = s;
-    }
+    std::lock_guard lock(mutex_);
+    state_ = s;
+    report(s, message);
+}
+
+bool RunController::changeState(State from, State to) {
+    // Test and change under one lock: the worker may end the run between a separate test and
+    // the change, and a pause must not turn a finished run into a paused one.
+    std::lock_guard lock(mutex_);
+    if (state_ != from) return false;
+    state_ = to;
+    report(to, {});
+    return true;
+}
+
+void RunController::report(State s, const std::string& message) {
+    // Under the lock: the receiver sees the changes in the order they were made, whichever
+    // thread made them.
     if (callbacks_.stateChanged) callbacks_.stateChanged(s, message);
 }
 

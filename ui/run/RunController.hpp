@@ -9,7 +9,10 @@
 #include <string>
 #include <thread>
 #include <utility>
+#include <optional>
 #include <vector>
+
+#include "ui/scene/SceneData.hpp"
 
 namespace sailtank {
 
@@ -19,6 +22,7 @@ struct RunSample {
     long step = 0;
     double time_s = 0.0;
     std::vector<std::pair<std::string, double>> values;
+    std::optional<BoatPose> pose;  // where the boat is after the step, where the run knows it
 };
 
 // Advances the run by one step and fills the sample; returns false once the run is complete.
@@ -29,6 +33,9 @@ class RunController {
 public:
     enum class State { Idle, Running, Paused, Finished, Stopped, Failed };
 
+    // Called on the thread that made the change (the worker, or the caller of pause/resume);
+    // stateChanged with the controller's lock held, so the changes arrive in the order they
+    // were made: neither may call back into the controller.
     struct Callbacks {
         std::function<void(const RunSample&)> sample;                 // after every step
         std::function<void(State, const std::string&)> stateChanged;  // message when Failed
@@ -55,6 +62,8 @@ public:
 private:
     void work();
     void setState(State s, const std::string& message = {});
+    bool changeState(State from, State to);  // false (and no change) unless in `from`
+    void report(State s, const std::string& message);  // with mutex_ held
 
     Callbacks callbacks_;
     RunStepper stepper_;

@@ -13,7 +13,7 @@ namespace {
 
 // The time histories of the paper's Fig. 15 and the loads a designer watches; the label of the
 // plot's first curve names the hull-force source, so that fast-model runs are never mistaken for CFD.
-void fillSample(const HistoryRow& row, long step, RunSample& sample) {
+void fillSample(const HistoryRow& row, const Vec3& cg, long step, RunSample& sample) {
     sample.step = step;
     sample.time_s = row.time_s;
     const auto& names = loadNames();
@@ -30,6 +30,15 @@ void fillSample(const HistoryRow& row, long step, RunSample& sample) {
                      {"rudder [deg]", radToDeg(row.rudder_rad)},
                      {"hull resistance [N]", -hydrodynamic.dot(forward)},
                      {"hull side force [N]", hydrodynamic.dot(port)}};
+    // The hull-fixed origin from the CG: x = R X + origin.
+    BoatPose pose;
+    pose.attitude.heel_rad = row.euler_rad.x();
+    pose.attitude.trim_rad = row.euler_rad.y();
+    pose.attitude.heading_rad = row.euler_rad.z();
+    pose.attitude.origin = row.position - pose.attitude.rotation() * cg;
+    pose.rudder_rad = row.rudder_rad;
+    pose.trimTab_rad = row.trimTab_rad;
+    sample.pose = pose;
 }
 
 }  // namespace
@@ -61,10 +70,11 @@ SimulationRun yachtSimulation(const Session& session, const std::filesystem::pat
 
     SimulationRun run;
     run.totalSteps = lastStep;
-    run.step = [yacht, state, dt, lastStep, live, apply](RunSample& sample) {
+    const Vec3 cg = session.mass.cg_m;
+    run.step = [yacht, state, dt, lastStep, live, apply, cg](RunSample& sample) {
         const HistoryRow row = yacht->advance(*state, dt);
         if (*live) apply(**live);
-        fillSample(row, state->stepCount, sample);
+        fillSample(row, cg, state->stepCount, sample);
         return state->stepCount < lastStep;
     };
     // Called on the worker thread between two steps: Eq. 23's gains per L/U as in the session,

@@ -34,7 +34,17 @@ struct TankSceneData {
     std::optional<SurfaceMesh> hull;          // field "Cp" when the flow is known
     std::optional<SurfaceMesh> freeSurface;   // field "h"
     std::optional<SurfaceMesh> section;       // a plane x = const with "velocity" and "Cp"
+    std::optional<SurfaceMesh> appendages;    // keel fin, bulb, rudder, trim tab; no fields
+    std::optional<SurfaceMesh> sails;         // main and jib; no fields
     double time_s = 0.0;
+};
+
+// Where the boat is in a frame: its attitude (the hull-fixed -> ground transform) and the angles
+// of its moving appendages. A run reports one per step so that the view can draw the boat there.
+struct BoatPose {
+    Attitude attitude;
+    double rudder_rad = 0.0;   // about the rudder's span axis, trailing edge to port +
+    double trimTab_rad = 0.0;  // likewise for the trim tab
 };
 
 }  // namespace sailtank

@@ -163,6 +163,10 @@ struct TankScene::Pipeline {
     SurfaceLayer hull{0.86, 0.84, 0.78};
     SurfaceLayer freeSurface{0.74, 0.84, 0.94};
     SurfaceLayer section{0.8, 0.8, 0.8};
+    // Appendages and sails carry no field: drawn in their own colours, shown or hidden together.
+    SurfaceLayer appendages{0.30, 0.34, 0.42};
+    SurfaceLayer sails{0.98, 0.97, 0.93};
+    bool rigShown = true;
     ContourLayer hullContours{1.0};
     ContourLayer wavesPositive{2.5};  // crests bold, troughs thin (Fig. 12)
     ContourLayer wavesNegative{1.0};
@@ -183,7 +187,10 @@ struct TankScene::Pipeline {
         renderer->SetBackground(0.97, 0.97, 0.97);
         renderer->SetBackground2(0.72, 0.80, 0.90);
         renderer->GradientBackgroundOn();
-        for (SurfaceLayer* s : {&hull, &freeSurface, &section}) renderer->AddActor(s->actor);
+        for (SurfaceLayer* s : {&hull, &freeSurface, &section, &appendages, &sails})
+            renderer->AddActor(s->actor);
+        // Planforms and sails are single sheets: lit alike from both sides.
+        sails.actor->GetProperty()->SetOpacity(0.85);
         for (ContourLayer* c : {&hullContours, &wavesPositive, &wavesNegative})
             renderer->AddActor(c->actor);
 
@@ -281,6 +288,10 @@ void TankScene::setData(const TankSceneData& data) {
     load(p_->hull, data.hull);
     load(p_->freeSurface, data.freeSurface);
     load(p_->section, data.section);
+    load(p_->appendages, data.appendages);
+    load(p_->sails, data.sails);
+    for (SurfaceLayer* s : {&p_->appendages, &p_->sails})
+        s->actor->SetVisibility(s->data != nullptr && p_->rigShown);
 
     p_->hullContours.filter->SetInputData(p_->hull.data);
     p_->wavesPositive.filter->SetInputData(p_->freeSurface.data);
@@ -312,6 +323,26 @@ void TankScene::setData(const TankSceneData& data) {
     }
     updateColouring();
     p_->renderer->ResetCameraClippingRange();
+}
+
+void TankScene::setAppendagesAndSailsShown(bool shown) {
+    p_->rigShown = shown;
+    for (SurfaceLayer* s : {&p_->appendages, &p_->sails})
+        s->actor->SetVisibility(s->data != nullptr && shown);
+    p_->renderer->ResetCameraClippingRange();
+}
+
+bool TankScene::appendagesAndSailsShown() const { return p_->rigShown; }
+
+vtkActor* TankScene::actor(SceneLayer layer) const {
+    switch (layer) {
+        case SceneLayer::Hull: return p_->hull.actor;
+        case SceneLayer::FreeSurface: return p_->freeSurface.actor;
+        case SceneLayer::Section: return p_->section.actor;
+        case SceneLayer::Appendages: return p_->appendages.actor;
+        case SceneLayer::Sails: return p_->sails.actor;
+    }
+    throw std::logic_error("unknown scene layer");
 }
 
 void TankScene::setColouredField(SceneField field) {

@@ -10,6 +10,7 @@
 
 #include "ui/scene/SceneData.hpp"
 
+class vtkActor;
 class vtkRenderer;
 
 namespace sailtank {
@@ -28,6 +29,9 @@ const char* sceneFieldName(SceneField field);
 const char* cameraViewName(CameraView view);
 // The colour-bar title: quantity and units, e.g. "Cp [-]", "h [m]".
 std::string sceneFieldTitle(SceneField field);
+
+// The surfaces of the scene, each one actor.
+enum class SceneLayer { Hull, FreeSurface, Section, Appendages, Sails };
 
 struct ColourRange {
     double min = 0.0;
@@ -54,6 +58,11 @@ public:
     void setCaption(const std::string& text);  // top-left text, e.g. the run time
     // Frames the hull (or everything when there is no hull) from the preset direction.
     void setView(CameraView view);
+    // Keel, bulb, rudder, trim tab and sails, when the data has them (shown by default).
+    void setAppendagesAndSailsShown(bool shown);
+    bool appendagesAndSailsShown() const;
+    // The actor of a layer (hidden when the data has no such surface), e.g. for its bounds.
+    vtkActor* actor(SceneLayer layer) const;
 
     vtkRenderer* renderer() const;
 

@@ -55,6 +55,12 @@ void TimeHistoryPlot::clear() {
     names_.clear();
     times_.clear();
     columns_.clear();
+    cursor_.reset();
+    update();
+}
+
+void TimeHistoryPlot::setCursorTime(std::optional<double> time_s) {
+    cursor_ = time_s;
     update();
 }
 
@@ -152,6 +158,11 @@ void TimeHistoryPlot::paintEvent(QPaintEvent*) {
         }
         p.setPen(QPen(kCurveColours[c % std::size(kCurveColours)], 1.6));
         p.drawPath(path);
+    }
+    if (cursor_) {
+        p.setPen(QPen(palette().color(QPalette::Text), 1.0, Qt::DashLine));
+        const double x = toScreen(*cursor_, v0).x();
+        p.drawLine(QPointF(x, frame.top()), QPointF(x, frame.bottom()));
     }
     p.setClipping(false);
     // Legend, top left inside the frame.

@@ -5,6 +5,7 @@
 #include <QWidget>
 
 #include <map>
+#include <optional>
 #include <vector>
 
 namespace sailtank {
@@ -17,6 +18,10 @@ public:
     // One sample time with any of the quantities; a new name adds a curve.
     void addSample(double time_s, const std::vector<std::pair<QString, double>>& values);
     void clear();
+
+    // A vertical line at a time (the step the history slider shows); nullopt: none.
+    void setCursorTime(std::optional<double> time_s);
+    std::optional<double> cursorTime() const { return cursor_; }
 
     QStringList quantities() const { return names_; }
     int sampleCount() const { return static_cast<int>(times_.size()); }
@@ -33,6 +38,7 @@ private:
     QStringList names_;
     std::vector<double> times_;
     std::vector<std::vector<double>> columns_;  // per quantity, NaN where absent
+    std::optional<double> cursor_;
 };
 
 }  // namespace sailtank
