@@ -8,14 +8,17 @@
 #include <vector>
 
 #include <gtest/gtest.h>
+#include <vtkActor.h>
 #include <vtkImageData.h>
 
 #include "ImageRegression.hpp"
 #include "TestSessions.hpp"
 #include "app/SessionFile.hpp"
+#include "ui/headless/OffscreenRender.hpp"
 #include "ui/headless/RenderCommand.hpp"
 #include "ui/scene/ImageFiles.hpp"
 #include "ui/scene/SessionScene.hpp"
+#include "ui/scene/TankScene.hpp"
 
 namespace sailtank {
 namespace {
@@ -107,6 +110,210 @@ TEST(SessionScene, RenderingASessionMatchesBaseline) {
     ASSERT_EQ(runRenderCommand(15, argv), 0);
     auto image = readPng(png);
     EXPECT_TRUE(test::matchesBaseline(*image, "wigley_heel15_bow"));
+}
+
+// The IACC yacht of the course-change session: keel fin, bulb, rudder, trim tab and two sails.
+const fs::path kIaccSession =
+    fs::path(SAILTANK_SOURCE_DIR) / "resources/sessions/iacc-course-change-case2.json";
+
+double lowestZ(const SurfaceMesh& mesh) {
+    double z = 1e300;
+    for (const Vec3& p : mesh.points) z = std::min(z, p.z());
+    return z;
+}
+
+// Area of a planar polygon (points in order) from the cross products of its edges.
+double polygonArea(const std::vector<Vec3>& points) {
+    Vec3 sum = Vec3::Zero();
+    for (std::size_t i = 0; i < points.size(); ++i)
+        sum += points[i].cross(points[(i + 1) % points.size()]);
+    return 0.5 * sum.norm();
+}
+
+// Root quarter chord at position_m, tip at span (cos rake down, sin rake aft) plus the sweep,
+// chords of the session, and a deflection swinging the trailing edge to port.
+TEST(SessionScene, FoilPlanformHasTheSessionsSpanChordsRakeAndSweep) {
+    const Session s = loadSession(kIaccSession).session;
+    const FoilSpec& rudder = *s.appendages.rudder;
+    const SurfaceMesh m = foilPlanformMesh(rudder, 0.0);
+    ASSERT_EQ(m.points.size(), 4u);
+    const double b = rudder.span_m, rake = degToRad(rudder.rake_deg);
+    const Vec3 root = rudder.position_m;
+    const Vec3 tipQuarter = root + b * Vec3(-std::sin(rake), 0.0, -std::cos(rake)) +
+                            b * std::tan(degToRad(rudder.sweep_deg)) *
+                                Vec3(-std::cos(rake), 0.0, std::sin(rake));
+    const Vec3 tipQuarterMesh = 0.75 * m.points[3] + 0.25 * m.points[2];
+    const Vec3 rootQuarterMesh = 0.75 * m.points[0] + 0.25 * m.points[1];
+    std::printf("rudder: root c/4 error %.2e m, tip c/4 error %.2e m, root chord %.4f (%.4f), "
+                "tip chord %.4f (%.4f), area %.5f m2 (%.5f)\n",
+                (rootQuarterMesh - root).norm(), (tipQuarterMesh - tipQuarter).norm(),
+                (m.points[1] - m.points[0]).norm(), rudder.root_chord_m,
+                (m.points[2] - m.points[3]).norm(), rudder.tip_chord_m, polygonArea(m.points),
+                rudder.area_m2());
+    EXPECT_LT((rootQuarterMesh - root).norm(), 1e-12);
+    EXPECT_LT((tipQuarterMesh - tipQuarter).norm(), 1e-12);
+    EXPECT_NEAR((m.points[1] - m.points[0]).norm(), rudder.root_chord_m, 1e-12);
+    EXPECT_NEAR((m.points[2] - m.points[3]).norm(), rudder.tip_chord_m, 1e-12);
+    EXPECT_NEAR(polygonArea(m.points), rudder.area_m2(), 1e-12);
+    // Raked, the chord line climbs aft: the lowest point is the tip's leading edge.
+    EXPECT_NEAR(lowestZ(m), tipQuarter.z() - 0.25 * rudder.tip_chord_m * std::sin(rake), 1e-12);
+
+    const double delta = degToRad(10.0);
+    const SurfaceMesh turned = foilPlanformMesh(rudder, delta);
+    const double rootTrailingY = turned.points[1].y();
+    std::printf("rudder at +10 deg: root trailing edge at y = %+.5f m (0.75 c sin 10 deg = %.5f)\n",
+                rootTrailingY, 0.75 * rudder.root_chord_m * std::sin(delta));
+    EXPECT_NEAR(rootTrailingY, 0.75 * rudder.root_chord_m * std::sin(delta), 1e-12);
+    EXPECT_NEAR(polygonArea(turned.points), rudder.area_m2(), 1e-12);
+}
+
+// The bulb is the ellipsoid of its length and diameter: exact extremes, and the mesh's volume
+// (divergence theorem over its faces) converging on 4/3 pi a r^2 at second order.
+TEST(SessionScene, BulbMeshIsTheEllipsoidOfItsLengthAndDiameter) {
+    const Session s = loadSession(kIaccSession).session;
+    const BulbSpec& bulb = *s.appendages.bulb;
+    const double a = 0.5 * bulb.length_m, r = 0.5 * bulb.diameter_m;
+    const double exact = 4.0 / 3.0 * kPi * a * r * r;
+    double previous = 0.0;
+    for (int n : {12, 24, 48, 96}) {
+        const SurfaceMesh m = bulbMesh(bulb, n, n);
+        double volume = 0.0;
+        auto tetra = [&](const Vec3& p, const Vec3& q, const Vec3& w) {
+            volume += (p - bulb.position_m).dot((q - bulb.position_m).cross(w - bulb.position_m)) / 6.0;
+        };
+        for (const auto& t : m.triangles) tetra(m.points[t[0]], m.points[t[1]], m.points[t[2]]);
+        for (const auto& q : m.quads) {
+            tetra(m.points[q[0]], m.points[q[1]], m.points[q[2]]);
+            tetra(m.points[q[0]], m.points[q[2]], m.points[q[3]]);
+        }
+        const double error = std::abs(volume - exact) / exact;
+        std::printf("bulb mesh %2d x %2d: volume %.6f m3 (exact %.6f), relative error %.3e%s\n", n,
+                    n, volume, exact, error,
+                    previous > 0.0 ? (", order " + std::to_string(std::log2(previous / error))).c_str()
+                                   : "");
+        if (previous > 0.0) {
+            EXPECT_GT(std::log2(previous / error), 1.8);
+        }
+        previous = error;
+        EXPECT_GT(volume, 0.0);  // faces oriented outward
+    }
+    const SurfaceMesh m = bulbMesh(bulb);
+    double xMin = 1e300, xMax = -1e300;
+    for (const Vec3& p : m.points) {
+        xMin = std::min(xMin, p.x());
+        xMax = std::max(xMax, p.x());
+    }
+    EXPECT_NEAR(xMin, bulb.position_m.x() - a, 1e-12);
+    EXPECT_NEAR(xMax, bulb.position_m.x() + a, 1e-12);
+    EXPECT_NEAR(lowestZ(m), bulb.position_m.z() - r, 1e-12);
+}
+
+// Each sail is a triangle of the session's area with its centroid at the centre of effort; the
+// main's head at the mast height the yacht model assumes (centre of effort at 0.4 of it).
+TEST(SessionScene, SailTrianglesHaveTheSessionsAreasAndCentresOfEffort) {
+    const Session s = loadSession(kIaccSession).session;
+    ASSERT_TRUE(s.sails && s.sails->jib);
+    const SurfaceMesh m = sailPlanMesh(*s.sails);
+    ASSERT_EQ(m.triangles.size(), 2u);
+    const SailSpec* specs[] = {&s.sails->main, &*s.sails->jib};
+    for (int k = 0; k < 2; ++k) {
+        const auto& t = m.triangles[static_cast<std::size_t>(k)];
+        const Vec3 a = m.points[t[0]], b = m.points[t[1]], c = m.points[t[2]];
+        const double area = 0.5 * (b - a).cross(c - a).norm();
+        const Vec3 centroid = (a + b + c) / 3.0;
+        std::printf("%s: area %.4f m2 (%.4f), centroid x %.4f (%.4f), z %.4f (%.4f)\n",
+                    k == 0 ? "main" : "jib", area, specs[k]->area_m2, centroid.x(),
+                    specs[k]->ce_x_m, centroid.z(), specs[k]->ce_height_m);
+        EXPECT_NEAR(area, specs[k]->area_m2, 1e-9);
+        EXPECT_NEAR(centroid.x(), specs[k]->ce_x_m, 1e-12);
+        EXPECT_NEAR(centroid.z(), specs[k]->ce_height_m, 1e-12);
+        EXPECT_NEAR(centroid.y(), 0.0, 1e-15);
+        // Seen from port (+y) the triangle runs anticlockwise: its normal points to port.
+        EXPECT_GT((b - a).cross(c - a).y(), 0.0);
+    }
+    double top = -1e300;
+    for (const Vec3& p : m.points) top = std::max(top, p.z());
+    EXPECT_NEAR(top, s.sails->main.ce_height_m / 0.4, 1e-12);
+}
+
+// In the scene the appendage and sail actors exist, placed with the boat: upright, the lowest
+// point is the bulb's bottom and the keel fin's tip lies at its span below the root, both
+// shifted by the sinkage; heeled 25 deg, the keel swings to port (windward) and comes up by
+// cos(heel). The toggle hides and shows both actors.
+TEST(SessionScene, AppendageAndSailActorsStandWhereTheSessionPutsThem) {
+    Session s = loadSession(kIaccSession).session;
+    const double sinkage = s.hull.attitude.sinkage_m;
+    const FoilSpec keel = *s.appendages.keel;
+    const BulbSpec bulb = *s.appendages.bulb;
+    const double keelTip = keel.position_m.z() - keel.span_m * std::cos(degToRad(keel.rake_deg));
+
+    Session upright = s;
+    upright.hull.attitude = HullAttitude{0.0, 0.0, sinkage, 0.0};
+    const SessionBoat boat(upright, kIaccSession);
+    const TankSceneData data = boat.place(boat.sessionPose());
+    ASSERT_TRUE(data.appendages && data.sails);
+    TankScene scene;
+    scene.setData(data);
+    vtkActor* appendages = scene.actor(SceneLayer::Appendages);
+    vtkActor* sails = scene.actor(SceneLayer::Sails);
+    ASSERT_TRUE(appendages->GetVisibility() && sails->GetVisibility());
+    double bounds[6];
+    appendages->GetBounds(bounds);
+    const double draft = -(bulb.position_m.z() - 0.5 * bulb.diameter_m - sinkage);
+    std::printf("upright: appendages reach z = %.6f m (draft %.6f m from the bulb), keel tip "
+                "%.6f m (%.6f m)\n",
+                bounds[4], draft, -sinkage + lowestZ(foilPlanformMesh(keel, 0.0)), keelTip - sinkage);
+    EXPECT_NEAR(bounds[4], -draft, 1e-9);
+    EXPECT_NEAR(lowestZ(foilPlanformMesh(keel, 0.0)), keelTip, 1e-12);
+    double sailBounds[6];
+    sails->GetBounds(sailBounds);
+    EXPECT_NEAR(sailBounds[5], s.sails->main.ce_height_m / 0.4 - sinkage, 1e-9);
+    EXPECT_NEAR(sailBounds[2], 0.0, 1e-12);  // in the centre plane, upright
+    EXPECT_NEAR(sailBounds[3], 0.0, 1e-12);
+
+    const SessionBoat heeled(s, kIaccSession);
+    const TankSceneData heeledData = heeled.place(heeled.sessionPose());
+    const SurfaceMesh keelHeeled = foilPlanformMesh(keel, 0.0);
+    const Attitude attitude = toAttitude(s.hull.attitude);
+    const double heel = degToRad(s.hull.attitude.heel_deg);
+    const Vec3 tip = attitude.toGround(0.5 * (keelHeeled.points[2] + keelHeeled.points[3]));
+    std::printf("heeled %.1f deg: keel tip at y = %+.4f m, z = %.4f m (depth below the root "
+                "%.4f m, span cos(heel) %.4f m)\n",
+                s.hull.attitude.heel_deg, tip.y(), tip.z(),
+                attitude.toGround(keel.position_m).z() - tip.z(), keel.span_m * std::cos(heel));
+    EXPECT_GT(tip.y(), 0.9 * keel.span_m * std::sin(heel));
+    EXPECT_NEAR(attitude.toGround(keel.position_m).z() - tip.z(), keel.span_m * std::cos(heel), 2e-3);
+    EXPECT_GT(lowestZ(*heeledData.appendages), bounds[4] + 0.05);  // heel lifts the bulb
+
+    scene.setAppendagesAndSailsShown(false);
+    EXPECT_FALSE(appendages->GetVisibility() || sails->GetVisibility());
+    scene.setAppendagesAndSailsShown(true);
+    EXPECT_TRUE(appendages->GetVisibility() && sails->GetVisibility());
+    // A session without them draws neither, shown or not.
+    scene.setData(sessionSceneData(testsession::heeledWigley(), "wigley.json"));
+    EXPECT_TRUE(appendages->GetVisibility());  // the Wigley test session has a rudder
+    EXPECT_FALSE(sails->GetVisibility());
+}
+
+// The IACC yacht upright, from the side: keel fin, trim tab, bulb and rudder under the hull,
+// against a baseline; the same picture without them differs far beyond the tolerance.
+TEST(SessionScene, TheAppendagesAreDrawnUnderTheHull) {
+    Session s = loadSession(kIaccSession).session;
+    s.hull.attitude = HullAttitude{};
+    TankScene scene;
+    scene.setData(sessionSceneData(s, kIaccSession));
+    scene.setColouredField(SceneField::WaveHeight);
+    scene.setColourRange(SceneField::WaveHeight, ColourRange{-0.05, 0.05});
+    scene.setView(CameraView::Side);
+    auto withAppendages = renderOffscreen(scene, 480, 320);
+    EXPECT_TRUE(test::matchesBaseline(*withAppendages, "iacc_appendages_side"));
+    scene.setAppendagesAndSailsShown(false);
+    auto bare = renderOffscreen(scene, 480, 320);
+    const test::ImageDifference d = test::compareImages(*bare, *withAppendages);
+    std::printf("without appendages: thresholded error %.1f against the picture with them "
+                "(tolerance %.1f)\n",
+                d.thresholdedError, test::kImageTolerance);
+    EXPECT_GT(d.thresholdedError, 50.0 * test::kImageTolerance);
 }
 
 TEST(SessionScene, RenderingABrokenSessionNamesTheField) {

@@ -135,12 +135,13 @@ SurfaceMesh bulbMesh(const BulbSpec& bulb, int stations, int girth) {
     }
     const int nose = 0, tail = 1 + (stations - 1) * girth;
     auto ringPoint = [girth](int i, int j) { return 1 + (i - 1) * girth + (j % girth); };
+    // Counter-clockwise seen from outside: from the nose (+x) aft, then round in phi.
     for (int j = 0; j < girth; ++j) {
-        mesh.triangles.push_back({nose, ringPoint(1, j + 1), ringPoint(1, j)});
-        mesh.triangles.push_back({tail, ringPoint(stations - 1, j), ringPoint(stations - 1, j + 1)});
+        mesh.triangles.push_back({nose, ringPoint(1, j), ringPoint(1, j + 1)});
+        mesh.triangles.push_back({tail, ringPoint(stations - 1, j + 1), ringPoint(stations - 1, j)});
         for (int i = 1; i + 1 < stations; ++i)
             mesh.quads.push_back(
-                {ringPoint(i, j), ringPoint(i, j + 1), ringPoint(i + 1, j + 1), ringPoint(i + 1, j)});
+                {ringPoint(i, j), ringPoint(i + 1, j), ringPoint(i + 1, j + 1), ringPoint(i, j + 1)});
     }
     return mesh;
 }

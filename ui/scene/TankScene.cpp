@@ -432,10 +432,21 @@ void TankScene::updateColouring() {
 void TankScene::setView(CameraView view) {
     const ViewInfo& v = info(view);
     double bounds[6];
-    if (p_->hull.data)
+    if (p_->hull.data) {
         p_->hull.data->GetBounds(bounds);
-    else
+        // The appendages belong to the hull's picture (keel and bulb reach well below it); the
+        // sails would make the hull small and are left out of the frame.
+        if (p_->appendages.actor->GetVisibility()) {
+            double a[6];
+            p_->appendages.data->GetBounds(a);
+            for (int i = 0; i < 6; i += 2) {
+                bounds[i] = std::min(bounds[i], a[i]);
+                bounds[i + 1] = std::max(bounds[i + 1], a[i + 1]);
+            }
+        }
+    } else {
         p_->renderer->ComputeVisiblePropBounds(bounds);
+    }
     const double centre[3] = {0.5 * (bounds[0] + bounds[1]), 0.5 * (bounds[2] + bounds[3]),
                               0.5 * (bounds[4] + bounds[5])};
     vtkCamera* camera = p_->renderer->GetActiveCamera();
