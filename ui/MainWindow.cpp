@@ -613,6 +613,7 @@ void MainWindow::onSample(const RunSample& sample) {
     values.reserve(sample.values.size());
     for (const auto& [name, v] : sample.values) values.emplace_back(QString::fromStdString(name), v);
     plot_->addSample(sample.time_s, values);
+    history_.push_back(sample);
 }
 
 void MainWindow::onRunState(RunController::State state, const QString& message) {

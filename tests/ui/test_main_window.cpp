@@ -4,7 +4,10 @@
 #include <QLineEdit>
 #include <QMessageBox>
 #include <QDoubleSpinBox>
+#include <QAction>
+#include <QLabel>
 #include <QPushButton>
+#include <QSlider>
 #include <QSettings>
 #include <QSignalSpy>
 #include <QStandardPaths>
@@ -14,17 +17,20 @@
 #include <QVector3D>
 #include <QWheelEvent>
 
+#include <vtkActor.h>
 #include <vtkCamera.h>
 #include <vtkRenderer.h>
 
 #include <atomic>
 #include <cmath>
+#include <functional>
 #include <memory>
 #include <thread>
 
 #include "AnalyticScene.hpp"
 #include "TestSessions.hpp"
 #include "ui/scene/ResultDirectory.hpp"
+#include "ui/scene/SessionScene.hpp"
 #include "app/SessionFile.hpp"
 #include "ui/MainWindow.hpp"
 #include "ui/widgets/SessionForm.hpp"
@@ -339,6 +345,100 @@ private slots:
         *gate = true;
         QTRY_COMPARE(w.runState(), RunController::State::Stopped);
         QVERIFY(w.plot()->sampleCount() < 400);
+    }
+
+    // The history slider: the view follows the run at the slider's end; moved back it shows the
+    // boat at the recorded step's heel (and the plot a cursor at its time) and stays there while
+    // the run goes on.
+    void historySliderScrubsBackThroughTheRun() {
+        MainWindow w;
+        w.show();
+        QVERIFY(w.openSession(writeSession("history.json")));
+        auto gate = std::make_shared<std::atomic<bool>>(false);
+        // Open on the way out too: a failed check must not leave the worker waiting at it.
+        const std::unique_ptr<void, std::function<void(void*)>> openGate(
+            gate.get(), [gate](void*) { *gate = true; });
+        // Heel 15 + 10 sin(t) deg, 0.05 s a step; step 100 waits for the gate.
+        auto heelAt = [](long step) { return 15.0 + 10.0 * std::sin(0.05 * step); };
+        w.setSimulationFactory([gate, heelAt](const Session&, const std::filesystem::path&) {
+            SimulationRun run;
+            auto k = std::make_shared<long>(0);
+            run.step = [k, gate, heelAt](RunSample& sample) {
+                ++*k;
+                while (*k == 100 && !gate->load())
+                    std::this_thread::sleep_for(std::chrono::milliseconds(1));
+                sample.step = *k;
+                sample.time_s = 0.05 * *k;
+                sample.values = {{"heel [deg]", heelAt(*k)}};
+                BoatPose pose;
+                pose.attitude = Attitude::fromHeelTrimSinkage(degToRad(heelAt(*k)), 0.0, 0.0);
+                sample.pose = pose;
+                return *k < 200;
+            };
+            run.totalSteps = 200;
+            return run;
+        });
+        auto* slider = w.findChild<QSlider*>("historyStep");
+        auto* label = w.findChild<QLabel*>("historyLabel");
+        QVERIFY(slider && label);
+        QVERIFY(!slider->isEnabled());
+        vtkActor* hull = w.tankView()->scene().actor(SceneLayer::Hull);
+        const SessionBoat boat(w.session(), w.sessionFile().toStdString());
+        auto hullTopAt = [&](long step) {
+            BoatPose pose;
+            pose.attitude = Attitude::fromHeelTrimSinkage(degToRad(heelAt(step)), 0.0, 0.0);
+            const TankSceneData data = boat.place(pose);
+            double top = -1e300;
+            for (const Vec3& p : data.hull->points) top = std::max(top, p.z());
+            return top;
+        };
+        auto shownHullTop = [&] { return hull->GetBounds()[5]; };
+
+        w.findChild<QPushButton*>("run")->click();
+        QTRY_COMPARE(w.history().size(), std::size_t(99));
+        QTRY_COMPARE(w.shownStep(), std::optional<long>(99));  // following the run
+        QVERIFY(std::abs(shownHullTop() - hullTopAt(99)) < 1e-9);
+        slider->setValue(9);  // back to step 10 while the run waits at step 100
+        QCOMPARE(w.shownStep(), std::optional<long>(10));
+        QVERIFY2(label->text().contains("step 10 of 99"), qPrintable(label->text()));
+        QCOMPARE(w.plot()->cursorTime(), std::optional<double>(0.5));
+        qInfo("step 10: hull top z = %.6f m (heel %.3f deg: %.6f m); step 99: %.6f m",
+              shownHullTop(), heelAt(10), hullTopAt(10), hullTopAt(99));
+        QVERIFY(std::abs(shownHullTop() - hullTopAt(10)) < 1e-9);
+        QVERIFY(std::abs(hullTopAt(10) - hullTopAt(99)) > 0.01);  // the heel is seen to differ
+        *gate = true;
+        QTRY_COMPARE_WITH_TIMEOUT(w.runState(), RunController::State::Finished, 20000);
+        QTRY_COMPARE(w.history().size(), std::size_t(200));
+        QCOMPARE(slider->maximum(), 199);
+        QCOMPARE(w.shownStep(), std::optional<long>(10));  // stayed where the user put it
+        QVERIFY(std::abs(shownHullTop() - hullTopAt(10)) < 1e-9);
+        // From the keyboard: End goes back to the latest step, Home to the first.
+        slider->setFocus();
+        QTest::keyClick(slider, Qt::Key_End);
+        QCOMPARE(w.shownStep(), std::optional<long>(200));
+        QCOMPARE(w.plot()->cursorTime(), std::nullopt);
+        QVERIFY(std::abs(shownHullTop() - hullTopAt(200)) < 1e-9);
+        QTest::keyClick(slider, Qt::Key_Home);
+        QCOMPARE(w.shownStep(), std::optional<long>(1));
+    }
+
+    // The View menu's toggle hides and shows the appendages (the test session has a rudder).
+    void appendagesAndSailsCanBeHidden() {
+        MainWindow w;
+        w.show();
+        QVERIFY(w.openSession(writeSession("rig.json")));
+        vtkActor* appendages = w.tankView()->scene().actor(SceneLayer::Appendages);
+        QVERIFY(appendages->GetVisibility());
+        auto* toggle = w.findChild<QAction*>("showAppendagesAndSails");
+        QVERIFY(toggle && toggle->isChecked());
+        toggle->trigger();
+        QVERIFY(!appendages->GetVisibility());
+        // A new picture of the session (an edit of the hull) keeps them hidden.
+        retype(w.sessionForm()->editor("/hull/wigley/beam_m"), "0.42");
+        QVERIFY(w.isValid());
+        QVERIFY(!appendages->GetVisibility());
+        toggle->trigger();
+        QVERIFY(appendages->GetVisibility());
     }
 
     void resultDirectoriesAreShownAndBadOnesReported() {
