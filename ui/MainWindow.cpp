@@ -21,6 +21,9 @@
 #include <QStatusBar>
 #include <QVBoxLayout>
 
+#include <string>
+#include <vector>
+
 #include "app/SessionError.hpp"
 #include "app/SessionFile.hpp"
 #include "app/SessionJson.hpp"
@@ -59,6 +62,27 @@ QDoubleSpinBox* liveSpinBox(const QString& name, double lo, double hi, double st
     return box;
 }
 
+// The sections a session may have or not (docs/session-format.md), in the form's Sections menu.
+const std::vector<std::string> kOptionalSections = {
+    "/appendages/keel", "/appendages/bulb", "/appendages/rudder", "/appendages/trim_tab",
+    "/sails",           "/sails/jib",       "/wind",              "/autopilot"};
+
+// A session with every optional section at the defaults of app/Session.hpp, written by the one
+// session writer so that an added section has the canonical fields and order. Where the format
+// has no default (a span, a sail area) the value is zero and the reader names it to be filled.
+nlohmann::ordered_json optionalSectionDefaults() {
+    Session s;
+    s.appendages.keel = FoilSpec{};
+    s.appendages.bulb = BulbSpec{};
+    s.appendages.rudder = FoilSpec{};
+    s.appendages.trim_tab = FoilSpec{};
+    s.sails = SailPlanSpec{};
+    s.sails->jib = SailSpec{};
+    s.wind = WindSpec{};
+    s.autopilot = AutopilotSpec{};
+    return sessionToJson(s);
+}
+
 }  // namespace
 
 MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
@@ -70,6 +94,7 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
 
     form_ = new SessionForm;
     form_->setMinimumWidth(340);
+    form_->setOptionalSections(optionalSectionDefaults(), kOptionalSections);
     view_ = new TankView;
     plot_ = new TimeHistoryPlot;
 
@@ -529,12 +554,10 @@ void MainWindow::run() {
     clearHistory();
     progress_->setRange(0, static_cast<int>(std::max(1L, simulation.totalSteps)));
     progress_->setValue(0);
+    // The live controls hold from the first step: applied here, before the worker exists (a
+    // change posted after start could come after the first steps).
+    if (applyControls_) applyControls_(liveControls());
     controller_->start(std::move(simulation.step), simulation.totalSteps);
-    if (applyControls_) {
-        const LiveControls controls = liveControls();
-        auto apply = applyControls_;
-        controller_->post([apply, controls] { apply(controls); });
-    }
 }
 
 void MainWindow::takeRunReports() {

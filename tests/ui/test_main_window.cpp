@@ -281,6 +281,8 @@ private slots:
         auto gainSeen = std::make_shared<std::atomic<double>>(0.0);
         // Step 25 waits for the gate, so that Pause is pressed while the run is surely going.
         auto gate = std::make_shared<std::atomic<bool>>(false);
+        const std::unique_ptr<void, std::function<void(void*)>> openGate(
+            gate.get(), [gate](void*) { *gate = true; });
         w.setSimulationFactory([gainSeen, gate](const Session& s, const std::filesystem::path&) {
             SimulationRun run;
             auto k = std::make_shared<long>(0);
@@ -305,6 +307,7 @@ private slots:
         w.findChild<QPushButton*>("run")->click();
         QTRY_COMPARE(w.plot()->sampleCount(), 24);
         QCOMPARE(gainSeen->load(), 3.75);  // the live controls reached the worker at start
+        QCOMPARE(w.history().front().values[1].second, 3.75);  // before its first step
         w.findChild<QPushButton*>("pause")->click();
         *gate = true;
         QTRY_COMPARE(w.runState(), RunController::State::Paused);
@@ -439,6 +442,76 @@ private slots:
         QVERIFY(!appendages->GetVisibility());
         toggle->trigger();
         QVERIFY(appendages->GetVisibility());
+    }
+
+    // Optional sections: the form's Sections menu adds one at its defaults (validated as any
+    // edit: a field with no default is marked until filled) and removes one; save and reload
+    // find the change, with the sections in the canonical order.
+    void optionalSectionsAreAddedAndRemoved() {
+        Session s = testsession::heeledWigley();
+        s.autopilot.reset();
+        saveSession(s, path("sections.json").toStdString());
+        MainWindow w;
+        w.show();
+        QVERIFY(w.openSession(path("sections.json")));
+        SessionForm* form = w.sessionForm();
+        auto* autopilot = form->findChild<QAction*>("section:/autopilot");
+        auto* sails = form->findChild<QAction*>("section:/sails");
+        auto* wind = form->findChild<QAction*>("section:/wind");
+        QVERIFY(autopilot && sails && wind);
+        QVERIFY(!autopilot->isChecked() && !sails->isChecked() && wind->isChecked());
+        QVERIFY(!w.findChild<QDoubleSpinBox*>("liveGp")->isEnabled());
+
+        autopilot->trigger();
+        QVERIFY(autopilot->isChecked());
+        QVERIFY(w.isValid());  // the defaults of an autopilot are a valid one (gains 0)
+        QVERIFY(w.isModified());
+        QVERIFY(w.session().autopilot.has_value());
+        QCOMPARE(w.session().autopilot->rudder_limit_deg, AutopilotSpec{}.rudder_limit_deg);
+        QVERIFY(w.findChild<QDoubleSpinBox*>("liveGp")->isEnabled());  // the live control is on
+        retype(form->editor("/autopilot/gp"), "2.25");
+        QCOMPARE(w.session().autopilot->gp, 2.25);
+
+        sails->trigger();
+        QVERIFY(!w.isValid());  // the main's area has no default
+        QLineEdit* area = form->editor("/sails/main/area_m2");
+        QVERIFY(area != nullptr);
+        QVERIFY(area->styleSheet().contains("background"));
+        qInfo("new sails section: %s", qPrintable(area->toolTip()));
+        retype(area, "0.9");
+        retype(form->editor("/sails/main/ce_height_m"), "1.2");
+        QVERIFY(w.isValid());
+        QCOMPARE(w.session().sails->main.area_m2, 0.9);
+
+        wind->trigger();
+        QVERIFY(!wind->isChecked());
+        QVERIFY(w.isValid());
+        QVERIFY(!w.session().wind.has_value());
+        QVERIFY(!w.findChild<QDoubleSpinBox*>("liveTrueWindAngle")->isEnabled());
+        // The tabs stand in the canonical order of the sections.
+        auto tab = [form](const char* name) {
+            for (int i = 0; i < form->count(); ++i)
+                if (form->tabText(i) == name) return i;
+            return -1;
+        };
+        QVERIFY(tab("appendages") < tab("sails") && tab("sails") < tab("autopilot") &&
+                tab("autopilot") < tab("procedure"));
+
+        QVERIFY(w.saveAs(path("sections-saved.json")));
+        MainWindow again;
+        QVERIFY(again.openSession(path("sections-saved.json")));
+        QVERIFY(again.session().autopilot.has_value());
+        QCOMPARE(again.session().autopilot->gp, 2.25);
+        QVERIFY(again.session().sails.has_value());
+        QCOMPARE(again.session().sails->main.area_m2, 0.9);
+        QCOMPARE(again.session().sails->main.ce_height_m, 1.2);
+        QVERIFY(!again.session().sails->jib.has_value());  // a sub-section is not added with it
+        QVERIFY(!again.session().wind.has_value());
+        QVERIFY(again.sessionForm()->findChild<QAction*>("section:/autopilot")->isChecked());
+        QVERIFY(!again.sessionForm()->findChild<QAction*>("section:/wind")->isChecked());
+        // What the form holds is what the writer writes: nothing out of order or left over.
+        QCOMPARE(QString::fromStdString(again.sessionForm()->document().dump()),
+                 QString::fromStdString(form->document().dump()));
     }
 
     void resultDirectoriesAreShownAndBadOnesReported() {

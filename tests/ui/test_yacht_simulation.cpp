@@ -2,11 +2,15 @@
 // step, and a live change of the target heading (paper Eq. 23 autopilot) turns the boat onto it.
 #include <gtest/gtest.h>
 
+#include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <thread>
 
 #include "app/SessionFile.hpp"
 #include "app/SessionYacht.hpp"
+#include "solver/core/Scales.hpp"
+#include "ui/run/RunReportQueue.hpp"
 #include "ui/run/YachtSimulation.hpp"
 
 using namespace sailtank;
@@ -69,4 +73,69 @@ TEST(YachtSimulation, LiveTargetHeadingTurnsTheBoat) {
     std::printf("after %.1f s: heading change %.4f deg (ordered 2.0), speed %.3f kn, rudder %.3f deg\n",
                 sample.time_s, heading, value(sample, "speed [kn]"), value(sample, "rudder [deg]"));
     EXPECT_NEAR(heading, 2.0, 0.1);
+}
+
+// As the GUI runs it: on the worker thread, paused, stepped 20 times, a live change of the target
+// heading posted, 20 more steps. The histories equal, to the last bit, those of the run stepped
+// directly with the change applied after step 20; each step's pose places the CG where the
+// boat's heading and heel say.
+TEST(YachtSimulation, OnTheWorkerThreadALiveChangeLandsBetweenTwoSteps) {
+    using namespace std::chrono_literals;
+    const Session session = loadSession(kSession).session;
+    LiveControls changed;
+    changed.gp = session.autopilot->gp;
+    changed.gd = session.autopilot->gd;
+    changed.target_heading_deg = 2.0;
+    changed.true_wind_speed_mps = session.wind->true_wind_speed.metresPerSecond(
+        session.hull.reference_length_m, PhysicalConstants{}.gravity);
+    changed.true_wind_angle_deg = session.wind->true_wind_angle_deg;
+    constexpr int kBefore = 20, kAfter = 20;
+
+    SimulationRun direct = yachtSimulation(session, kSession), unchanged = yachtSimulation(session, kSession);
+    std::vector<RunSample> expected(kBefore + kAfter), withoutChange(kBefore + kAfter);
+    for (std::size_t n = 0; n < expected.size(); ++n) {
+        if (n == kBefore) direct.applyControls(changed);
+        direct.step(expected[n]);
+        unchanged.step(withoutChange[n]);
+    }
+
+    SimulationRun threaded = yachtSimulation(session, kSession);
+    RunReportQueue queue([] {});
+    std::vector<RunSample> got;
+    auto collect = [&](std::size_t n) {
+        for (int wait = 0; got.size() < n && wait < 60000; ++wait) {
+            for (RunReport& r : queue.take())
+                if (r.sample) got.push_back(std::move(*r.sample));
+            if (got.size() < n) std::this_thread::sleep_for(1ms);
+        }
+        return got.size() == n;
+    };
+    RunController controller(queue.callbacks());
+    controller.start(threaded.step, threaded.totalSteps, /*paused=*/true);
+    for (int n = 0; n < kBefore; ++n) controller.step();
+    ASSERT_TRUE(collect(kBefore));
+    auto apply = threaded.applyControls;
+    controller.post([apply, changed] { apply(changed); });
+    for (int n = 0; n < kAfter; ++n) controller.step();
+    ASSERT_TRUE(collect(kBefore + kAfter));
+    controller.stop();
+
+    double worst = 0.0, effect = 0.0;
+    for (std::size_t n = 0; n < got.size(); ++n) {
+        ASSERT_EQ(got[n].values.size(), expected[n].values.size());
+        for (std::size_t k = 0; k < got[n].values.size(); ++k) {
+            worst = std::max(worst, std::abs(got[n].values[k].second - expected[n].values[k].second));
+            effect = std::max(effect, std::abs(got[n].values[k].second - withoutChange[n].values[k].second));
+        }
+        ASSERT_TRUE(got[n].pose.has_value());
+        const Attitude& a = got[n].pose->attitude;
+        EXPECT_EQ(radToDeg(a.heading_rad), value(got[n], "heading [deg]"));
+        EXPECT_EQ(radToDeg(a.heel_rad), value(got[n], "heel [deg]"));
+        EXPECT_EQ(radToDeg(got[n].pose->rudder_rad), value(got[n], "rudder [deg]"));
+    }
+    std::printf("worker thread, %d + %d steps: largest difference from direct stepping %.3e; "
+                "from the run without the change %.3e\n",
+                kBefore, kAfter, worst, effect);
+    EXPECT_EQ(worst, 0.0);
+    EXPECT_GT(effect, 1e-6);  // the change did reach the boat
 }

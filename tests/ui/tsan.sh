@@ -18,14 +18,18 @@ cmake --build "$build" -j"$jobs" \
 # libgomp is not instrumented: its thread hand-offs are invisible to TSan and every OpenMP loop
 # of the solver would be reported. One OpenMP thread leaves the worker thread and the GUI thread,
 # the ones under test. The suppressions are third-party noise only, each explained in the file.
+# detect_deadlocks=0: TSan's lock-order checker aborts (a CHECK in sanitizer_deadlock_detector.h)
+# when a thread holds more than 64 mutexes, as Mesa's GL context does; races are still detected.
 export OMP_NUM_THREADS=1
-export TSAN_OPTIONS="halt_on_error=1 second_deadlock_stack=1 suppressions=$src/tests/ui/tsan.supp"
+export TSAN_OPTIONS="halt_on_error=1 detect_deadlocks=0 suppressions=$src/tests/ui/tsan.supp"
 export QT_QPA_PLATFORM=xcb
 
-for t in test_ui_run test_ui_yacht_simulation; do
-  echo "== $t"
-  "$build/tests/ui/$t"
-done
+echo "== test_ui_run"
+"$build/tests/ui/test_ui_run"
+# Of the yacht run's tests only this one has a worker thread; the others step on the test's
+# own thread (and take minutes under TSan).
+echo "== test_ui_yacht_simulation"
+"$build/tests/ui/test_ui_yacht_simulation" --gtest_filter='YachtSimulation.OnTheWorkerThread*'
 echo "== test_ui_main_window (Xvfb)"
 "$src/tests/ui/run_under_xvfb.sh" "$build/tests/ui/test_ui_main_window"
 echo "tsan: all clean"

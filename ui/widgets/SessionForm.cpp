@@ -4,7 +4,9 @@
 #include <QGroupBox>
 #include <QHBoxLayout>
 #include <QLineEdit>
+#include <QMenu>
 #include <QScrollArea>
+#include <QToolButton>
 #include <QVBoxLayout>
 
 #include <algorithm>
@@ -75,6 +77,91 @@ Json parseValue(Json::value_t kind, const QString& text) {
 
 SessionForm::SessionForm(QWidget* parent) : QTabWidget(parent) {
     setUsesScrollButtons(true);
+    auto* sections = new QToolButton(this);
+    sections->setObjectName("sectionsButton");
+    sections->setText(tr("Sections"));
+    sections->setToolTip(tr("Add or remove the session's optional sections"));
+    sections->setPopupMode(QToolButton::InstantPopup);
+    sectionsMenu_ = new QMenu(sections);
+    sections->setMenu(sectionsMenu_);
+    sections->setEnabled(false);
+    setCornerWidget(sections, Qt::TopRightCorner);
+}
+
+void SessionForm::setOptionalSections(const Json& reference, std::vector<std::string> pointers) {
+    sectionReference_ = reference;
+    optionalSections_ = std::move(pointers);
+    sectionsMenu_->clear();
+    for (const std::string& pointer : optionalSections_) {
+        if (!reference.contains(Json::json_pointer(pointer))) continue;
+        QAction* action = sectionsMenu_->addAction(QString::fromStdString(pointer.substr(1)));
+        action->setObjectName(QString::fromStdString("section:" + pointer));
+        action->setCheckable(true);
+        connect(action, &QAction::triggered, this, [this, pointer](bool checked) {
+            if (checked)
+                addSection(pointer);
+            else
+                removeSection(pointer);
+        });
+    }
+    cornerWidget(Qt::TopRightCorner)->setEnabled(!sectionsMenu_->isEmpty());
+    updateSectionsMenu();
+}
+
+bool SessionForm::hasSection(const std::string& pointer) const {
+    return document_.contains(Json::json_pointer(pointer));
+}
+
+Json SessionForm::sectionDefaults(const std::string& pointer) const {
+    Json value = sectionReference_.at(Json::json_pointer(pointer));
+    for (const std::string& other : optionalSections_)
+        if (other.rfind(pointer + "/", 0) == 0) {
+            const Json::json_pointer child(other.substr(pointer.size()));
+            if (value.contains(child)) value[child.parent_pointer()].erase(child.back());
+        }
+    return value;
+}
+
+void SessionForm::insertInCanonicalOrder(const Json::json_pointer& pointer, const Json& value) {
+    const Json::json_pointer parent = pointer.parent_pointer();
+    if (!document_.contains(parent)) insertInCanonicalOrder(parent, sectionDefaults(parent.to_string()));
+    Json& target = document_[parent];
+    const Json& order = sectionReference_.at(parent);
+    const std::string key = pointer.back();
+    // Keys in the reference's order, then any the reference does not know, as they were.
+    Json rebuilt = Json::object();
+    for (auto it = order.begin(); it != order.end(); ++it) {
+        if (it.key() == key)
+            rebuilt[key] = value;
+        else if (target.contains(it.key()))
+            rebuilt[it.key()] = target[it.key()];
+    }
+    for (auto it = target.begin(); it != target.end(); ++it)
+        if (!rebuilt.contains(it.key())) rebuilt[it.key()] = *it;
+    target = std::move(rebuilt);
+}
+
+void SessionForm::addSection(const std::string& pointer) {
+    if (hasSection(pointer)) return;
+    insertInCanonicalOrder(Json::json_pointer(pointer), sectionDefaults(pointer));
+    setDocument(Json(document_));
+    showTab(QString::fromStdString(pointer.substr(1, pointer.find('/', 1) - 1)));
+    emit edited(QString::fromStdString(pointer));
+}
+
+void SessionForm::removeSection(const std::string& pointer) {
+    if (!hasSection(pointer)) return;
+    const Json::json_pointer p(pointer);
+    document_[p.parent_pointer()].erase(p.back());
+    setDocument(Json(document_));
+    emit edited(QString::fromStdString(pointer));
+}
+
+void SessionForm::updateSectionsMenu() {
+    for (QAction* action : sectionsMenu_->actions()) {
+        const std::string pointer = action->objectName().toStdString().substr(8);  // "section:"
+        action->setChecked(hasSection(pointer));
+    }
 }
 
 QString SessionForm::fieldLabel(const std::string& key) {
@@ -125,6 +212,7 @@ void SessionForm::setDocument(const Json& document) {
     generalForm->addRow(errorLabel_);
     insertTab(0, general, tr("general"));
     if (current >= 0 && current < count()) setCurrentIndex(current);
+    updateSectionsMenu();
 }
 
 void SessionForm::addFields(QFormLayout* form, const Json& node, const std::string& pointer) {
