@@ -29,7 +29,7 @@
 #include "app/SessionJson.hpp"
 #include "app/Version.hpp"
 #include "solver/core/Scales.hpp"
-#include "ui/scene/ResultDirectory.hpp"
+#include "app/results/ResultDirectory.hpp"
 #include "ui/scene/SessionScene.hpp"
 #include "ui/widgets/SessionForm.hpp"
 #include "ui/widgets/TankView.hpp"
@@ -300,6 +300,7 @@ bool MainWindow::openResults(const QString& dir, std::optional<int> step) {
         const std::filesystem::path path = dir.toStdString();
         TankScene& scene = view_->scene();
         scene.setData(readResultDirectory(path, step));
+        scene.setRig({});  // the results' hull stands at its own attitude
         const std::vector<int> steps = resultSteps(path);
         scene.setCaption(steps.empty() ? path.filename().string()
                                        : path.filename().string() + ", step " +
@@ -454,6 +455,7 @@ void MainWindow::updateScene() {
     } catch (const std::exception& e) {
         boat_.reset();
         view_->scene().setData({});
+        view_->scene().setRig({});
         view_->scene().setCaption(std::string("no hull: ") + e.what());
     }
     view_->refresh();
@@ -466,7 +468,7 @@ void MainWindow::showBoat(const BoatPose& pose) {
     BoatPose inTank = pose;
     inTank.attitude.origin.x() = 0.0;
     inTank.attitude.origin.y() = 0.0;
-    view_->scene().setData(boat_->place(inTank));
+    boat_->draw(view_->scene(), inTank);
     view_->refresh();
 }
 

@@ -29,7 +29,7 @@
 
 #include "AnalyticScene.hpp"
 #include "TestSessions.hpp"
-#include "ui/scene/ResultDirectory.hpp"
+#include "app/results/ResultDirectory.hpp"
 #include "ui/scene/SessionScene.hpp"
 #include "app/SessionFile.hpp"
 #include "ui/MainWindow.hpp"

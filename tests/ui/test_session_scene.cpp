@@ -250,10 +250,10 @@ TEST(SessionScene, AppendageAndSailActorsStandWhereTheSessionPutsThem) {
     Session upright = s;
     upright.hull.attitude = HullAttitude{0.0, 0.0, sinkage, 0.0};
     const SessionBoat boat(upright, kIaccSession);
-    const TankSceneData data = boat.place(boat.sessionPose());
-    ASSERT_TRUE(data.appendages && data.sails);
+    const RigMeshes rig = boat.rig(boat.sessionPose());
+    ASSERT_TRUE(rig.appendages && rig.sails);
     TankScene scene;
-    scene.setData(data);
+    boat.draw(scene, boat.sessionPose());
     vtkActor* appendages = scene.actor(SceneLayer::Appendages);
     vtkActor* sails = scene.actor(SceneLayer::Sails);
     ASSERT_TRUE(appendages->GetVisibility() && sails->GetVisibility());
@@ -272,7 +272,7 @@ TEST(SessionScene, AppendageAndSailActorsStandWhereTheSessionPutsThem) {
     EXPECT_NEAR(sailBounds[3], 0.0, 1e-12);
 
     const SessionBoat heeled(s, kIaccSession);
-    const TankSceneData heeledData = heeled.place(heeled.sessionPose());
+    const RigMeshes heeledRig = heeled.rig(heeled.sessionPose());
     const SurfaceMesh keelHeeled = foilPlanformMesh(keel, 0.0);
     const Attitude attitude = toAttitude(s.hull.attitude);
     const double heel = degToRad(s.hull.attitude.heel_deg);
@@ -283,14 +283,15 @@ TEST(SessionScene, AppendageAndSailActorsStandWhereTheSessionPutsThem) {
                 attitude.toGround(keel.position_m).z() - tip.z(), keel.span_m * std::cos(heel));
     EXPECT_GT(tip.y(), 0.9 * keel.span_m * std::sin(heel));
     EXPECT_NEAR(attitude.toGround(keel.position_m).z() - tip.z(), keel.span_m * std::cos(heel), 2e-3);
-    EXPECT_GT(lowestZ(*heeledData.appendages), bounds[4] + 0.05);  // heel lifts the bulb
+    EXPECT_GT(lowestZ(*heeledRig.appendages), bounds[4] + 0.05);  // heel lifts the bulb
 
     scene.setAppendagesAndSailsShown(false);
     EXPECT_FALSE(appendages->GetVisibility() || sails->GetVisibility());
     scene.setAppendagesAndSailsShown(true);
     EXPECT_TRUE(appendages->GetVisibility() && sails->GetVisibility());
     // A session without them draws neither, shown or not.
-    scene.setData(sessionSceneData(testsession::heeledWigley(), "wigley.json"));
+    const SessionBoat wigley(testsession::heeledWigley(), "wigley.json");
+    wigley.draw(scene, wigley.sessionPose());
     EXPECT_TRUE(appendages->GetVisibility());  // the Wigley test session has a rudder
     EXPECT_FALSE(sails->GetVisibility());
 }
@@ -301,7 +302,8 @@ TEST(SessionScene, TheAppendagesAreDrawnUnderTheHull) {
     Session s = loadSession(kIaccSession).session;
     s.hull.attitude = HullAttitude{};
     TankScene scene;
-    scene.setData(sessionSceneData(s, kIaccSession));
+    const SessionBoat boat(s, kIaccSession);
+    boat.draw(scene, boat.sessionPose());
     scene.setColouredField(SceneField::WaveHeight);
     scene.setColourRange(SceneField::WaveHeight, ColourRange{-0.05, 0.05});
     scene.setView(CameraView::Side);

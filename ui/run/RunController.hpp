@@ -12,7 +12,7 @@
 #include <optional>
 #include <vector>
 
-#include "ui/scene/SceneData.hpp"
+#include "ui/scene/BoatPose.hpp"
 
 namespace sailtank {
 

@@ -186,17 +186,27 @@ SessionBoat::SessionBoat(const Session& session, const std::filesystem::path& se
         pose_.trimTab_rad = degToRad(session.appendages.trim_tab->deflection_deg);
 }
 
-TankSceneData SessionBoat::place(const BoatPose& pose) const {
-    TankSceneData data;
-    data.hull = placedMesh(hull_, pose.attitude);
+RigMeshes SessionBoat::rig(const BoatPose& pose) const {
     const AppendageSpec& a = session_.appendages;
     SurfaceMesh appendages;
     if (a.keel) append(appendages, foilPlanformMesh(*a.keel, 0.0));
     if (a.bulb) append(appendages, bulbMesh(*a.bulb));
     if (a.rudder) append(appendages, foilPlanformMesh(*a.rudder, pose.rudder_rad));
     if (a.trim_tab) append(appendages, foilPlanformMesh(*a.trim_tab, pose.trimTab_rad));
-    if (!appendages.empty()) data.appendages = placedMesh(appendages, pose.attitude);
-    if (sails_) data.sails = placedMesh(*sails_, pose.attitude);
+    RigMeshes rig;
+    if (!appendages.empty()) rig.appendages = placedMesh(appendages, pose.attitude);
+    if (sails_) rig.sails = placedMesh(*sails_, pose.attitude);
+    return rig;
+}
+
+void SessionBoat::draw(TankScene& scene, const BoatPose& pose) const {
+    scene.setData(place(pose));
+    scene.setRig(rig(pose));
+}
+
+TankSceneData SessionBoat::place(const BoatPose& pose) const {
+    TankSceneData data;
+    data.hull = placedMesh(hull_, pose.attitude);
     data.freeSurface = flatFreeSurfaceMesh(xMid_ - 1.5 * length_, xMid_ + 1.5 * length_,
                                            -0.75 * length_, 0.75 * length_, 60, 30);
     return data;

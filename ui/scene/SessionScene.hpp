@@ -6,7 +6,8 @@
 
 #include "app/Session.hpp"
 #include "solver/geometry/HullSurface.hpp"
-#include "ui/scene/SceneData.hpp"
+#include "app/results/SceneData.hpp"
+#include "ui/scene/BoatPose.hpp"
 #include "ui/scene/TankScene.hpp"
 
 namespace sailtank {
@@ -48,9 +49,13 @@ public:
 
     // The session's own attitude, with its initial rudder and trim-tab angles.
     BoatPose sessionPose() const { return pose_; }
-    // Hull, appendages and sails at `pose`; the free surface (h = 0) stays centred on the hull's
-    // mid-length at z = 0 in ground x, y: the tank is drawn moving with the boat.
+    // The hull at `pose`; the free surface (h = 0) stays centred on the hull's mid-length at
+    // z = 0 in ground x, y: the tank is drawn moving with the boat.
     TankSceneData place(const BoatPose& pose) const;
+    // Appendages and sails at `pose`, with its rudder and trim-tab angles.
+    RigMeshes rig(const BoatPose& pose) const;
+    // Both into the scene.
+    void draw(TankScene& scene, const BoatPose& pose) const;
 
 private:
     Session session_;

@@ -25,7 +25,7 @@
 #include <vtkTextProperty.h>
 
 #include "ui/scene/ColourMaps.hpp"
-#include "ui/scene/SurfacePolyData.hpp"
+#include "app/results/SurfacePolyData.hpp"
 
 namespace sailtank {
 
@@ -288,10 +288,6 @@ void TankScene::setData(const TankSceneData& data) {
     load(p_->hull, data.hull);
     load(p_->freeSurface, data.freeSurface);
     load(p_->section, data.section);
-    load(p_->appendages, data.appendages);
-    load(p_->sails, data.sails);
-    for (SurfaceLayer* s : {&p_->appendages, &p_->sails})
-        s->actor->SetVisibility(s->data != nullptr && p_->rigShown);
 
     p_->hullContours.filter->SetInputData(p_->hull.data);
     p_->wavesPositive.filter->SetInputData(p_->freeSurface.data);
@@ -322,6 +318,17 @@ void TankScene::setData(const TankSceneData& data) {
         p_->glyphActor->SetVisibility(maxCross > 0.0);
     }
     updateColouring();
+    p_->renderer->ResetCameraClippingRange();
+}
+
+void TankScene::setRig(const RigMeshes& rig) {
+    for (auto [layer, mesh] : {std::pair{&p_->appendages, &rig.appendages},
+                               std::pair{&p_->sails, &rig.sails}}) {
+        layer->data = mesh->has_value() && !(*mesh)->empty() ? toPolyData(**mesh) : nullptr;
+        if (layer->data) layer->normals->SetInputData(layer->data);
+        layer->mapper->ScalarVisibilityOff();
+        layer->actor->SetVisibility(layer->data != nullptr && p_->rigShown);
+    }
     p_->renderer->ResetCameraClippingRange();
 }
 

@@ -8,7 +8,7 @@
 #include <optional>
 #include <string>
 
-#include "ui/scene/SceneData.hpp"
+#include "app/results/SceneData.hpp"
 
 class vtkActor;
 class vtkRenderer;
@@ -30,6 +30,14 @@ const char* cameraViewName(CameraView view);
 // The colour-bar title: quantity and units, e.g. "Cp [-]", "h [m]".
 std::string sceneFieldTitle(SceneField field);
 
+// The boat's appendages (keel fin, bulb, rudder, trim tab) and sails: geometry from the session
+// at the boat's pose, without fields, ground coordinates [m]. Kept apart from TankSceneData,
+// which carries what the flow solver computes.
+struct RigMeshes {
+    std::optional<SurfaceMesh> appendages;
+    std::optional<SurfaceMesh> sails;
+};
+
 // The surfaces of the scene, each one actor.
 enum class SceneLayer { Hull, FreeSurface, Section, Appendages, Sails };
 
@@ -47,6 +55,8 @@ public:
 
     // Replaces what is drawn; the camera stays where it is (call setView to frame the hull).
     void setData(const TankSceneData& data);
+    // Replaces the appendages and sails (setData leaves them); empty parts are not drawn.
+    void setRig(const RigMeshes& rig);
     void setColouredField(SceneField field);
     SceneField colouredField() const;
     // A fixed range keeps colours comparable between frames and runs; nullopt: from the data
