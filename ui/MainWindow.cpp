@@ -578,6 +578,8 @@ void MainWindow::takeRunReports() {
     if (following) {
         historySlider_->setValue(historySlider_->maximum());
         showHistoryStep(historySlider_->maximum());
+    } else {
+        showHistoryLabel(historySlider_->value());
     }
 }
 
@@ -614,14 +616,19 @@ std::optional<long> MainWindow::shownStep() const {
     return history_[static_cast<std::size_t>(historySlider_->value())].step;
 }
 
-void MainWindow::showHistoryStep(int index) {
-    if (index < 0 || static_cast<std::size_t>(index) >= history_.size()) return;
+void MainWindow::showHistoryLabel(int index) {
     const RunSample& sample = history_[static_cast<std::size_t>(index)];
-    const bool latest = index == historySlider_->maximum();
     historyLabel_->setText(tr("step %1 of %2, t = %3 s")
                                .arg(sample.step)
                                .arg(history_.back().step)
                                .arg(sample.time_s, 0, 'f', 2));
+}
+
+void MainWindow::showHistoryStep(int index) {
+    if (index < 0 || static_cast<std::size_t>(index) >= history_.size()) return;
+    const RunSample& sample = history_[static_cast<std::size_t>(index)];
+    const bool latest = index == historySlider_->maximum();
+    showHistoryLabel(index);
     // The cursor marks a step in the past; at the end of the history the curves speak for
     // themselves.
     plot_->setCursorTime(latest ? std::nullopt : std::optional<double>(sample.time_s));

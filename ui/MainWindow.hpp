@@ -91,7 +91,8 @@ private:
     void loadDocumentIntoUi();
     void updateScene();
     void showBoat(const BoatPose& pose);
-    void showHistoryStep(int index);
+    void showHistoryStep(int index);   // the view, plot cursor and label at a recorded step
+    void showHistoryLabel(int index);
     void clearHistory();
     void applyViewSpec();
     void updateLiveControls();

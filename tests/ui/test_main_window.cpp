@@ -414,6 +414,7 @@ private slots:
         QTRY_COMPARE(w.history().size(), std::size_t(200));
         QCOMPARE(slider->maximum(), 199);
         QCOMPARE(w.shownStep(), std::optional<long>(10));  // stayed where the user put it
+        QVERIFY2(label->text().contains("step 10 of 200"), qPrintable(label->text()));
         QVERIFY(std::abs(shownHullTop() - hullTopAt(10)) < 1e-9);
         // From the keyboard: End goes back to the latest step, Home to the first.
         slider->setFocus();
