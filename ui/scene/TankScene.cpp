@@ -189,8 +189,11 @@ struct TankScene::Pipeline {
         renderer->GradientBackgroundOn();
         for (SurfaceLayer* s : {&hull, &freeSurface, &section, &appendages, &sails})
             renderer->AddActor(s->actor);
-        // Planforms and sails are single sheets: lit alike from both sides.
-        sails.actor->GetProperty()->SetOpacity(0.85);
+        // Sails mostly ambient-lit: one seen at a grazing angle to the headlight is not drawn
+        // dark. Opaque: a translucent surface leaves alpha < 1 in the Qt widget's framebuffer,
+        // which Qt then composes as dark.
+        sails.actor->GetProperty()->SetAmbient(0.8);
+        sails.actor->GetProperty()->SetDiffuse(0.3);
         for (ContourLayer* c : {&hullContours, &wavesPositive, &wavesNegative})
             renderer->AddActor(c->actor);
 
@@ -441,11 +444,12 @@ void TankScene::setView(CameraView view) {
     double bounds[6];
     if (p_->hull.data) {
         p_->hull.data->GetBounds(bounds);
-        // The appendages belong to the hull's picture (keel and bulb reach well below it); the
-        // sails would make the hull small and are left out of the frame.
-        if (p_->appendages.actor->GetVisibility()) {
+        // The boat's picture: keel and bulb reach well below the hull, the sails far above it;
+        // framed without them, a view from above would put the camera inside the sails.
+        for (const SurfaceLayer* rig : {&p_->appendages, &p_->sails}) {
+            if (!rig->actor->GetVisibility()) continue;
             double a[6];
-            p_->appendages.data->GetBounds(a);
+            rig->data->GetBounds(a);
             for (int i = 0; i < 6; i += 2) {
                 bounds[i] = std::min(bounds[i], a[i]);
                 bounds[i + 1] = std::max(bounds[i + 1], a[i + 1]);

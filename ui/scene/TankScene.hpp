@@ -66,8 +66,8 @@ public:
     // Contour lines per sign between zero and the colour-range limit.
     void setContourLevels(int levelsPerSign);
     void setCaption(const std::string& text);  // top-left text, e.g. the run time
-    // Frames the hull and its appendages when shown (or everything when there is no hull) from
-    // the preset direction.
+    // Frames the hull with its appendages and sails when shown (or everything when there is no
+    // hull) from the preset direction.
     void setView(CameraView view);
     // Keel, bulb, rudder, trim tab and sails, when the data has them (shown by default).
     void setAppendagesAndSailsShown(bool shown);
