@@ -4,7 +4,10 @@
 #include <QLineEdit>
 #include <QMessageBox>
 #include <QDoubleSpinBox>
+#include <QAction>
+#include <QLabel>
 #include <QPushButton>
+#include <QSlider>
 #include <QSettings>
 #include <QSignalSpy>
 #include <QStandardPaths>
@@ -14,17 +17,20 @@
 #include <QVector3D>
 #include <QWheelEvent>
 
+#include <vtkActor.h>
 #include <vtkCamera.h>
 #include <vtkRenderer.h>
 
 #include <atomic>
 #include <cmath>
+#include <functional>
 #include <memory>
 #include <thread>
 
 #include "AnalyticScene.hpp"
 #include "TestSessions.hpp"
 #include "app/results/ResultDirectory.hpp"
+#include "ui/scene/SessionScene.hpp"
 #include "app/SessionFile.hpp"
 #include "ui/MainWindow.hpp"
 #include "ui/widgets/SessionForm.hpp"
@@ -275,6 +281,8 @@ private slots:
         auto gainSeen = std::make_shared<std::atomic<double>>(0.0);
         // Step 25 waits for the gate, so that Pause is pressed while the run is surely going.
         auto gate = std::make_shared<std::atomic<bool>>(false);
+        const std::unique_ptr<void, std::function<void(void*)>> openGate(
+            gate.get(), [gate](void*) { *gate = true; });
         w.setSimulationFactory([gainSeen, gate](const Session& s, const std::filesystem::path&) {
             SimulationRun run;
             auto k = std::make_shared<long>(0);
@@ -299,6 +307,7 @@ private slots:
         w.findChild<QPushButton*>("run")->click();
         QTRY_COMPARE(w.plot()->sampleCount(), 24);
         QCOMPARE(gainSeen->load(), 3.75);  // the live controls reached the worker at start
+        QCOMPARE(w.history().front().values[1].second, 3.75);  // before its first step
         w.findChild<QPushButton*>("pause")->click();
         *gate = true;
         QTRY_COMPARE(w.runState(), RunController::State::Paused);
@@ -339,6 +348,171 @@ private slots:
         *gate = true;
         QTRY_COMPARE(w.runState(), RunController::State::Stopped);
         QVERIFY(w.plot()->sampleCount() < 400);
+    }
+
+    // The history slider: the view follows the run at the slider's end; moved back it shows the
+    // boat at the recorded step's heel (and the plot a cursor at its time) and stays there while
+    // the run goes on.
+    void historySliderScrubsBackThroughTheRun() {
+        MainWindow w;
+        w.show();
+        QVERIFY(w.openSession(writeSession("history.json")));
+        auto gate = std::make_shared<std::atomic<bool>>(false);
+        // Open on the way out too: a failed check must not leave the worker waiting at it.
+        const std::unique_ptr<void, std::function<void(void*)>> openGate(
+            gate.get(), [gate](void*) { *gate = true; });
+        // Heel 15 + 10 sin(t) deg, 0.05 s a step; step 100 waits for the gate.
+        auto heelAt = [](long step) { return 15.0 + 10.0 * std::sin(0.05 * step); };
+        w.setSimulationFactory([gate, heelAt](const Session&, const std::filesystem::path&) {
+            SimulationRun run;
+            auto k = std::make_shared<long>(0);
+            run.step = [k, gate, heelAt](RunSample& sample) {
+                ++*k;
+                while (*k == 100 && !gate->load())
+                    std::this_thread::sleep_for(std::chrono::milliseconds(1));
+                sample.step = *k;
+                sample.time_s = 0.05 * *k;
+                sample.values = {{"heel [deg]", heelAt(*k)}};
+                BoatPose pose;
+                pose.attitude = Attitude::fromHeelTrimSinkage(degToRad(heelAt(*k)), 0.0, 0.0);
+                sample.pose = pose;
+                return *k < 200;
+            };
+            run.totalSteps = 200;
+            return run;
+        });
+        auto* slider = w.findChild<QSlider*>("historyStep");
+        auto* label = w.findChild<QLabel*>("historyLabel");
+        QVERIFY(slider && label);
+        QVERIFY(!slider->isEnabled());
+        vtkActor* hull = w.tankView()->scene().actor(SceneLayer::Hull);
+        const SessionBoat boat(w.session(), w.sessionFile().toStdString());
+        auto hullTopAt = [&](long step) {
+            BoatPose pose;
+            pose.attitude = Attitude::fromHeelTrimSinkage(degToRad(heelAt(step)), 0.0, 0.0);
+            const TankSceneData data = boat.place(pose);
+            double top = -1e300;
+            for (const Vec3& p : data.hull->points) top = std::max(top, p.z());
+            return top;
+        };
+        auto shownHullTop = [&] { return hull->GetBounds()[5]; };
+
+        w.findChild<QPushButton*>("run")->click();
+        QTRY_COMPARE(w.history().size(), std::size_t(99));
+        QTRY_COMPARE(w.shownStep(), std::optional<long>(99));  // following the run
+        QVERIFY(std::abs(shownHullTop() - hullTopAt(99)) < 1e-9);
+        slider->setValue(9);  // back to step 10 while the run waits at step 100
+        QCOMPARE(w.shownStep(), std::optional<long>(10));
+        QVERIFY2(label->text().contains("step 10 of 99"), qPrintable(label->text()));
+        QCOMPARE(w.plot()->cursorTime(), std::optional<double>(0.5));
+        qInfo("step 10: hull top z = %.6f m (heel %.3f deg: %.6f m); step 99: %.6f m",
+              shownHullTop(), heelAt(10), hullTopAt(10), hullTopAt(99));
+        QVERIFY(std::abs(shownHullTop() - hullTopAt(10)) < 1e-9);
+        QVERIFY(std::abs(hullTopAt(10) - hullTopAt(99)) > 0.01);  // the heel is seen to differ
+        *gate = true;
+        QTRY_COMPARE_WITH_TIMEOUT(w.runState(), RunController::State::Finished, 20000);
+        QTRY_COMPARE(w.history().size(), std::size_t(200));
+        QCOMPARE(slider->maximum(), 199);
+        QCOMPARE(w.shownStep(), std::optional<long>(10));  // stayed where the user put it
+        QVERIFY2(label->text().contains("step 10 of 200"), qPrintable(label->text()));
+        QVERIFY(std::abs(shownHullTop() - hullTopAt(10)) < 1e-9);
+        // From the keyboard: End goes back to the latest step, Home to the first.
+        slider->setFocus();
+        QTest::keyClick(slider, Qt::Key_End);
+        QCOMPARE(w.shownStep(), std::optional<long>(200));
+        QCOMPARE(w.plot()->cursorTime(), std::nullopt);
+        QVERIFY(std::abs(shownHullTop() - hullTopAt(200)) < 1e-9);
+        QTest::keyClick(slider, Qt::Key_Home);
+        QCOMPARE(w.shownStep(), std::optional<long>(1));
+    }
+
+    // The View menu's toggle hides and shows the appendages (the test session has a rudder).
+    void appendagesAndSailsCanBeHidden() {
+        MainWindow w;
+        w.show();
+        QVERIFY(w.openSession(writeSession("rig.json")));
+        vtkActor* appendages = w.tankView()->scene().actor(SceneLayer::Appendages);
+        QVERIFY(appendages->GetVisibility());
+        auto* toggle = w.findChild<QAction*>("showAppendagesAndSails");
+        QVERIFY(toggle && toggle->isChecked());
+        toggle->trigger();
+        QVERIFY(!appendages->GetVisibility());
+        // A new picture of the session (an edit of the hull) keeps them hidden.
+        retype(w.sessionForm()->editor("/hull/wigley/beam_m"), "0.42");
+        QVERIFY(w.isValid());
+        QVERIFY(!appendages->GetVisibility());
+        toggle->trigger();
+        QVERIFY(appendages->GetVisibility());
+    }
+
+    // Optional sections: the form's Sections menu adds one at its defaults (validated as any
+    // edit: a field with no default is marked until filled) and removes one; save and reload
+    // find the change, with the sections in the canonical order.
+    void optionalSectionsAreAddedAndRemoved() {
+        Session s = testsession::heeledWigley();
+        s.autopilot.reset();
+        saveSession(s, path("sections.json").toStdString());
+        MainWindow w;
+        w.show();
+        QVERIFY(w.openSession(path("sections.json")));
+        SessionForm* form = w.sessionForm();
+        auto* autopilot = form->findChild<QAction*>("section:/autopilot");
+        auto* sails = form->findChild<QAction*>("section:/sails");
+        auto* wind = form->findChild<QAction*>("section:/wind");
+        QVERIFY(autopilot && sails && wind);
+        QVERIFY(!autopilot->isChecked() && !sails->isChecked() && wind->isChecked());
+        QVERIFY(!w.findChild<QDoubleSpinBox*>("liveGp")->isEnabled());
+
+        autopilot->trigger();
+        QVERIFY(autopilot->isChecked());
+        QVERIFY(w.isValid());  // the defaults of an autopilot are a valid one (gains 0)
+        QVERIFY(w.isModified());
+        QVERIFY(w.session().autopilot.has_value());
+        QCOMPARE(w.session().autopilot->rudder_limit_deg, AutopilotSpec{}.rudder_limit_deg);
+        QVERIFY(w.findChild<QDoubleSpinBox*>("liveGp")->isEnabled());  // the live control is on
+        retype(form->editor("/autopilot/gp"), "2.25");
+        QCOMPARE(w.session().autopilot->gp, 2.25);
+
+        sails->trigger();
+        QVERIFY(!w.isValid());  // the main's area has no default
+        QLineEdit* area = form->editor("/sails/main/area_m2");
+        QVERIFY(area != nullptr);
+        QVERIFY(area->styleSheet().contains("background"));
+        qInfo("new sails section: %s", qPrintable(area->toolTip()));
+        retype(area, "0.9");
+        retype(form->editor("/sails/main/ce_height_m"), "1.2");
+        QVERIFY(w.isValid());
+        QCOMPARE(w.session().sails->main.area_m2, 0.9);
+
+        wind->trigger();
+        QVERIFY(!wind->isChecked());
+        QVERIFY(w.isValid());
+        QVERIFY(!w.session().wind.has_value());
+        QVERIFY(!w.findChild<QDoubleSpinBox*>("liveTrueWindAngle")->isEnabled());
+        // The tabs stand in the canonical order of the sections.
+        auto tab = [form](const char* name) {
+            for (int i = 0; i < form->count(); ++i)
+                if (form->tabText(i) == name) return i;
+            return -1;
+        };
+        QVERIFY(tab("appendages") < tab("sails") && tab("sails") < tab("autopilot") &&
+                tab("autopilot") < tab("procedure"));
+
+        QVERIFY(w.saveAs(path("sections-saved.json")));
+        MainWindow again;
+        QVERIFY(again.openSession(path("sections-saved.json")));
+        QVERIFY(again.session().autopilot.has_value());
+        QCOMPARE(again.session().autopilot->gp, 2.25);
+        QVERIFY(again.session().sails.has_value());
+        QCOMPARE(again.session().sails->main.area_m2, 0.9);
+        QCOMPARE(again.session().sails->main.ce_height_m, 1.2);
+        QVERIFY(!again.session().sails->jib.has_value());  // a sub-section is not added with it
+        QVERIFY(!again.session().wind.has_value());
+        QVERIFY(again.sessionForm()->findChild<QAction*>("section:/autopilot")->isChecked());
+        QVERIFY(!again.sessionForm()->findChild<QAction*>("section:/wind")->isChecked());
+        // What the form holds is what the writer writes: nothing out of order or left over.
+        QCOMPARE(QString::fromStdString(again.sessionForm()->document().dump()),
+                 QString::fromStdString(form->document().dump()));
     }
 
     void resultDirectoriesAreShownAndBadOnesReported() {
