@@ -1,6 +1,8 @@
 #pragma once
 // The command table of sailtank-cli. A new command is one function in its own file returning its
 // Command, and one line in CommandTable.cpp.
+#include <filesystem>
+#include <optional>
 #include <vector>
 
 #include "app/cli/CommandLine.hpp"
@@ -17,5 +19,8 @@ const Command& gridCommand();
 const Command& renderCommand();
 
 const std::vector<const Command*>& commandTable();
+// The OSMesa renderer sailtank-render next to this executable; nullopt when it is missing (a
+// build without the UI).
+std::optional<std::filesystem::path> rendererExecutable();
 
 }  // namespace sailtank::cli

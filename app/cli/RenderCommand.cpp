@@ -12,17 +12,25 @@
 #include "app/cli/Commands.hpp"
 
 namespace sailtank::cli {
-namespace {
 
-int forwardRender(const std::vector<std::string>& args, Streams& io) {
+std::optional<std::filesystem::path> rendererExecutable() {
     std::error_code ec;
     const std::filesystem::path self = std::filesystem::read_symlink("/proc/self/exe", ec);
     const std::filesystem::path renderer = self.parent_path() / "sailtank-render";
-    if (ec || access(renderer.c_str(), X_OK) != 0) {
-        io.err << "sailtank-cli render: the renderer " << renderer.string()
-               << " is missing (build with -DSAILTANK_BUILD_UI=ON to get sailtank-render)\n";
+    if (ec || access(renderer.c_str(), X_OK) != 0) return std::nullopt;
+    return renderer;
+}
+
+namespace {
+
+int forwardRender(const std::vector<std::string>& args, Streams& io) {
+    const auto found = rendererExecutable();
+    if (!found) {
+        io.err << "sailtank-cli render: the renderer sailtank-render next to sailtank-cli is missing "
+                  "(build with -DSAILTANK_BUILD_UI=ON to get sailtank-render)\n";
         return kExitBadInput;
     }
+    const std::filesystem::path renderer = *found;
     std::vector<std::string> argv = {renderer.string()};
     argv.insert(argv.end(), args.begin(), args.end());
     std::vector<char*> cargv;

@@ -2,6 +2,10 @@
 // solver/motion and the fast hull model (not CFD), or with --hull-forces cfd the CFD towing tank
 // (solver/tank); history.csv, summary.json, and on SIGINT (or --stop-after-steps) restart.json,
 // from which --resume continues bit for bit.
+#include <fcntl.h>
+#include <spawn.h>
+#include <sys/wait.h>
+
 #include <chrono>
 #include <cmath>
 #include <csignal>
@@ -21,6 +25,8 @@
 #include "solver/tank/TankStateFile.hpp"
 #include "app/cli/Commands.hpp"
 #include "app/cli/SessionArguments.hpp"
+
+extern char** environ;
 
 namespace sailtank::cli {
 namespace {
@@ -118,6 +124,30 @@ void writeWaveProfile(const std::filesystem::path& path, const TankState& state,
     if (!f) throw ComputationError("cannot write " + path.string());
 }
 
+// One frame of a --screenshot-every sequence: sailtank-render draws the snapshot folder (the wave
+// height) into frames/frame_NNNNNN.png; a failed frame is reported and the run goes on.
+void renderFrame(const std::filesystem::path& snapshot, const std::filesystem::path& frame, Streams& io) {
+    const auto renderer = rendererExecutable();
+    if (!renderer) {
+        io.err << "run: --screenshot-every: sailtank-render is missing (a build without the UI); no frame\n";
+        return;
+    }
+    std::vector<std::string> argv = {renderer->string(), snapshot.string(), "--out", frame.string(), "--field", "h",
+                                     "--width", "960", "--height", "600"};
+    std::vector<char*> cargv;
+    for (std::string& a : argv) cargv.push_back(a.data());
+    cargv.push_back(nullptr);
+    posix_spawn_file_actions_t actions;
+    posix_spawn_file_actions_init(&actions);
+    posix_spawn_file_actions_addopen(&actions, 1, "/dev/null", O_WRONLY, 0);
+    pid_t pid = 0;
+    const int spawned = posix_spawn(&pid, renderer->c_str(), &actions, nullptr, cargv.data(), environ);
+    posix_spawn_file_actions_destroy(&actions);
+    int status = 0;
+    if (spawned != 0 || waitpid(pid, &status, 0) < 0 || !WIFEXITED(status) || WEXITSTATUS(status) != 0)
+        io.err << "run: could not render " << frame.string() << " from " << snapshot.string() << "\n";
+}
+
 // The CFD towing tank: the hull towed at the session's attitude (issue 5).
 int runTank(const ParsedArguments& args, Streams& io, const InterruptFlag& interrupt) {
     const auto outText = args.text("--out");
@@ -149,7 +179,9 @@ int runTank(const ParsedArguments& args, Streams& io, const InterruptFlag& inter
     if (const auto n = args.integer("--steps", 1, 1000000000)) criterion.maxSteps = *n;
     if (const auto d = args.number("--duration")) criterion.maxTime = *d / model.scales.timeScale_s();
     const std::optional<int> stopAfter = args.integer("--stop-after-steps", 0, 1000000000);
-    const std::optional<int> snapshotEvery = args.integer("--snapshot-every", 1, 1000000000);
+    const std::optional<int> screenshotEvery = args.integer("--screenshot-every", 1, 1000000000);
+    std::optional<int> snapshotEvery = args.integer("--snapshot-every", 1, 1000000000);
+    if (screenshotEvery && !snapshotEvery) snapshotEvery = screenshotEvery;
 
     std::filesystem::create_directories(out);
     const std::filesystem::path historyPath = out / "history.csv";
@@ -191,6 +223,12 @@ int runTank(const ParsedArguments& args, Streams& io, const InterruptFlag& inter
             writeTankSnapshot(out / snapshotFolder(s.step), s, scales);
             snapshots.push_back({s.step, s.time * scales.timeScale_s()});
             writeSnapshotCollections(out, snapshots);
+            if (screenshotEvery && s.step % *screenshotEvery == 0) {
+                std::filesystem::create_directories(out / "frames");
+                char name[32];
+                std::snprintf(name, sizeof name, "frame_%06ld.png", s.step);
+                renderFrame(out / snapshotFolder(s.step), out / "frames" / name, io);
+            }
         };
     }
     cb.stopRequested = [&] { return interrupt.raised() || (stopAfter && state.step >= *stopAfter); };
@@ -381,7 +419,8 @@ const Command& runCommand() {
          {"--duration", "S", "stop at time S seconds"},
          {"--resume", "FILE", "continue from FILE, the restart.json of an interrupted run"},
          {"--stop-after-steps", "K", "stop at step K as SIGINT would (restart.json, exit 130)"},
-         {"--snapshot-every", "N", "cfd: ParaView snapshots DIR/step_NNNNNN/ every N steps (*.pvd)"}},
+         {"--snapshot-every", "N", "cfd: ParaView snapshots DIR/step_NNNNNN/ every N steps (*.pvd)"},
+         {"--screenshot-every", "N", "cfd: also DIR/frames/frame_NNNNNN.png every N steps (OSMesa)"}},
         "Runs free-running, forced-motion and towed procedures with SailingYacht. Without\n"
         "--steps or --duration it stops at the session's procedure duration_s, else at its\n"
         "numerics max_steps. The time step is numerics time_step_s, or the Courant number times\n"

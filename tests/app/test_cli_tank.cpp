@@ -140,6 +140,25 @@ TEST(CliTank, TowingRunWritesItsFiles) {
     EXPECT_NEAR(info["froude_number"].get<double>(), 0.316, 1e-9);
 }
 
+TEST(CliTank, ScreenshotEveryWritesNumberedFrames) {
+    const std::filesystem::path renderer = std::filesystem::path(SAILTANK_CLI).parent_path() / "sailtank-render";
+    if (!std::filesystem::exists(renderer)) GTEST_SKIP() << "no sailtank-render (a build without the UI)";
+    const auto dir = outDir("frames");
+    const auto session = smallWigleySession(dir);
+    const CliResult r = runCli("run '" + session.string() + "' --hull-forces cfd --steps 12 --screenshot-every 6 --out '" +
+                               (dir / "out").string() + "'");
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+    for (const char* frame : {"frame_000006.png", "frame_000012.png"}) {
+        const auto path = dir / "out" / "frames" / frame;
+        ASSERT_TRUE(std::filesystem::exists(path)) << path << "\n" << r.err;
+        const std::string png = slurp(path);
+        std::printf("%s: %zu bytes\n", frame, png.size());
+        EXPECT_EQ(png.substr(1, 3), "PNG");
+        EXPECT_GT(png.size(), 10000u);  // a drawn picture, not an empty one
+    }
+    EXPECT_FALSE(std::filesystem::exists(dir / "out" / "frames" / "frame_000003.png"));
+}
+
 TEST(CliTank, StoppedAndResumedRunMatchesTheUninterruptedOne) {
     const auto dir = outDir("resume");
     const auto session = smallWigleySession(dir);
