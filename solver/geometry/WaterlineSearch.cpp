@@ -4,6 +4,8 @@
 #include <algorithm>
 #include <cmath>
 #include <sstream>
+#include <string>
+#include <vector>
 #include <stdexcept>
 
 namespace sailtank {
@@ -258,20 +260,30 @@ Waterlines WaterlineSearch::search() const {
     w.starboard.front() = w.foreOnEndFace ? fore.faceCrossings->second : w.fore;
     w.port.back() = w.aftOnEndFace ? aft.faceCrossings->first : w.aft;
     w.starboard.back() = w.aftOnEndFace ? aft.faceCrossings->second : w.aft;
-    for (int i = 1; i + 1 < n; ++i) {
+    // The sections are independent: both cores share them. The first failing station (in
+    // station order, as a serial search would report it) is thrown after the loop.
+    std::vector<std::string> failure(static_cast<std::size_t>(n));
+#pragma omp parallel for schedule(dynamic) if (n > 32)
+    for (int i = 1; i < n - 1; ++i) {
         const double u = stationFraction(i, n, options_.endStationSpacing);
         const double xs = w.fore.xs + (w.aft.xs - w.fore.xs) * u;
-        const SectionWaterline s = sectionWaterline(xs);
-        if (s.anyWet && !s.anyDry)
-            throw std::runtime_error("waterline search: deck edge immersed " + at(xs));
-        if (!s.anyWet)
-            throw std::runtime_error("waterline search: the wetted surface is split, section " +
-                                     at(xs) + " between FP and AP is dry");
-        w.port[i] = s.port;
-        w.starboard[i] = s.stbd;
-        checkOnShell(s.port);
-        checkOnShell(s.stbd);
+        try {
+            const SectionWaterline s = sectionWaterline(xs);
+            if (s.anyWet && !s.anyDry)
+                throw std::runtime_error("waterline search: deck edge immersed " + at(xs));
+            if (!s.anyWet)
+                throw std::runtime_error("waterline search: the wetted surface is split, section " + at(xs) +
+                                         " between FP and AP is dry");
+            w.port[i] = s.port;
+            w.starboard[i] = s.stbd;
+            checkOnShell(s.port);
+            checkOnShell(s.stbd);
+        } catch (const std::exception& e) {
+            failure[std::size_t(i)] = e.what();
+        }
     }
+    for (const std::string& f : failure)
+        if (!f.empty()) throw std::runtime_error(f);
     return w;
 }
 
