@@ -54,6 +54,28 @@ Wrench HullHydrostaticRestoring::restoring(const RigidBodyState& s, const MassPr
     return forceAtPoint(buoyancy, r.centreOfBuoyancy, s.position);
 }
 
+RigidBodyState coupledStep(HullForces& hull, const MassProperties& mass, const RigidBodyState& body,
+                           const MotionConstraints& c, const CoupledLoads& loads, double dt, int subIterations) {
+    if (hull.evaluatesTrialStates()) {
+        const LoadFunction f = [&](const RigidBodyState& b) { return loads(b, hull.forces(b)); };
+        return step(mass, body, c, f, dt);
+    }
+    const HullLoad h0 = hull.forces(body);
+    HullLoad held = h0;
+    const LoadFunction f = [&](const RigidBodyState& b) { return loads(b, held); };
+    RigidBodyState trial = step(mass, body, c, f, dt);
+    for (int k = 1; k < subIterations; ++k) {
+        hull.advance(body, trial, dt);
+        const HullLoad h1 = hull.forces(trial);
+        held.total.force = 0.5 * (h0.total.force + h1.total.force);
+        held.total.moment = 0.5 * (h0.total.moment + h1.total.moment);
+        trial = step(mass, body, c, f, dt);
+    }
+    hull.advance(body, trial, dt);
+    hull.accept();
+    return trial;
+}
+
 void validate(const CanoeBody& h) {
     auto check = [](const char* field, double v, double lo, double hi) {
         if (!(v >= lo && v <= hi))

@@ -7,6 +7,7 @@
 //    coupled step holds them over the step (forces at n move the boat to n+1) and may sub-iterate
 //    by advancing the flow repeatedly from the same accepted flow to refined trial states.
 // The hull's added mass comes with the flow solver's pressure integral; the fast model has none.
+#include <functional>
 #include <memory>
 #include <string>
 
@@ -42,6 +43,20 @@ public:
                          double /*dt*/) {}
     virtual void accept() {}
 };
+
+// The applied loads on the body at a state with the hull's part given (the rest: appendages,
+// sails, gravity), for coupledStep.
+using CoupledLoads = std::function<Wrench(const RigidBodyState&, const HullLoad&)>;
+
+// One rigid-body step of dt from `body` with the hull forces of `hull` (paper Fig. 2). A fast
+// model is evaluated at every RK4 stage. A flow solver's forces at n are held over the step
+// (forces at n move the boat to n+1, whose motion moves the grid); with subIterations k > 1 the
+// step is repeated from n with the mean of the forces at n and at the latest trial n+1, the flow
+// advanced afresh from n to each trial, against the instability of explicit coupling when the
+// added mass is large against the body's mass. The flow of the returned state is accepted.
+RigidBodyState coupledStep(HullForces& hull, const MassProperties& mass, const RigidBodyState& body,
+                           const MotionConstraints& constraints, const CoupledLoads& loads, double dt,
+                           int subIterations = 1);
 
 // Buoyancy of the hull at the state's attitude: the restoring part of the fast model. The
 // geometric implementation integrates the hull surface (solver/geometry Hydrostatics).

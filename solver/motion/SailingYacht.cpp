@@ -74,27 +74,8 @@ YachtLoads SailingYacht::loads(const YachtState& s, const RigidBodyState& body,
 }
 
 RigidBodyState SailingYacht::moveBody(const YachtState& s, double dt) {
-    const MotionConstraints c = constraints(s);
-    if (hull_->evaluatesTrialStates()) {
-        const LoadFunction f = [&](const RigidBodyState& b) { return loads(s, b, hull_->forces(b)).total; };
-        return step(model_.mass, s.body, c, f, dt);
-    }
-    // Flow solver: its forces at n are held over the step; sub-iterations repeat the step from n
-    // with the mean of the forces at n and at the latest trial n+1.
-    const HullLoad h0 = hull_->forces(s.body);
-    HullLoad held = h0;
-    const LoadFunction f = [&](const RigidBodyState& b) { return loads(s, b, held).total; };
-    RigidBodyState trial = step(model_.mass, s.body, c, f, dt);
-    for (int k = 1; k < model_.coupling.subIterations; ++k) {
-        hull_->advance(s.body, trial, dt);
-        const HullLoad h1 = hull_->forces(trial);
-        held.total.force = 0.5 * (h0.total.force + h1.total.force);
-        held.total.moment = 0.5 * (h0.total.moment + h1.total.moment);
-        trial = step(model_.mass, s.body, c, f, dt);
-    }
-    hull_->advance(s.body, trial, dt);
-    hull_->accept();
-    return trial;
+    const CoupledLoads f = [&](const RigidBodyState& b, const HullLoad& h) { return loads(s, b, h).total; };
+    return coupledStep(*hull_, model_.mass, s.body, constraints(s), f, dt, model_.coupling.subIterations);
 }
 
 void SailingYacht::steer(YachtState& s, const RigidBodyState& before, double targetBefore,

@@ -265,12 +265,14 @@ RigidBodyMotion TowingTank::hullMotion(double time, double dt) const {
     return m;
 }
 
-TankState TowingTank::initialState() const {
+TankState TowingTank::initialState() const { return initialState(attitudeAt(0.0), hullMotion(0.0, model_.maxTimeStep)); }
+
+TankState TowingTank::initialState(const Attitude& attitude, const RigidBodyMotion& motion) const {
     TankState s;
-    s.attitude = attitudeAt(0.0);
+    s.attitude = attitude;
     const OOGrid og = generator_->generate(s.attitude, [](double, double) { return 0.0; });
     s.flow = makeFlowState(solver_->model(), og.grid, [](const Vec3&) { return Vec3(Vec3::Zero()); });
-    s.flow.bodies = {hullMotion(0.0, model_.maxTimeStep)};
+    s.flow.bodies = {motion};
     s.starboard = sheetOfSide(s.flow.grid, GridSide::jMin);
     s.port = sheetOfSide(s.flow.grid, GridSide::jMax);
     return s;
@@ -283,15 +285,21 @@ FreeSurfaceHeight TowingTank::surfaceHeight(const TankState& state) const {
     return [field, L](double x, double y) { return L * (*field)(x / L, y / L); };
 }
 
-void TowingTank::regenerateGrid(const TankState& state, double dt) {
-    generator_->generate(attitudeAt(state.time + dt), surfaceHeight(state), next_);
+void TowingTank::regenerateGrid(const TankState& state, double dt) { regenerateGrid(state, attitudeAt(state.time + dt)); }
+
+void TowingTank::regenerateGrid(const TankState& state, const Attitude& next) {
+    generator_->generate(next, surfaceHeight(state), next_);
 }
 
 void TowingTank::flowStep(TankState& state, double dt, TankStepReport& report) {
+    flowStep(state, dt, hullMotion(state.time + dt, dt), report);
+}
+
+void TowingTank::flowStep(TankState& state, double dt, const RigidBodyMotion& motion, TankStepReport& report) {
     const double fn = froudeNumber();
     state.flow.patchPressure[starboardPatch_] = surfacePressure(next_.grid, GridSide::jMin, fn);
     state.flow.patchPressure[portPatch_] = surfacePressure(next_.grid, GridSide::jMax, fn);
-    GridMotion next{next_.grid, {hullMotion(state.time + dt, dt)}};
+    GridMotion next{next_.grid, {motion}};
     const StepReport r = solver_->step(state.flow, dt, next);
     report.timeStep = r.timeStep;
     report.maxCourant = r.maxCourant;
@@ -405,12 +413,26 @@ TankStepReport TowingTank::step(TankState& state, double dt) {
         dt = limit.timeStep;
         report.timeStepLimit = limit.reason;
     }
+    advance(state, dt, attitudeAt(state.time + dt), hullMotion(state.time + dt, dt), report);
+    state.attitude = attitudeAt(state.flow.time);
+    return report;
+}
+
+TankStepReport TowingTank::stepTo(TankState& state, double dt, const Attitude& next, const RigidBodyMotion& motion) {
+    if (!(dt > 0.0)) throw std::invalid_argument("TowingTank::stepTo: the time step must be > 0, got " + std::to_string(dt));
+    TankStepReport report;
+    advance(state, dt, next, motion, report);
+    return report;
+}
+
+void TowingTank::advance(TankState& state, double dt, const Attitude& nextAttitude, const RigidBodyMotion& motion,
+                         TankStepReport& report) {
     auto t0 = Clock::now();
-    regenerateGrid(state, dt);
+    regenerateGrid(state, nextAttitude);
     report.seconds.regenerateGrid = secondsSince(t0);
     t0 = Clock::now();
     updateEddyViscosity(state);
-    flowStep(state, dt, report);
+    flowStep(state, dt, motion, report);
     report.seconds.flowStep = secondsSince(t0);
     t0 = Clock::now();
     updateFreeSurface(state, dt);
@@ -418,13 +440,12 @@ TankStepReport TowingTank::step(TankState& state, double dt) {
     t0 = Clock::now();
     report.forces = computeForces(state);
     report.seconds.computeForces = secondsSince(t0);
-    state.attitude = attitudeAt(state.flow.time);
+    state.attitude = nextAttitude;
     state.time = state.flow.time;
     state.step = state.flow.step;
     for (const Vec3& u : state.flow.velocity) report.maxVelocity = std::max(report.maxVelocity, u.norm());
     for (const FreeSurfaceSheet* s : {&state.starboard, &state.port})
         for (double h : s->h) report.maxSurfaceHeight = std::max(report.maxSurfaceHeight, std::abs(h));
-    return report;
 }
 
 }  // namespace sailtank

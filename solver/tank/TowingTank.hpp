@@ -14,7 +14,8 @@
 //                       zone next to the outer boundary
 //   computeForces()     Eqs. 14-15 from the hull faces' P and wall shear
 // (before flowStep the eddy viscosity of the turbulence model, Eq. 11, from the current flow)
-//   [motion]            here a fixed or prescribed attitude; the 6-DOF coupling comes later.
+//   [motion]            a fixed or prescribed attitude (step()), or the attitude and motion at
+//                       t + dt that a rigid body gives (stepTo(), CfdHullForces).
 // Non-dimensional inside (L, U: x / L, u / U, t U / L); SI at the boundary through Scales.hpp.
 #include <array>
 #include <functional>
@@ -140,12 +141,18 @@ public:
 
     // The tank at t = 0: flat surface, water at rest.
     TankState initialState() const;
+    // The same with the hull at `attitude` moving as `motion` (a rigid body drives the hull).
+    TankState initialState(const Attitude& attitude, const RigidBodyMotion& motion) const;
     // The flow solver's stable step, the free surface's (Eq. 9 transport at the scheme's Courant
     // number) and maxTimeStep, whichever is smallest.
     double stableTimeStep(const TankState& state) const;
     TankTimeStepLimit timeStepLimit(const TankState& state) const;
     // One time step (dt <= 0: stableTimeStep).
     TankStepReport step(TankState& state, double dt = 0.0);
+    // One time step of dt > 0 to the hull's attitude `next` [m] and its motion (Eq. 4, non-
+    // dimensional) at t + dt given from outside instead of the model's towed attitude: the
+    // rigid body's trial state of the coupled step (paper Fig. 2).
+    TankStepReport stepTo(TankState& state, double dt, const Attitude& next, const RigidBodyMotion& motion);
 
     // The phases of step(), in order.
     void regenerateGrid(const TankState& state, double dt);
@@ -158,6 +165,11 @@ public:
     FreeSurfaceHeight surfaceHeight(const TankState& state) const;
 
 private:
+    // The phases of a step to a given attitude and motion at t + dt.
+    void advance(TankState& state, double dt, const Attitude& next, const RigidBodyMotion& motion,
+                 TankStepReport& report);
+    void regenerateGrid(const TankState& state, const Attitude& next);
+    void flowStep(TankState& state, double dt, const RigidBodyMotion& motion, TankStepReport& report);
     Attitude attitudeAt(double time) const;
     double towedDistance(double time) const;  // / L
     RigidBodyMotion hullMotion(double time, double dt) const;

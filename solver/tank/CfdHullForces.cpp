@@ -1,0 +1,130 @@
+#include "solver/tank/CfdHullForces.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+namespace sailtank {
+
+namespace {
+
+// The tank with the hull placed by the body: no carriage, no prescribed attitude, the moments
+// about the body's CG.
+TankModel bodyDrivenModel(TankModel m, const MassProperties& mass, const RigidBodyState& initial) {
+    if (!(mass.mass_kg > 0.0)) throw std::invalid_argument("CfdHullForces: mass.mass_kg must be > 0");
+    m.towSpeed = 0.0;
+    m.prescribedAttitude = nullptr;
+    m.attitude = initial.attitude(mass);
+    m.centreOfGravity = mass.centreOfGravity;
+    return m;
+}
+
+HydrostaticsOptions waterOf(const TankModel& m) {
+    HydrostaticsOptions o;
+    o.waterDensity = m.scales.constants.water_density;
+    return o;
+}
+
+}  // namespace
+
+RigidBodyMotion flowHullMotion(const RigidBodyState& from, const RigidBodyState& to, double dt_s,
+                               const ReferenceScales& scales) {
+    const double L = scales.length_m, U = scales.speed_mps;
+    RigidBodyMotion m;
+    m.centreOfGravity = to.position / L;
+    m.velocity = to.velocity / U;
+    m.angularVelocity = to.angularVelocityGround() * (L / U);
+    if (dt_s > 0.0) {
+        m.acceleration = (to.velocity - from.velocity) / dt_s * (L / (U * U));
+        m.angularAcceleration =
+            (to.angularVelocityGround() - from.angularVelocityGround()) / dt_s * (L * L / (U * U));
+    }
+    return m;
+}
+
+RigidBodyState interpolateBodyState(const RigidBodyState& from, const RigidBodyState& to, double s) {
+    RigidBodyState r;
+    r.time_s = from.time_s + s * (to.time_s - from.time_s);
+    r.position = from.position + s * (to.position - from.position);
+    r.orientation = from.orientation.slerp(s, to.orientation);
+    r.velocity = from.velocity + s * (to.velocity - from.velocity);
+    r.angularVelocity = from.angularVelocity + s * (to.angularVelocity - from.angularVelocity);
+    return r;
+}
+
+CfdHullForces::CfdHullForces(TankModel model, MassProperties mass, const RigidBodyState& initial)
+    : mass_(mass),
+      tank_(bodyDrivenModel(std::move(model), mass, initial)),
+      restoring_(tank_.model().hull, waterOf(tank_.model()), tank_.model().scales.constants.gravity) {
+    const RigidBodyMotion motion = flowHullMotion(initial, initial, 0.0, tank_.model().scales);
+    accepted_.flow = tank_.initialState(initial.attitude(mass_), motion);
+    accepted_.time_s = initial.time_s;
+    accepted_.load = hullLoad(tank_.computeForces(accepted_.flow), initial);
+}
+
+std::string CfdHullForces::name() const { return "CFD (finite-volume free-surface RANS/LES, paper Eqs. 1-16)"; }
+
+HullLoad CfdHullForces::hullLoad(const TankForces& f, const RigidBodyState& state) const {
+    HullLoad h;
+    h.total = Wrench{f.force_n, f.moment_nm};
+    // The split the history reports: buoyancy in the flat surface at this attitude, the rest
+    // (waves, dynamic pressure with the added mass, friction) hydrodynamic.
+    h.hydrostatic = restoring_.restoring(state, mass_);
+    h.hydrodynamic = Wrench{h.total.force - h.hydrostatic.force, h.total.moment - h.hydrostatic.moment};
+    const Vec3 vh(state.velocity.x(), state.velocity.y(), 0.0);
+    const double u = vh.norm();
+    if (u > 1e-9) {
+        const Vec3 track = vh / u, side = Vec3::UnitZ().cross(track);
+        const Vec3 viscous = f.loads.viscousForce * tank_.model().scales.forceScale_n();
+        h.frictionalResistance_n = -viscous.dot(track);
+        h.residuaryResistance_n = -(h.hydrodynamic.force - viscous).dot(track);
+        h.sideForce_n = h.hydrodynamic.force.dot(side);
+        h.leeway_rad = std::remainder(eulerAngles(state.orientation).z() - std::atan2(vh.y(), vh.x()), 2.0 * kPi);
+    }
+    return h;
+}
+
+HullLoad CfdHullForces::forces(const RigidBodyState& state) {
+    auto at = [&](const Evaluated& e) {
+        return std::abs(e.time_s - state.time_s) <= 1e-9 * std::max(1.0, std::abs(state.time_s));
+    };
+    if (trial_ && at(*trial_)) return trial_->load;
+    if (at(accepted_)) return accepted_.load;
+    throw std::logic_error("CfdHullForces::forces: the flow is at t = " + std::to_string(accepted_.time_s) +
+                           " s (accepted)" + (trial_ ? " and " + std::to_string(trial_->time_s) + " s (trial)" : "") +
+                           ", not at the state's t = " + std::to_string(state.time_s) + " s");
+}
+
+void CfdHullForces::advance(const RigidBodyState& from, const RigidBodyState& trial, double dt) {
+    if (!(dt > 0.0)) throw std::invalid_argument("CfdHullForces::advance: dt must be > 0, got " + std::to_string(dt));
+    const ReferenceScales& scales = tank_.model().scales;
+    Evaluated next{accepted_.flow, trial.time_s, {}};
+    // The rigid body's step may exceed the flow's stable step: the flow sub-steps along the
+    // interpolated body motion (the loads hold over the whole rigid-body step anyway).
+    const double step = dt / scales.timeScale_s();
+    const int n = std::max(1, int(std::ceil(step / tank_.stableTimeStep(next.flow) - 1e-9)));
+    RigidBodyState previous = from;
+    for (int m = 1; m <= n; ++m) {
+        const RigidBodyState s = m == n ? trial : interpolateBodyState(from, trial, double(m) / n);
+        lastReport_ = tank_.stepTo(next.flow, step / n, s.attitude(mass_), flowHullMotion(previous, s, dt / n, scales));
+        previous = s;
+    }
+    lastFlowSteps_ = n;
+    next.load = hullLoad(lastReport_.forces, trial);
+    trial_ = std::move(next);
+}
+
+void CfdHullForces::accept() {
+    if (!trial_) throw std::logic_error("CfdHullForces::accept: no trial flow (advance() first)");
+    accepted_ = std::move(*trial_);
+    trial_.reset();
+}
+
+void CfdHullForces::resume(TankState flow, const RigidBodyState& body) {
+    accepted_.load = hullLoad(tank_.computeForces(flow), body);
+    accepted_.flow = std::move(flow);
+    accepted_.time_s = body.time_s;
+    trial_.reset();
+}
+
+}  // namespace sailtank

@@ -1,0 +1,70 @@
+#pragma once
+// The hull forces of the CFD towing tank with the hull driven by the rigid body (paper Fig. 2):
+// the flow of TowingTank stepped from the accepted state n to the rigid body's trial state n+1
+// (its attitude moves the O-O grid, its velocity and acceleration move the no-slip wall, Eqs.
+// 4-8), the loads of Eqs. 14-15 of the new flow returned in SI, ground frame, about the CG; the
+// hull's weight is left to the rigid body. A flow solver's forces belong to its current flow,
+// so forces() answers at the accepted or the latest trial state only.
+#include <optional>
+#include <string>
+
+#include "solver/motion/HullForces.hpp"
+#include "solver/tank/TowingTank.hpp"
+
+namespace sailtank {
+
+// The rigid body's motion over a step from `from` to `to` (dt_s seconds) as the flow solver's
+// hull motion at `to` (Eq. 4), non-dimensional on L and U: the CG x / L, v / U, omega L / U in
+// the ground frame, and the accelerations of the step, (v_to - v_from) / dt. The one conversion
+// between solver/motion and the flow; the attitude is RigidBodyState::attitude.
+RigidBodyMotion flowHullMotion(const RigidBodyState& from, const RigidBodyState& to, double dt_s,
+                               const ReferenceScales& scales);
+
+// The body state a fraction s in [0, 1] of the way from `from` to `to`: positions, velocities
+// and time linear, orientation by slerp (the flow's sub-steps inside one rigid-body step).
+RigidBodyState interpolateBodyState(const RigidBodyState& from, const RigidBodyState& to, double s);
+
+class CfdHullForces final : public HullForces {
+public:
+    // The tank's hull, scales, grid, numerics and free surface; its attitude, towing and
+    // moment reference are replaced by the body's: the hull starts at `initial`, the water at
+    // rest. Throws std::invalid_argument naming the field for an unusable model.
+    CfdHullForces(TankModel model, MassProperties mass, const RigidBodyState& initial);
+
+    std::string name() const override;
+    bool evaluatesTrialStates() const override { return false; }
+    // The loads of the flow at `state`: the accepted flow, or the trial flow of the last
+    // advance(). Throws std::logic_error at any other time.
+    HullLoad forces(const RigidBodyState& state) override;
+    // The accepted flow copied and stepped to `trial` over dt [s], in as many flow steps as the
+    // flow's stable time step needs, the body moving along interpolateBodyState between them.
+    void advance(const RigidBodyState& from, const RigidBodyState& trial, double dt) override;
+    void accept() override;
+
+    const TowingTank& tank() const { return tank_; }
+    // The accepted flow: with the rigid body's state, everything a run needs to resume.
+    const TankState& flow() const { return accepted_.flow; }
+    // Continue from a flow written by an interrupted run, accepted at body state `body`.
+    void resume(TankState flow, const RigidBodyState& body);
+    // The last flow step of the last advance() and how many it took.
+    const TankStepReport& lastFlowStep() const { return lastReport_; }
+    int flowStepsOfLastAdvance() const { return lastFlowSteps_; }
+
+private:
+    struct Evaluated {
+        TankState flow;
+        double time_s = 0.0;  // the body's time this flow belongs to
+        HullLoad load;
+    };
+    HullLoad hullLoad(const TankForces& forces, const RigidBodyState& state) const;
+
+    MassProperties mass_;
+    TowingTank tank_;
+    HullHydrostaticRestoring restoring_;
+    Evaluated accepted_;
+    std::optional<Evaluated> trial_;
+    TankStepReport lastReport_;
+    int lastFlowSteps_ = 0;
+};
+
+}  // namespace sailtank
