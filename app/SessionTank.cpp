@@ -25,20 +25,13 @@ turbulence::TurbulenceModel tankTurbulenceModel(TurbulenceModel m) {
 
 }  // namespace
 
-TankModel sessionTankModel(const Session& s, const std::filesystem::path& file) {
+TankModel sessionFlowModel(const Session& s, const std::filesystem::path& file) {
     const std::string f = file.string();
-    if (s.procedure.type != ProcedureType::Towing)
-        throw SessionError(f, "/procedure/type",
-                           "\"towing\" for the CFD towing tank (--hull-forces cfd runs a hull towed at a "
-                           "fixed attitude; use --hull-forces fast for the other procedures)");
-    for (int d = 0; d < kDofCount; ++d)
-        if (s.procedure.dofs[d].mode != DofBinding::Fixed)
-            throw SessionError(f, "/procedure/dofs", "every DOF fixed for the CFD towing tank");
     TankModel m;
     m.hull = sessionHullSurface(s, file);
     m.scales = sessionScales(s);
     if (!(m.scales.speed_mps > 0.0))
-        throw SessionError(f, "/procedure/speed", "a towing speed above 0 for the CFD towing tank");
+        throw SessionError(f, "/procedure/speed", "a speed above 0 for the CFD tank (its reference speed U)");
     // The simulation's Reynolds number (paper: 1e5-1e6) through the viscosity; the real water's
     // viscosity stays in sessionFrictionScaling for the full-size friction (Eq. 16).
     m.scales.constants.kinematic_viscosity = m.scales.speed_mps * m.scales.length_m / s.numerics.reynolds_number;
@@ -49,14 +42,31 @@ TankModel sessionTankModel(const Session& s, const std::filesystem::path& file) 
     m.grid.nj = grid.nj;
     m.grid.nk = grid.nk;
     m.grid.firstCellHeight = firstCellHeightForYPlus(1.0, s.numerics.reynolds_number);
-    m.attitude = toAttitude(s.hull.attitude);
-    m.centreOfGravity = s.mass.cg_m;
-    const double T = m.scales.timeScale_s();
-    m.startupTime = s.procedure.speed_ramp_time_s / T;
     if (s.numerics.time_step.kind == TimeStepSpec::Kind::Cfl)
         m.scheme.courantNumber = s.numerics.time_step.value;
     m.turbulence.model = tankTurbulenceModel(s.numerics.turbulence_model);
     return m;
+}
+
+TankModel sessionTankModel(const Session& s, const std::filesystem::path& file) {
+    const std::string f = file.string();
+    if (s.procedure.type != ProcedureType::Towing)
+        throw SessionError(f, "/procedure/type",
+                           "\"towing\" for the CFD towing tank (--hull-forces cfd runs a hull towed at a "
+                           "fixed attitude; the other procedures run the coupled boat with CfdHullForces)");
+    for (int d = 0; d < kDofCount; ++d)
+        if (s.procedure.dofs[d].mode != DofBinding::Fixed)
+            throw SessionError(f, "/procedure/dofs", "every DOF fixed for the CFD towing tank");
+    TankModel m = sessionFlowModel(s, file);
+    m.attitude = toAttitude(s.hull.attitude);
+    m.centreOfGravity = s.mass.cg_m;
+    m.startupTime = s.procedure.speed_ramp_time_s / m.scales.timeScale_s();
+    return m;
+}
+
+std::shared_ptr<CfdHullForces> sessionCfdHullForces(const Session& s, const std::filesystem::path& file,
+                                                    const RigidBodyState& initial) {
+    return std::make_shared<CfdHullForces>(sessionFlowModel(s, file), sessionMass(s), initial);
 }
 
 TowingRunCriterion sessionTowingCriterion(const Session& s, const TankModel& m) {

@@ -1,6 +1,7 @@
 // sailtank-cli run SESSION --out DIR: the session's procedure with the coupled boat of
-// solver/motion and the fast hull model (not CFD), or with --hull-forces cfd the CFD towing tank
-// (solver/tank); history.csv, summary.json, and on SIGINT (or --stop-after-steps) restart.json,
+// solver/motion and the fast hull model (not CFD); with --hull-forces cfd a towing procedure runs
+// the CFD towing tank (solver/tank), any other the coupled boat with the CFD hull forces
+// (CfdHullForces); history.csv, summary.json, and on SIGINT (or --stop-after-steps) restart.json,
 // from which --resume continues bit for bit.
 #include <chrono>
 #include <cmath>
@@ -118,12 +119,11 @@ void writeWaveProfile(const std::filesystem::path& path, const TankState& state,
 }
 
 // The CFD towing tank: the hull towed at the session's attitude (issue 5).
-int runTank(const ParsedArguments& args, Streams& io, const InterruptFlag& interrupt) {
+int runTank(const ParsedArguments& args, Streams& io, const InterruptFlag& interrupt, const Session& session) {
     const auto outText = args.text("--out");
     if (!outText) throw UsageError("run: --out DIR is required");
     const std::filesystem::path out(*outText);
     const std::filesystem::path file = args.positional(0);
-    const Session session = loadSessionArgument(args, io).session;
     const TankModel model = sessionTankModel(session, file);
     TowingRunCriterion criterion = sessionTowingCriterion(session, model);
     TowingTank tank(model);
@@ -260,9 +260,11 @@ int runTank(const ParsedArguments& args, Streams& io, const InterruptFlag& inter
 int runRun(const ParsedArguments& args, Streams& io) {
     const InterruptFlag interrupt;
     const std::string source = args.text("--hull-forces").value_or("fast");
-    if (source == "cfd") return runTank(args, io, interrupt);
-    if (source != "fast")
+    if (source != "fast" && source != "cfd")
         throw UsageError("run: --hull-forces: expected fast or cfd, got '" + source + "'");
+    const bool cfd = source == "cfd";
+    const Session session = loadSessionArgument(args, io).session;
+    if (cfd && session.procedure.type == ProcedureType::Towing) return runTank(args, io, interrupt, session);
     const auto outText = args.text("--out");
     if (!outText) throw UsageError("run: --out DIR is required");
     if (args.flag("--steps") && args.flag("--duration"))
@@ -270,12 +272,16 @@ int runRun(const ParsedArguments& args, Streams& io) {
     const std::filesystem::path out(*outText);
     const std::filesystem::path file = args.positional(0);
 
-    const Session session = loadSessionArgument(args, io).session;
     YachtModel model = sessionYachtModel(session, file);
-    std::vector<std::string> warnings;
-    SailingYacht yacht(std::move(model), sessionFastHullModel(session, file, warnings));
-    for (const std::string& w : warnings) io.err << w << "\n";
     YachtState state = initialYachtState(session);
+    std::vector<std::string> warnings;
+    // The CFD flow starts from the water at rest around the initial state (a resumed run
+    // replaces it with the interrupted run's flow below).
+    std::shared_ptr<CfdHullForces> cfdHull = cfd ? sessionCfdHullForces(session, file, state.body) : nullptr;
+    std::shared_ptr<HullForces> hullForces = cfdHull;
+    if (!cfd) hullForces = sessionFastHullModel(session, file, warnings);
+    SailingYacht yacht(std::move(model), hullForces);
+    for (const std::string& w : warnings) io.err << w << "\n";
     double dt = sessionTimeStep(session);
     const auto resume = args.text("--resume");
     std::optional<long> resumedLastStep;
@@ -294,7 +300,24 @@ int runRun(const ParsedArguments& args, Streams& io) {
         if (section.contains("last_step") && section["last_step"].is_number_integer())
             resumedLastStep = section["last_step"].get<long>();
         dt = restartTimeStep(*restart.session.restart, *resume);
+        if (cfdHull) {
+            if (!section.contains("tank_state") || !section["tank_state"].is_string())
+                throw SessionError(*resume, "/restart/tank_state", "the CFD flow state of an interrupted CFD run");
+            const std::filesystem::path stateFile =
+                std::filesystem::path(*resume).parent_path() / section["tank_state"].get<std::string>();
+            const TankModel& tank = cfdHull->tank().model();
+            try {
+                cfdHull->resume(readTankState(stateFile, tank.grid.ni, tank.grid.nj, tank.grid.nk), state.body);
+            } catch (const std::runtime_error& e) {
+                throw SessionError(*resume, "/restart/tank_state", std::string("a readable tank state: ") + e.what());
+            }
+        }
     }
+    if (cfdHull)
+        io.err << "run: coupled boat with CFD hull forces, Fn " << cfdHull->tank().froudeNumber() << ", Re "
+               << cfdHull->tank().model().scales.reynoldsNumber() << ", " << cfdHull->tank().model().grid.ni << " x "
+               << cfdHull->tank().model().grid.nj << " x " << cfdHull->tank().model().grid.nk << " cells, dt " << dt
+               << " s\n";
 
     // Where to stop: --steps (a total, counted from the start of the run), --duration, the
     // session's duration, or its max_steps.
@@ -344,10 +367,15 @@ int runRun(const ParsedArguments& args, Streams& io) {
         Session restart = session;
         restart.restart = restartSection(state, dt);
         (*restart.restart)["last_step"] = lastStep;
+        if (cfdHull) {
+            writeTankState(out / "restart_tank.bin", cfdHull->flow());
+            (*restart.restart)["hull_forces"] = "cfd";
+            (*restart.restart)["tank_state"] = "restart_tank.bin";
+        }
         saveSession(restart, out / "restart.json");
         io.err << "run: interrupted at step " << state.stepCount << " (t = " << state.body.time_s
-               << " s); resume with: sailtank-cli run " << file.string() << " --out "
-               << out.string() << " --resume " << (out / "restart.json").string() << "\n";
+               << " s); resume with: sailtank-cli run " << file.string() << (cfd ? " --hull-forces cfd" : "")
+               << " --out " << out.string() << " --resume " << (out / "restart.json").string() << "\n";
         return kExitInterrupted;
     }
     io.out << "run: " << state.stepCount << " steps to t = " << last.time_s << " s in " << wall
@@ -363,7 +391,7 @@ int runRun(const ParsedArguments& args, Streams& io) {
 const Command& runCommand() {
     static const Command command{
         "run",
-        "run the session's procedure: the coupled boat (fast hull model) or the CFD towing tank",
+        "run the session's procedure: the coupled boat (fast or CFD hull forces) or the CFD towing tank",
         {"SESSION"},
         {{"--out", "DIR", "write DIR/history.csv, DIR/summary.json (and DIR/restart.json)"},
          {"--hull-forces", "SOURCE", "fast (DSYHS + ITTC-57 + hydrostatics; default) or cfd"},
@@ -377,7 +405,10 @@ const Command& runCommand() {
         "numerics max_steps. The time step is numerics time_step_s, or the Courant number times\n"
         "L / ni over U. Progress on stderr at most once a second. SIGINT stops after the current\n"
         "step: DIR/restart.json is the session with its restart section filled, exit code 130.\n"
-        "--hull-forces cfd runs the CFD towing tank (a towing procedure, every DOF fixed):\n"
+        "--hull-forces cfd runs the other procedures with SailingYacht and the CFD hull forces\n"
+        "(the flow of the towing tank driven by the rigid body, paper Fig. 2; history.csv as\n"
+        "with the fast model, labelled CFD; restart.json with the flow in restart_tank.bin),\n"
+        "and a towing procedure in the CFD towing tank (every DOF fixed):\n"
         "DIR/history.csv every step, summary.json (ct, cf, cp, forces, moments, steps, cells,\n"
         "wall_s, converged), run_info.json (Fn, Re, ITTC-1957, form factor, full scale),\n"
         "wave_profile.csv, and hull.vtp, free_surface.vtp, volume.vts for ParaView.",

@@ -100,14 +100,20 @@ void CfdHullForces::advance(const RigidBodyState& from, const RigidBodyState& tr
     const ReferenceScales& scales = tank_.model().scales;
     Evaluated next{accepted_.flow, trial.time_s, {}};
     // The rigid body's step may exceed the flow's stable step: the flow sub-steps along the
-    // interpolated body motion (the loads hold over the whole rigid-body step anyway).
-    const double step = dt / scales.timeScale_s();
-    const int n = std::max(1, int(std::ceil(step / tank_.stableTimeStep(next.flow) - 1e-9)));
+    // interpolated body motion, each sub-step at the stable step of the flow it starts from (the
+    // loads hold over the whole rigid-body step anyway).
+    const double T = scales.timeScale_s(), step = dt / T;
+    double done = 0.0;
+    int n = 0;
     RigidBodyState previous = from;
-    for (int m = 1; m <= n; ++m) {
-        const RigidBodyState s = m == n ? trial : interpolateBodyState(from, trial, double(m) / n);
-        lastReport_ = tank_.stepTo(next.flow, step / n, s.attitude(mass_), flowHullMotion(previous, s, dt / n, scales));
+    while (done < step) {
+        double h = std::min(step - done, tank_.stableTimeStep(next.flow));
+        if (step - done - h < 1e-9 * step) h = step - done;  // no sliver of a last sub-step
+        done = h == step - done ? step : done + h;
+        const RigidBodyState s = done == step ? trial : interpolateBodyState(from, trial, done / step);
+        lastReport_ = tank_.stepTo(next.flow, h, s.attitude(mass_), flowHullMotion(previous, s, h * T, scales));
         previous = s;
+        ++n;
     }
     lastFlowSteps_ = n;
     next.load = hullLoad(lastReport_.forces, trial);

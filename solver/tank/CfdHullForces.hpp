@@ -36,8 +36,8 @@ public:
     // The loads of the flow at `state`: the accepted flow, or the trial flow of the last
     // advance(). Throws std::logic_error at any other time.
     HullLoad forces(const RigidBodyState& state) override;
-    // The accepted flow copied and stepped to `trial` over dt [s], in as many flow steps as the
-    // flow's stable time step needs, the body moving along interpolateBodyState between them.
+    // The accepted flow copied and stepped to `trial` over dt [s], in flow steps no longer than
+    // the flow's stable time step, the body moving along interpolateBodyState between them.
     void advance(const RigidBodyState& from, const RigidBodyState& trial, double dt) override;
     void accept() override;
 

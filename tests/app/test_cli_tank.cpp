@@ -179,3 +179,50 @@ TEST(CliTank, BadInputIsAClearError) {
     EXPECT_NE(r.err.find("/procedure/dofs"), std::string::npos) << r.err;
     std::printf("free heave: %s", r.err.c_str());
 }
+
+namespace {
+
+// The IACC session (an acceleration from rest, not a towing run) on a coarse grid with every DOF
+// fixed: the coupled boat of SailingYacht with the CFD hull forces, a few steps.
+std::filesystem::path smallIaccSession(const std::filesystem::path& dir) {
+    std::ifstream in(kSessions + "iacc-upright-9kn.json");
+    nlohmann::json s = nlohmann::json::parse(in);
+    s["hull"]["file"] = std::string(SAILTANK_SOURCE_DIR) + "/hulls/iacc.hull";
+    s["numerics"]["grid"] = {{"ni", 24}, {"nj", 10}, {"nk", 8}};
+    s["numerics"]["reynolds_number"] = 1e5;
+    s["numerics"]["turbulence_model"] = "baldwin_lomax";
+    s["numerics"]["max_steps"] = 3;
+    s["procedure"]["dofs"]["heave"]["mode"] = "fixed";
+    const auto path = dir / "small-iacc.json";
+    std::ofstream(path) << s.dump(2);
+    return path;
+}
+
+}  // namespace
+
+TEST(CliTank, CfdHullForcesRunTheCoupledBoatAndResumeBitForBit) {
+    const auto dir = outDir("coupled");
+    const auto session = smallIaccSession(dir);
+    const auto whole = dir / "whole", part = dir / "part";
+    CliResult r = runCli("run '" + session.string() + "' --hull-forces cfd --out '" + whole.string() + "'");
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+    std::printf("%s", r.out.c_str());
+    const std::vector<std::string> full = lines(whole / "history.csv");
+    // The yacht path's history, labelled CFD: the comment, the header, t = 0 and three steps.
+    ASSERT_EQ(full.size(), 6u);
+    EXPECT_NE(full[0].find("hull forces: CFD"), std::string::npos) << full[0];
+    const nlohmann::json summary = nlohmann::json::parse(slurp(whole / "summary.json"));
+    EXPECT_NE(summary["hull_forces"].get<std::string>().find("CFD"), std::string::npos);
+    EXPECT_EQ(summary["steps"].get<long>(), 3);
+    std::printf("last row: %s\n", full.back().c_str());
+
+    r = runCli("run '" + session.string() + "' --hull-forces cfd --out '" + part.string() + "' --stop-after-steps 2");
+    ASSERT_EQ(r.exitCode, 130) << r.err;
+    EXPECT_TRUE(std::filesystem::exists(part / "restart_tank.bin"));
+    r = runCli("run '" + session.string() + "' --hull-forces cfd --out '" + part.string() + "' --resume '" +
+               (part / "restart.json").string() + "'");
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+    const std::vector<std::string> resumed = lines(part / "history.csv");
+    ASSERT_EQ(resumed.size(), full.size());
+    for (std::size_t n = 0; n < full.size(); ++n) EXPECT_EQ(resumed[n], full[n]) << "history line " << n;
+}
