@@ -16,27 +16,19 @@
 
 #include "solver/geometry/Hydrostatics.hpp"
 #include "solver/tank/CfdHullForces.hpp"
+#include "CoarseWigleyTank.hpp"
 
 namespace sailtank {
 namespace {
 
-// Wigley model L = 2 m, B/L = 0.1, T/L = 1/16, freeboard 0.1 L (as test_towing_tank).
-constexpr double kLength = 2.0, kBeam = 0.1 * kLength, kDraft = kLength / 16.0, kRho = 1025.0;
-HullSurface wigley() { return HullSurface::wigley(kLength, kBeam, kDraft, 0.1 * kLength); }
+using tanktest::kLength;
+using tanktest::wigley;
+constexpr double kBeam = 0.1 * kLength, kDraft = kLength / 16.0, kRho = 1025.0;
 
-TankModel coarseTank(int ni = 24, int nj = 10, int nk = 6) {
-    TankModel m;
-    m.hull = wigley();
-    m.scales.length_m = kLength;
-    // U of Fn 0.316 as the unit: the hull only heaves, heels and creeps.
-    m.scales.speed_mps = 0.316 * std::sqrt(m.scales.constants.gravity * kLength);
+// U of Fn 0.316 as the unit: the hull only heaves, heels and creeps.
+TankModel coarseTank() {
+    TankModel m = tanktest::coarseWigleyTank(wigley(), 0.316, 0.0, 24, 10, 6);
     m.scales.constants.water_density = kRho;
-    m.grid.ni = ni;
-    m.grid.nj = nj;
-    m.grid.nk = nk;
-    m.grid.outerRadius = 2.0;
-    m.grid.firstCellHeight = 5e-3;
-    m.grid.waterline.endStationSpacing = 0.0;
     return m;
 }
 
@@ -51,6 +43,15 @@ MassProperties wigleyMass() {
     m.centreOfGravity = Vec3(0.0, 0.0, -0.5 * kDraft);
     return m;
 }
+
+// The Wigley hull floating freely at wigleyMass(): Hydrostatics' equilibrium.
+struct FloatingWigley {
+    HullSurface hull = wigley();
+    Hydrostatics hydro{hull};
+    MassProperties mass = wigleyMass();
+    EquilibriumResult eq = hydro.equilibrium(mass.mass_kg, mass.centreOfGravity);
+    Attitude atRest() const { return Attitude::fromHeelTrimSinkage(0.0, eq.trim_rad, eq.sinkage_m); }
+};
 
 RigidBodyState bodyAt(const Attitude& a, const MassProperties& mass) {
     RigidBodyState s;
@@ -106,13 +107,13 @@ std::pair<double, double> parabolicVertex(const std::vector<double>& t, const st
 }
 
 TEST(CfdHullForces, HeaveReleasedAboveDraftSettlesToHydrostaticEquilibrium) {
-    const HullSurface hull = wigley();
-    const Hydrostatics hydro(hull);
-    const MassProperties mass = wigleyMass();
+    const FloatingWigley floating;
+    const Hydrostatics& hydro = floating.hydro;
+    const MassProperties& mass = floating.mass;
+    const EquilibriumResult& eq = floating.eq;
     const double g = PhysicalConstants{}.gravity;
-    const EquilibriumResult eq = hydro.equilibrium(mass.mass_kg, mass.centreOfGravity);
     ASSERT_TRUE(eq.converged) << eq.message;
-    const Attitude atRest = Attitude::fromHeelTrimSinkage(0.0, eq.trim_rad, eq.sinkage_m);
+    const Attitude atRest = floating.atRest();
     const HydrostaticResult rest = hydro.compute(atRest, mass.centreOfGravity);
     const double stiffness = kRho * g * rest.waterplaneArea_m2;  // N/m
     const double zEquilibrium = bodyAt(atRest, mass).position.z();
@@ -177,13 +178,13 @@ TEST(CfdHullForces, HeaveReleasedAboveDraftSettlesToHydrostaticEquilibrium) {
 }
 
 TEST(CfdHullForces, ForcedRollMomentMatchesHydrostaticRighting) {
-    const HullSurface hull = wigley();
-    const Hydrostatics hydro(hull);
-    const MassProperties mass = wigleyMass();
+    const FloatingWigley floating;
+    const Hydrostatics& hydro = floating.hydro;
+    const MassProperties& mass = floating.mass;
+    const EquilibriumResult& eq = floating.eq;
     const double g = PhysicalConstants{}.gravity;
-    const EquilibriumResult eq = hydro.equilibrium(mass.mass_kg, mass.centreOfGravity);
     ASSERT_TRUE(eq.converged) << eq.message;
-    const RigidBodyState upright = bodyAt(Attitude::fromHeelTrimSinkage(0.0, eq.trim_rad, eq.sinkage_m), mass);
+    const RigidBodyState upright = bodyAt(floating.atRest(), mass);
     const TankModel model = coarseTank();
     CfdHullForces cfd(model, mass, upright);
 
