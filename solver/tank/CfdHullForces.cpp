@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 
 namespace sailtank {
@@ -17,6 +18,28 @@ TankModel bodyDrivenModel(TankModel m, const MassProperties& mass, const RigidBo
     m.attitude = initial.attitude(mass);
     m.centreOfGravity = mass.centreOfGravity;
     return m;
+}
+
+// The step at the scheme's Courant number for the water's velocity relative to a grid that moves
+// with the body, sum_f |(u - v_b(x_f)) . A_f| dt / (2 V) <= C: the flow's own limit sees only the
+// fluxes of the step before, nothing of a hull set moving through water at rest.
+double motionTimeStep(const StructuredGrid& g, const std::vector<Vec3>& velocity, const RigidBodyMotion& body,
+                      double courant) {
+    double worst = 0.0;
+    for (int k = 0; k < g.nk(); ++k)
+        for (int j = 0; j < g.nj(); ++j)
+            for (int i = 0; i < g.ni(); ++i) {
+                const Vec3& u = velocity[g.cellIndex(i, j, k)];
+                double sum = 0.0;
+                const int lo[3][3] = {{i, j, k}, {i, j, k}, {i, j, k}};
+                const int hi[3][3] = {{i + 1, j, k}, {i, j + 1, k}, {i, j, k + 1}};
+                for (int d = 0; d < 3; ++d)
+                    for (const int* f : {lo[d], hi[d]})
+                        sum += std::abs((u - body.velocityAt(g.faceCentre(d, f[0], f[1], f[2])))
+                                            .dot(g.faceArea(d, f[0], f[1], f[2])));
+                worst = std::max(worst, sum / (2.0 * g.volume(i, j, k)));
+            }
+    return worst > 0.0 ? courant / worst : std::numeric_limits<double>::infinity();
 }
 
 HydrostaticsOptions waterOf(const TankModel& m) {
@@ -107,7 +130,10 @@ void CfdHullForces::advance(const RigidBodyState& from, const RigidBodyState& tr
     int n = 0;
     RigidBodyState previous = from;
     while (done < step) {
-        double h = std::min(step - done, tank_.stableTimeStep(next.flow));
+        const RigidBodyMotion moving = flowHullMotion(previous, previous, 0.0, scales);
+        double h = std::min({step - done, tank_.stableTimeStep(next.flow),
+                             motionTimeStep(next.flow.flow.grid, next.flow.flow.velocity, moving,
+                                            tank_.model().scheme.courantNumber)});
         if (step - done - h < 1e-9 * step) h = step - done;  // no sliver of a last sub-step
         done = h == step - done ? step : done + h;
         const RigidBodyState s = done == step ? trial : interpolateBodyState(from, trial, done / step);
