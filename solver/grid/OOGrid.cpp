@@ -31,10 +31,18 @@ void splitCellCount(int cells, OOGridOptions& options) {
 namespace {
 
 // Vinokur's one-sided tanh stretching s(zeta) = 1 + tanh(B (zeta - 1)) / tanh(B) on [0, 1],
-// clustered at zeta = 0. B = 0 stands for the uniform distribution.
-double oneSidedStretch(double zeta, double B) {
-    return B == 0.0 ? zeta : 1.0 + std::tanh(B * (zeta - 1.0)) / std::tanh(B);
-}
+// clustered at zeta = 0. B = 0 stands for the uniform distribution. tanh(B) is kept for the
+// nodes of a line.
+class OneSidedStretching {
+public:
+    explicit OneSidedStretching(double B) : B_(B), tanhB_(std::tanh(B)) {}
+    double operator()(double zeta) const { return B_ == 0.0 ? zeta : 1.0 + std::tanh(B_ * (zeta - 1.0)) / tanhB_; }
+
+private:
+    double B_, tanhB_;
+};
+
+double oneSidedStretch(double zeta, double B) { return OneSidedStretching(B)(zeta); }
 
 // Symmetric two-sided tanh stretching, clustered at both ends.
 double twoSidedStretch(double u, double B) {
@@ -42,16 +50,35 @@ double twoSidedStretch(double u, double B) {
 }
 
 // The B for which stretch(1/n, B) = first; 0 if the uniform spacing 1/n is already as fine.
-// The stretch at 1/n falls monotonically with B, so bisection is safe.
+// The stretch at 1/n falls monotonically with B: the root is bracketed by doubling and then
+// found by the Illinois variant of regula falsi, which keeps it bracketed and converges
+// superlinearly (about 10 evaluations to 1e-14 where bisection takes 50; one root per k-line).
 template <class Stretch>
 double stretchingFor(int n, double first, Stretch stretch) {
     const double z1 = 1.0 / n;
     if (first >= z1) return 0.0;
     double lo = 0.0, hi = 1.0;
-    while (stretch(z1, hi) > first) hi *= 2.0;
+    double gLo = z1 - first, gHi = stretch(z1, hi) - first;  // g(B) = stretch(z1, B) - first
+    while (gHi > 0.0) {
+        lo = hi, gLo = gHi;
+        hi *= 2.0;
+        gHi = stretch(z1, hi) - first;
+    }
+    int kept = 0;  // the end kept by the last step: +1 lo, -1 hi
     for (int it = 0; it < 200 && hi - lo > 1e-14 * hi; ++it) {
-        const double mid = 0.5 * (lo + hi);
-        (stretch(z1, mid) > first ? lo : hi) = mid;
+        double mid = (lo * gHi - hi * gLo) / (gHi - gLo);
+        if (!(mid > lo && mid < hi)) mid = 0.5 * (lo + hi);
+        const double g = stretch(z1, mid) - first;
+        if (g == 0.0) return mid;
+        if (g > 0.0) {
+            lo = mid, gLo = g;
+            if (kept == -1) gHi *= 0.5;  // hi kept twice: halve its weight (Illinois)
+            kept = -1;
+        } else {
+            hi = mid, gHi = g;
+            if (kept == +1) gLo *= 0.5;
+            kept = +1;
+        }
     }
     return 0.5 * (lo + hi);
 }
@@ -64,12 +91,11 @@ Vec3 unitOr(const Vec3& v, const Vec3& fallback) {
     return n > 1e-12 ? Vec3(v / n) : Vec3(fallback.normalized());
 }
 
-// Node along the k-line from hull node p0 to outer node p1 at stretched parameter s: it leaves
-// p0 along the unit departure direction d and turns to the chord over the distance `extent`.
-// Exactly p0 at s = 0 and p1 at s = 1; the first cell height is s_1 |p1 - p0|.
-Vec3 linePoint(const Vec3& p0, const Vec3& chord, const Vec3& d, double s, double extent) {
-    const double D = chord.norm();
-    const Vec3 c = chord / D;
+// Node along the k-line from hull node p0 to outer node p1 = p0 + D c (c the unit chord) at
+// stretched parameter s: it leaves p0 along the unit departure direction d and turns to the
+// chord over the distance `extent`. Exactly p0 at s = 0 and p1 at s = 1; the first cell height
+// is s_1 D.
+Vec3 linePoint(const Vec3& p0, double D, const Vec3& c, const Vec3& d, double s, double extent) {
     const double w = (1.0 - s) * std::exp(-s * D / extent);
     return p0 + s * D * (c + w * (d - c));
 }
@@ -105,6 +131,40 @@ OOGridGenerator::OOGridGenerator(const HullSurface& hull, OOGridOptions options)
     require(o.directionSmoothing >= 0, "directionSmoothing must be >= 0");
     require(o.maxEndHalfAngle_deg > 0.0 && o.maxEndHalfAngle_deg < 90.0,
             "maxEndHalfAngle_deg must be in (0, 90)");
+
+    const int ni = o.ni, nj = o.nj;
+    girthFraction_.resize(nj + 1);
+    const double girthB = stretchingFor(nj, o.waterlineSpacing / nj, twoSidedStretch);
+    for (int j = 0; j <= nj; ++j) girthFraction_[j] = twoSidedStretch(double(j) / nj, girthB);
+    girthFraction_[0] = 0.0;
+    girthFraction_[nj] = 1.0;
+    const std::vector<double>& tau = girthFraction_;
+
+    // Polar angle of station i: cos(alpha_i) = 1 - 2 u_i for the station fractions u_i of the
+    // waterline search (alpha_i = pi i / ni for cosine spacing).
+    std::vector<double> alpha(ni + 1);
+    for (int i = 0; i <= ni; ++i)
+        alpha[i] = std::acos(std::clamp(1.0 - 2.0 * stationFraction(i, ni + 1, o.waterline.endStationSpacing),
+                                        -1.0, 1.0));
+    // Outer nodes (flattened space) at R (1 + (dalpha^2 + sin^2 alpha dbeta^2) / 12): bilinear
+    // faces between nodes on a sphere fall short of it by that mean depth, so the outer faces
+    // then enclose the hemisphere's volume (an inscribed polyhedron is 0.57 % short on the
+    // default grid, this 5e-5).
+    const double R = o.outerRadius * o.referenceLength_m;
+    outerDirection_.resize(std::size_t(ni + 1) * (nj + 1));
+    for (int j = 0; j <= nj; ++j)
+        for (int i = 0; i <= ni; ++i) {
+            OuterNodeDirection& n = outerDirection_[i + std::size_t(ni + 1) * j];
+            n.sinAlpha = (i == 0 || i == ni) ? 0.0 : std::sin(alpha[i]);
+            n.cosAlpha = i == ni ? -1.0 : std::cos(alpha[i]);
+            const double dAlpha = i == 0 ? alpha[1] : i == ni ? kPi - alpha[ni - 1] : 0.5 * (alpha[i + 1] - alpha[i - 1]);
+            const double beta = kPi * tau[j];
+            const double dBeta = kPi * (j == 0 ? tau[1] : j == nj ? 1.0 - tau[nj - 1]
+                                                                  : 0.5 * (tau[j + 1] - tau[j - 1]));
+            n.cosBeta = std::cos(beta);
+            n.sinBeta = std::sin(beta);
+            n.radius = R * (1.0 + (dAlpha * dAlpha + n.sinAlpha * n.sinAlpha * dBeta * dBeta) / 12.0);
+        }
 }
 
 OOGrid OOGridGenerator::generate(const Attitude& attitude, const FreeSurfaceHeight& h) const {
@@ -135,11 +195,7 @@ void OOGridGenerator::generate(const Attitude& attitude, const FreeSurfaceHeight
                                  attitudeText(attitude));
 
     // Girth fractions, shared by the hull (arc length) and the outer sphere (azimuth / pi).
-    std::vector<double> tau(nj + 1);
-    const double girthB = stretchingFor(nj, o.waterlineSpacing / nj, twoSidedStretch);
-    for (int j = 0; j <= nj; ++j) tau[j] = twoSidedStretch(double(j) / nj, girthB);
-    tau[0] = 0.0;
-    tau[nj] = 1.0;
+    const std::vector<double>& tau = girthFraction_;
 
     // Step 2: body surface grid. The stations are the waterline search's, ni + 1 of them at
     // Xs = Xs_mid + Xs_half cos(alpha_i): station i belongs to polar angle alpha_i = pi i / ni of
@@ -222,32 +278,13 @@ void OOGridGenerator::generate(const Attitude& attitude, const FreeSurfaceHeight
     // mapped by z = zeta + h(x, y) (1 + zeta / R), which keeps z = -R and puts the sheets, the
     // pole lines and the rim of the hemisphere exactly on z = h; it is monotone in zeta, so a node
     // below zeta = 0 stays under the free surface however steep the wave.
-    auto toFlat = [&](const Vec3& p) {
-        const double hz = h(p.x(), p.y());
-        return Vec3(p.x(), p.y(), (p.z() - hz) / (1.0 + hz / R));
-    };
+    auto toFlat = [&](const Vec3& p, double hz) { return Vec3(p.x(), p.y(), (p.z() - hz) / (1.0 + hz / R)); };
     auto fromFlat = [&](Vec3& p) { p.z() += h(p.x(), p.y()) * (1.0 + p.z() / R); };
 
-    // Polar angle of station i: cos(alpha_i) = 1 - 2 u_i for the station fractions u_i of the
-    // waterline search (alpha_i = pi i / ni for cosine spacing).
-    std::vector<double> alpha(ni + 1);
-    for (int i = 0; i <= ni; ++i)
-        alpha[i] = std::acos(std::clamp(1.0 - 2.0 * stationFraction(i, ni + 1, waterlineOptions.endStationSpacing),
-                                        -1.0, 1.0));
-    // Outer nodes (flattened space) at R (1 + (dalpha^2 + sin^2 alpha dbeta^2) / 12): bilinear
-    // faces between nodes on a sphere fall short of it by that mean depth, so the outer faces
-    // then enclose the hemisphere's volume (an inscribed polyhedron is 0.57 % short on the
-    // default grid, this 5e-5).
     auto outerNode = [&](int i, int j) {
-        const double sa = (i == 0 || i == ni) ? 0.0 : std::sin(alpha[i]);
-        const double ca = i == ni ? -1.0 : std::cos(alpha[i]);
-        const double dAlpha = i == 0 ? alpha[1] : i == ni ? kPi - alpha[ni - 1] : 0.5 * (alpha[i + 1] - alpha[i - 1]);
-        const double beta = kPi * tau[j];
-        const double dBeta = kPi * (j == 0 ? tau[1] : j == nj ? 1.0 - tau[nj - 1]
-                                                                : 0.5 * (tau[j + 1] - tau[j - 1]));
-        const double r = R * (1.0 + (dAlpha * dAlpha + sa * sa * dBeta * dBeta) / 12.0);
-        Vec3 p = centre + r * (ca * axis + sa * (std::cos(beta) * starboard - std::sin(beta) * Vec3::UnitZ()));
-        if (sa == 0.0 || j == 0 || j == nj) p.z() = 0.0;
+        const OuterNodeDirection& n = outerDirection_[i + std::size_t(ni + 1) * j];
+        Vec3 p = centre + n.radius * (n.cosAlpha * axis + n.sinAlpha * (n.cosBeta * starboard - n.sinBeta * Vec3::UnitZ()));
+        if (n.sinAlpha == 0.0 || j == 0 || j == nj) p.z() = 0.0;
         return p;
     };
 
@@ -255,20 +292,29 @@ void OOGridGenerator::generate(const Attitude& attitude, const FreeSurfaceHeight
     if (g.ni() != ni || g.nj() != nj || g.nk() != nk) g = StructuredGrid(ni, nj, nk);
     const double h1 = o.firstCellHeight * L;
     const double extent = o.normalExtent * L;
-    // One k-line (flattened space): nodes from p0 to p1 with departure d, first cell height h1;
-    // on a free-surface sheet or pole line (inSurface) its interior nodes get zeta = 0.
+    // One k-line: nodes from p0 to p1 (flattened space) with departure d, first cell height h1,
+    // on a free-surface sheet or pole line (inSurface) with zeta = 0, then mapped back to the
+    // physical space.
     auto fillLine = [&](int i, int j, const Vec3& p0, const Vec3& p1, const Vec3& d, bool inSurface) {
         const Vec3 chord = p1 - p0;
-        const double B = stretchingFor(nk, h1 / chord.norm(), oneSidedStretch);
-        for (int k = 1; k < nk; ++k) {
-            g.node(i, j, k) = linePoint(p0, chord, d, oneSidedStretch(double(k) / nk, B), extent);
-            if (inSurface) g.node(i, j, k).z() = 0.0;
+        const double D = chord.norm();
+        const Vec3 c = chord / D;
+        const OneSidedStretching stretch(stretchingFor(nk, h1 / D, oneSidedStretch));
+        for (int k = 1; k <= nk; ++k) {
+            Vec3& x = g.node(i, j, k);
+            x = k == nk ? p1 : linePoint(p0, D, c, d, stretch(double(k) / nk), extent);
+            if (inSurface && k < nk) x.z() = 0.0;
+            fromFlat(x);
         }
-        g.node(i, j, nk) = p1;
     };
     auto at = [ni](int i, int j) { return i + std::size_t(ni + 1) * j; };
     std::vector<Vec3> hullFlat(out.hullNodes.size());
-    for (std::size_t n = 0; n < hullFlat.size(); ++n) hullFlat[n] = toFlat(out.hullNodes[n].x);
+    std::vector<double> hullHeight(out.hullNodes.size());  // h at the hull nodes
+    for (std::size_t n = 0; n < hullFlat.size(); ++n) {
+        const Vec3& x = out.hullNodes[n].x;
+        hullHeight[n] = h(x.x(), x.y());
+        hullFlat[n] = toFlat(x, hullHeight[n]);
+    }
 
     // Pole lines: straight along the axis from FP (AP) to the sphere's pole, in the free surface.
     std::vector<Vec3> dir(std::size_t(ni + 1) * (nj + 1));
@@ -302,7 +348,7 @@ void OOGridGenerator::generate(const Attitude& attitude, const FreeSurfaceHeight
             const Vec3& x = hullNode(i, j).x;
             const double hx = (h(x.x() + eps, x.y()) - h(x.x() - eps, x.y())) / (2.0 * eps);
             const double hy = (h(x.x(), x.y() + eps) - h(x.x(), x.y() - eps)) / (2.0 * eps);
-            const double hz = h(x.x(), x.y()), shear = 1.0 + hullFlat[at(i, j)].z() / R;
+            const double hz = hullHeight[at(i, j)], shear = 1.0 + hullFlat[at(i, j)].z() / R;
             normal[j] = Vec3(n.x(), n.y(), (n.z() - shear * (hx * n.x() + hy * n.y())) / (1.0 + hz / R)).normalized();
         }
         // The free-surface sheets leave the waterline along the normal's horizontal part.
@@ -356,14 +402,7 @@ void OOGridGenerator::generate(const Attitude& attitude, const FreeSurfaceHeight
     for (int i = 1; i < ni; ++i)
         for (int j = 0; j <= nj; ++j)
             fillLine(i, j, hullFlat[at(i, j)], outerNode(i, j), dir[at(i, j)], j == 0 || j == nj);
-    // Back to the physical space; the hull nodes exactly as found on the hull.
-#pragma omp parallel for collapse(2) schedule(static)
-    for (int k = 1; k <= nk; ++k)
-        for (int j = 0; j <= nj; ++j)
-            for (int i = 0; i <= ni; ++i) {
-                if ((i == 0 || i == ni) && j > 0) continue;
-                fromFlat(g.node(i, j, k));
-            }
+    // The hull nodes exactly as found on the hull; the pole lines' copies.
     for (int j = 0; j <= nj; ++j)
         for (int i = 0; i <= ni; ++i) {
             g.node(i, j, 0) = hullNode(i, j).x;

@@ -101,10 +101,13 @@ RenderOptions parseRenderOptions(int argc, char** argv) {
     return o;
 }
 
-// A result directory as it is; a session file: its hull at its attitude on flat water, with
-// the session's view settings wherever the command line leaves them open.
-TankSceneData loadScene(RenderOptions& o) {
-    if (fs::is_directory(o.input)) return readResultDirectory(o.input, o.step);
+// A result directory as it is; a session file: its hull, appendages and sails at its attitude
+// on flat water, with the session's view settings wherever the command line leaves them open.
+void loadScene(RenderOptions& o, TankScene& scene) {
+    if (fs::is_directory(o.input)) {
+        scene.setData(readResultDirectory(o.input, o.step));
+        return;
+    }
     if (!fs::exists(o.input))
         throw std::runtime_error(o.input.string() + ": no such session file or result directory");
     if (o.step)
@@ -113,7 +116,8 @@ TankSceneData loadScene(RenderOptions& o) {
     if (!o.view) o.view = sceneView(session.view.camera);
     if (!o.field) o.field = sceneField(session.view.field);
     if (!o.range) o.range = sceneColourRange(session.view);
-    return sessionSceneData(session, o.input);
+    const SessionBoat boat(session, o.input);
+    boat.draw(scene, boat.sessionPose());
 }
 
 }  // namespace
@@ -127,11 +131,10 @@ int runRenderCommand(int argc, char** argv) {
         return 2;
     }
     try {
-        const TankSceneData data = loadScene(options);
+        TankScene scene;
+        loadScene(options, scene);
         const CameraView view = options.view.value_or(CameraView::Bow);
         const SceneField field = options.field.value_or(SceneField::PressureCoefficient);
-        TankScene scene;
-        scene.setData(data);
         scene.setColouredField(field);
         scene.setColourRange(field, options.range);
         scene.setView(view);

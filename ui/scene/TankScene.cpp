@@ -163,6 +163,10 @@ struct TankScene::Pipeline {
     SurfaceLayer hull{0.86, 0.84, 0.78};
     SurfaceLayer freeSurface{0.74, 0.84, 0.94};
     SurfaceLayer section{0.8, 0.8, 0.8};
+    // Appendages and sails carry no field: drawn in their own colours, shown or hidden together.
+    SurfaceLayer appendages{0.30, 0.34, 0.42};
+    SurfaceLayer sails{0.98, 0.97, 0.93};
+    bool rigShown = true;
     ContourLayer hullContours{1.0};
     ContourLayer wavesPositive{2.5};  // crests bold, troughs thin (Fig. 12)
     ContourLayer wavesNegative{1.0};
@@ -183,7 +187,13 @@ struct TankScene::Pipeline {
         renderer->SetBackground(0.97, 0.97, 0.97);
         renderer->SetBackground2(0.72, 0.80, 0.90);
         renderer->GradientBackgroundOn();
-        for (SurfaceLayer* s : {&hull, &freeSurface, &section}) renderer->AddActor(s->actor);
+        for (SurfaceLayer* s : {&hull, &freeSurface, &section, &appendages, &sails})
+            renderer->AddActor(s->actor);
+        // Sails mostly ambient-lit: one seen at a grazing angle to the headlight is not drawn
+        // dark. Opaque: a translucent surface leaves alpha < 1 in the Qt widget's framebuffer,
+        // which Qt then composes as dark.
+        sails.actor->GetProperty()->SetAmbient(0.8);
+        sails.actor->GetProperty()->SetDiffuse(0.3);
         for (ContourLayer* c : {&hullContours, &wavesPositive, &wavesNegative})
             renderer->AddActor(c->actor);
 
@@ -314,6 +324,37 @@ void TankScene::setData(const TankSceneData& data) {
     p_->renderer->ResetCameraClippingRange();
 }
 
+void TankScene::setRig(const RigMeshes& rig) {
+    for (auto [layer, mesh] : {std::pair{&p_->appendages, &rig.appendages},
+                               std::pair{&p_->sails, &rig.sails}}) {
+        layer->data = mesh->has_value() && !(*mesh)->empty() ? toPolyData(**mesh) : nullptr;
+        if (layer->data) layer->normals->SetInputData(layer->data);
+        layer->mapper->ScalarVisibilityOff();
+        layer->actor->SetVisibility(layer->data != nullptr && p_->rigShown);
+    }
+    p_->renderer->ResetCameraClippingRange();
+}
+
+void TankScene::setAppendagesAndSailsShown(bool shown) {
+    p_->rigShown = shown;
+    for (SurfaceLayer* s : {&p_->appendages, &p_->sails})
+        s->actor->SetVisibility(s->data != nullptr && shown);
+    p_->renderer->ResetCameraClippingRange();
+}
+
+bool TankScene::appendagesAndSailsShown() const { return p_->rigShown; }
+
+vtkActor* TankScene::actor(SceneLayer layer) const {
+    switch (layer) {
+        case SceneLayer::Hull: return p_->hull.actor;
+        case SceneLayer::FreeSurface: return p_->freeSurface.actor;
+        case SceneLayer::Section: return p_->section.actor;
+        case SceneLayer::Appendages: return p_->appendages.actor;
+        case SceneLayer::Sails: return p_->sails.actor;
+    }
+    throw std::logic_error("unknown scene layer");
+}
+
 void TankScene::setColouredField(SceneField field) {
     p_->coloured = field;
     updateColouring();
@@ -401,10 +442,22 @@ void TankScene::updateColouring() {
 void TankScene::setView(CameraView view) {
     const ViewInfo& v = info(view);
     double bounds[6];
-    if (p_->hull.data)
+    if (p_->hull.data) {
         p_->hull.data->GetBounds(bounds);
-    else
+        // The boat's picture: keel and bulb reach well below the hull, the sails far above it;
+        // framed without them, a view from above would put the camera inside the sails.
+        for (const SurfaceLayer* rig : {&p_->appendages, &p_->sails}) {
+            if (!rig->actor->GetVisibility()) continue;
+            double a[6];
+            rig->data->GetBounds(a);
+            for (int i = 0; i < 6; i += 2) {
+                bounds[i] = std::min(bounds[i], a[i]);
+                bounds[i + 1] = std::max(bounds[i + 1], a[i + 1]);
+            }
+        }
+    } else {
         p_->renderer->ComputeVisiblePropBounds(bounds);
+    }
     const double centre[3] = {0.5 * (bounds[0] + bounds[1]), 0.5 * (bounds[2] + bounds[3]),
                               0.5 * (bounds[4] + bounds[5])};
     vtkCamera* camera = p_->renderer->GetActiveCamera();

@@ -10,6 +10,7 @@
 
 #include "app/results/SceneData.hpp"
 
+class vtkActor;
 class vtkRenderer;
 
 namespace sailtank {
@@ -29,6 +30,17 @@ const char* cameraViewName(CameraView view);
 // The colour-bar title: quantity and units, e.g. "Cp [-]", "h [m]".
 std::string sceneFieldTitle(SceneField field);
 
+// The boat's appendages (keel fin, bulb, rudder, trim tab) and sails: geometry from the session
+// at the boat's pose, without fields, ground coordinates [m]. Kept apart from TankSceneData,
+// which carries what the flow solver computes.
+struct RigMeshes {
+    std::optional<SurfaceMesh> appendages;
+    std::optional<SurfaceMesh> sails;
+};
+
+// The surfaces of the scene, each one actor.
+enum class SceneLayer { Hull, FreeSurface, Section, Appendages, Sails };
+
 struct ColourRange {
     double min = 0.0;
     double max = 1.0;
@@ -43,6 +55,8 @@ public:
 
     // Replaces what is drawn; the camera stays where it is (call setView to frame the hull).
     void setData(const TankSceneData& data);
+    // Replaces the appendages and sails (setData leaves them); empty parts are not drawn.
+    void setRig(const RigMeshes& rig);
     void setColouredField(SceneField field);
     SceneField colouredField() const;
     // A fixed range keeps colours comparable between frames and runs; nullopt: from the data
@@ -52,8 +66,14 @@ public:
     // Contour lines per sign between zero and the colour-range limit.
     void setContourLevels(int levelsPerSign);
     void setCaption(const std::string& text);  // top-left text, e.g. the run time
-    // Frames the hull (or everything when there is no hull) from the preset direction.
+    // Frames the hull with its appendages and sails when shown (or everything when there is no
+    // hull) from the preset direction.
     void setView(CameraView view);
+    // Keel, bulb, rudder, trim tab and sails, when the data has them (shown by default).
+    void setAppendagesAndSailsShown(bool shown);
+    bool appendagesAndSailsShown() const;
+    // The actor of a layer (hidden when the data has no such surface), e.g. for its bounds.
+    vtkActor* actor(SceneLayer layer) const;
 
     vtkRenderer* renderer() const;
 
