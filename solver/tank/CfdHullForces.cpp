@@ -1,0 +1,162 @@
+#include "solver/tank/CfdHullForces.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+
+namespace sailtank {
+
+namespace {
+
+// The tank with the hull placed by the body: no carriage, no prescribed attitude, the moments
+// about the body's CG.
+TankModel bodyDrivenModel(TankModel m, const MassProperties& mass, const RigidBodyState& initial) {
+    if (!(mass.mass_kg > 0.0)) throw std::invalid_argument("CfdHullForces: mass.mass_kg must be > 0");
+    m.towSpeed = 0.0;
+    m.prescribedAttitude = nullptr;
+    m.attitude = initial.attitude(mass);
+    m.centreOfGravity = mass.centreOfGravity;
+    return m;
+}
+
+// The step at the scheme's Courant number for the water's velocity relative to a grid that moves
+// with the body, sum_f |(u - v_b(x_f)) . A_f| dt / (2 V) <= C: the flow's own limit sees only the
+// fluxes of the step before, nothing of a hull set moving through water at rest.
+double motionTimeStep(const StructuredGrid& g, const std::vector<Vec3>& velocity, const RigidBodyMotion& body,
+                      double courant) {
+    double worst = 0.0;
+    for (int k = 0; k < g.nk(); ++k)
+        for (int j = 0; j < g.nj(); ++j)
+            for (int i = 0; i < g.ni(); ++i) {
+                const Vec3& u = velocity[g.cellIndex(i, j, k)];
+                double sum = 0.0;
+                const int lo[3][3] = {{i, j, k}, {i, j, k}, {i, j, k}};
+                const int hi[3][3] = {{i + 1, j, k}, {i, j + 1, k}, {i, j, k + 1}};
+                for (int d = 0; d < 3; ++d)
+                    for (const int* f : {lo[d], hi[d]})
+                        sum += std::abs((u - body.velocityAt(g.faceCentre(d, f[0], f[1], f[2])))
+                                            .dot(g.faceArea(d, f[0], f[1], f[2])));
+                worst = std::max(worst, sum / (2.0 * g.volume(i, j, k)));
+            }
+    return worst > 0.0 ? courant / worst : std::numeric_limits<double>::infinity();
+}
+
+HydrostaticsOptions waterOf(const TankModel& m) {
+    HydrostaticsOptions o;
+    o.waterDensity = m.scales.constants.water_density;
+    return o;
+}
+
+}  // namespace
+
+RigidBodyMotion flowHullMotion(const RigidBodyState& from, const RigidBodyState& to, double dt_s,
+                               const ReferenceScales& scales) {
+    const double L = scales.length_m, U = scales.speed_mps;
+    RigidBodyMotion m;
+    m.centreOfGravity = to.position / L;
+    m.velocity = to.velocity / U;
+    m.angularVelocity = to.angularVelocityGround() * (L / U);
+    if (dt_s > 0.0) {
+        m.acceleration = (to.velocity - from.velocity) / dt_s * (L / (U * U));
+        m.angularAcceleration =
+            (to.angularVelocityGround() - from.angularVelocityGround()) / dt_s * (L * L / (U * U));
+    }
+    return m;
+}
+
+RigidBodyState interpolateBodyState(const RigidBodyState& from, const RigidBodyState& to, double s) {
+    RigidBodyState r;
+    r.time_s = from.time_s + s * (to.time_s - from.time_s);
+    r.position = from.position + s * (to.position - from.position);
+    r.orientation = from.orientation.slerp(s, to.orientation);
+    r.velocity = from.velocity + s * (to.velocity - from.velocity);
+    r.angularVelocity = from.angularVelocity + s * (to.angularVelocity - from.angularVelocity);
+    return r;
+}
+
+CfdHullForces::CfdHullForces(TankModel model, MassProperties mass, const RigidBodyState& initial)
+    : mass_(mass),
+      tank_(bodyDrivenModel(std::move(model), mass, initial)),
+      restoring_(tank_.model().hull, waterOf(tank_.model()), tank_.model().scales.constants.gravity) {
+    const RigidBodyMotion motion = flowHullMotion(initial, initial, 0.0, tank_.model().scales);
+    accepted_.flow = tank_.initialState(initial.attitude(mass_), motion);
+    accepted_.time_s = initial.time_s;
+    accepted_.load = hullLoad(tank_.computeForces(accepted_.flow), initial);
+}
+
+std::string CfdHullForces::name() const { return "CFD (finite-volume free-surface RANS/LES, paper Eqs. 1-16)"; }
+
+HullLoad CfdHullForces::hullLoad(const TankForces& f, const RigidBodyState& state) const {
+    HullLoad h;
+    h.total = Wrench{f.force_n, f.moment_nm};
+    // The split the history reports: buoyancy in the flat surface at this attitude, the rest
+    // (waves, dynamic pressure with the added mass, friction) hydrodynamic.
+    h.hydrostatic = restoring_.restoring(state, mass_);
+    h.hydrodynamic = Wrench{h.total.force - h.hydrostatic.force, h.total.moment - h.hydrostatic.moment};
+    const Vec3 vh(state.velocity.x(), state.velocity.y(), 0.0);
+    const double u = vh.norm();
+    if (u > 1e-9) {
+        const Vec3 track = vh / u, side = Vec3::UnitZ().cross(track);
+        const Vec3 viscous = f.loads.viscousForce * tank_.model().scales.forceScale_n();
+        h.frictionalResistance_n = -viscous.dot(track);
+        h.residuaryResistance_n = -(h.hydrodynamic.force - viscous).dot(track);
+        h.sideForce_n = h.hydrodynamic.force.dot(side);
+        h.leeway_rad = std::remainder(eulerAngles(state.orientation).z() - std::atan2(vh.y(), vh.x()), 2.0 * kPi);
+    }
+    return h;
+}
+
+HullLoad CfdHullForces::forces(const RigidBodyState& state) {
+    auto at = [&](const Evaluated& e) {
+        return std::abs(e.time_s - state.time_s) <= 1e-9 * std::max(1.0, std::abs(state.time_s));
+    };
+    if (trial_ && at(*trial_)) return trial_->load;
+    if (at(accepted_)) return accepted_.load;
+    throw std::logic_error("CfdHullForces::forces: the flow is at t = " + std::to_string(accepted_.time_s) +
+                           " s (accepted)" + (trial_ ? " and " + std::to_string(trial_->time_s) + " s (trial)" : "") +
+                           ", not at the state's t = " + std::to_string(state.time_s) + " s");
+}
+
+void CfdHullForces::advance(const RigidBodyState& from, const RigidBodyState& trial, double dt) {
+    if (!(dt > 0.0)) throw std::invalid_argument("CfdHullForces::advance: dt must be > 0, got " + std::to_string(dt));
+    const ReferenceScales& scales = tank_.model().scales;
+    Evaluated next{accepted_.flow, trial.time_s, {}};
+    // The rigid body's step may exceed the flow's stable step: the flow sub-steps along the
+    // interpolated body motion, each sub-step at the stable step of the flow it starts from (the
+    // loads hold over the whole rigid-body step anyway).
+    const double T = scales.timeScale_s(), step = dt / T;
+    double done = 0.0;
+    int n = 0;
+    RigidBodyState previous = from;
+    while (done < step) {
+        const RigidBodyMotion moving = flowHullMotion(previous, previous, 0.0, scales);
+        double h = std::min({step - done, tank_.stableTimeStep(next.flow),
+                             motionTimeStep(next.flow.flow.grid, next.flow.flow.velocity, moving,
+                                            tank_.model().scheme.courantNumber)});
+        if (step - done - h < 1e-9 * step) h = step - done;  // no sliver of a last sub-step
+        done = h == step - done ? step : done + h;
+        const RigidBodyState s = done == step ? trial : interpolateBodyState(from, trial, done / step);
+        lastReport_ = tank_.stepTo(next.flow, h, s.attitude(mass_), flowHullMotion(previous, s, h * T, scales));
+        previous = s;
+        ++n;
+    }
+    lastFlowSteps_ = n;
+    next.load = hullLoad(lastReport_.forces, trial);
+    trial_ = std::move(next);
+}
+
+void CfdHullForces::accept() {
+    if (!trial_) throw std::logic_error("CfdHullForces::accept: no trial flow (advance() first)");
+    accepted_ = std::move(*trial_);
+    trial_.reset();
+}
+
+void CfdHullForces::resume(TankState flow, const RigidBodyState& body) {
+    accepted_.load = hullLoad(tank_.computeForces(flow), body);
+    accepted_.flow = std::move(flow);
+    accepted_.time_s = body.time_s;
+    trial_.reset();
+}
+
+}  // namespace sailtank
