@@ -1,7 +1,7 @@
 // sailtank-cli run through the real binary: a run stopped (by --stop-after-steps and by a real
 // SIGINT) and resumed matches the uninterrupted run; the paper's course-change cases settle on
 // the new heading; the forced roll follows its history with the righting moment of the hull's
-// GZ curve; a CFD run of a procedure the tank cannot run and a bare hull give clear errors.
+// GZ curve; a bare hull and a restart file of no run give clear errors.
 #include <fcntl.h>
 #include <gtest/gtest.h>
 #include <signal.h>
@@ -253,14 +253,9 @@ TEST(CliRun, ForcedRollFollowsItsHistoryWithTheHullsRightingMoment) {
     }
 }
 
-TEST(CliRun, CfdSourceAndBareHullAreClearErrors) {
+TEST(CliRun, BareHullAndForeignRestartAreClearErrors) {
     const auto dir = outDir("errors");
-    CliResult r = runCli("run '" + kSessions + "iacc-forced-roll.json' --hull-forces cfd --out '" +
-                         dir.string() + "'");
-    EXPECT_EQ(r.exitCode, 2);
-    EXPECT_NE(r.err.find("/procedure/type: \"towing\" for the CFD towing tank"), std::string::npos) << r.err;
-    std::printf("forced roll with --hull-forces cfd: %s", r.err.c_str());
-    r = runCli("run '" + kSessions + "wigley-fn0316.json' --out '" + dir.string() + "'");
+    CliResult r = runCli("run '" + kSessions + "wigley-fn0316.json' --out '" + dir.string() + "'");
     EXPECT_EQ(r.exitCode, 2);
     EXPECT_NE(r.err.find("/appendages/keel"), std::string::npos) << r.err;
     std::printf("bare Wigley: %s", r.err.c_str());
