@@ -2,13 +2,15 @@
 // in place (reusing the storage of the grid two steps back, as a time step does), and of the
 // swept volumes between two successive grids, for the default 45k-cell grid and for 360k (and
 // with --large 1.5M) cells; then the same against one flow step of the towing tank on the default
-// grid, in the same process: the headline is (regeneration + swept volumes) / flow step.
+// grid and on 360k cells, in the same process: the headline is (regeneration + swept volumes) /
+// flow step, which the grid issue wants below 5 % at both sizes.
 // Median of repeats, wall clock, all OpenMP threads.
-//   bench_grid_regeneration            45k and 360k cells, then the tank
+//   bench_grid_regeneration            45k and 360k cells, then the tank at both
 //   bench_grid_regeneration --large    also 1.5M cells
 #include <omp.h>
 
 #include <algorithm>
+#include <atomic>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -85,14 +87,14 @@ void generatorTable(bool large) {
     }
 }
 
-// The towing tank on the default grid: the Wigley hull towed at Fn 0.316, Re 1e6 (first cell at
-// y+ = 1), heeled 20 deg, over the first steps of the start-up (the free surface no longer
-// flat). Per step: TowingTank's regenerateGrid and flowStep phases, and the swept volumes between
+// The towing tank on the default grid (45k cells) and on 360k: the Wigley hull towed at Fn 0.316,
+// Re 1e6 (first cell at y+ = 1), heeled 20 deg, over the first steps of the start-up (the free
+// surface no longer flat). Per step: TowingTank's regenerateGrid and flowStep phases, and the swept volumes between
 // the step's old and new grids (the call FlowSolver makes inside flowStep, timed on its own).
 // Then where the regeneration goes, with a generator of the tank's options on the tank's free
 // surface: the height field's set-up, the waterline search and the whole generation, and the
 // number of free-surface heights h(x, y) one generation asks for.
-void tankRatio() {
+void tankRatio(int cells) {
     const double re = 1e6, fn = 0.316;
     TankModel m;
     m.hull = wigley();
@@ -101,6 +103,7 @@ void tankRatio() {
     m.scales.constants.kinematic_viscosity = m.scales.speed_mps * kLength / re;
     m.grid.firstCellHeight = firstCellHeightForYPlus(1.0, re);
     m.attitude = Attitude::fromHeelTrimSinkage(degToRad(20.0), 0.0, 0.0);
+    splitCellCount(cells, m.grid);
     TowingTank tank(m);
     TankState state = tank.initialState();
     const int warmUp = 3, repeats = 7;  // the first step sets up the pressure solver
@@ -120,11 +123,13 @@ void tankRatio() {
         tFlow.push_back(1e3 * r.seconds.flowStep);
         tSwept.push_back(swept);
         FreeSurfaceHeight h;
-        tHeightField.push_back(timeMs([&] { h = tank.surfaceHeight(state); }));
-        tWaterline.push_back(timeMs([&] { (void)WaterlineSearch(PlacedHull{&m.hull, state.attitude}, h, waterlineOptions).search(); }));
-        tGenerate.push_back(timeMs([&] { generator.generate(state.attitude, h, grid); }));
-        heights = 0;
-        generator.generate(state.attitude, [&](double x, double y) { ++heights; return h(x, y); }, grid);
+        SurfaceHeightRange range;
+        tHeightField.push_back(timeMs([&] { h = tank.surfaceHeight(state), range = tank.surfaceHeightRange(state); }));
+        tWaterline.push_back(timeMs([&] { (void)WaterlineSearch(PlacedHull{&m.hull, state.attitude}, h, waterlineOptions, range).search(); }));
+        tGenerate.push_back(timeMs([&] { generator.generate(state.attitude, h, grid, range); }));
+        std::atomic<long> counted = 0;
+        generator.generate(state.attitude, [&](double x, double y) { ++counted; return h(x, y); }, grid, range);
+        heights = counted;
     }
     const double regenerate = median(tRegenerate), swept = median(tSwept), flow = median(tFlow);
     std::printf("towing tank: Wigley Fn %.3f Re %.0e heel 20 deg, grid %dx%dx%d = %zu cells, %d threads, "
@@ -147,7 +152,8 @@ int main(int argc, char** argv) {
     for (int a = 1; a < argc; ++a) large = large || std::strcmp(argv[a], "--large") == 0;
     try {
         generatorTable(large);
-        tankRatio();
+        tankRatio(45000);
+        tankRatio(360000);
     } catch (const std::exception& e) {
         std::fprintf(stderr, "bench_grid_regeneration: %s\n", e.what());
         return 1;

@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <exception>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -37,8 +38,8 @@ struct WaterlineSearch::SectionWaterline {
 };
 
 WaterlineSearch::WaterlineSearch(const PlacedHull& hull, FreeSurfaceHeight h,
-                                 WaterlineOptions options)
-    : hull_(hull), h_(std::move(h)), options_(options) {
+                                 WaterlineOptions options, SurfaceHeightRange range)
+    : hull_(hull), h_(std::move(h)), options_(options), range_(range) {
     if (!hull_.hull) throw std::runtime_error("WaterlineSearch: no hull given");
     if (!h_) throw std::runtime_error("WaterlineSearch: no free-surface height function given");
     if (options_.stations < 3) {
@@ -49,6 +50,8 @@ WaterlineSearch::WaterlineSearch(const PlacedHull& hull, FreeSurfaceHeight h,
     if (!(options_.tolerance > 0.0)) throw std::runtime_error("WaterlineSearch: tolerance must be > 0");
     if (!(options_.endStationSpacing >= 0.0 && options_.endStationSpacing < 0.5))
         throw std::runtime_error("WaterlineSearch: endStationSpacing must be in [0, 0.5) (fraction of FP-AP)");
+    if (!(range_.lowest <= range_.highest))
+        throw std::runtime_error("WaterlineSearch: surface height range lowest must be <= highest");
 }
 
 double WaterlineSearch::height(double xs, double theta) const {
@@ -57,26 +60,42 @@ double WaterlineSearch::height(double xs, double theta) const {
 
 HullPoint WaterlineSearch::bisect(double xsDry, double thetaDry, double xsWet,
                                   double thetaWet) const {
-    // Fig. 8: halve the parameter interval, keeping one end dry and one wet.
+    // Fig. 8: shrink the parameter interval, keeping one end dry and one wet. The new point is
+    // where the height above the surface, linear between the ends, is zero (regula falsi), with
+    // the Illinois rule (an end kept twice has its height halved) so that both ends close in:
+    // about 8 evaluations of h to the tolerance where halving takes 25. It falls back to halving
+    // where the interpolated point is not strictly inside the interval.
+    const double xs0 = xsDry, th0 = thetaDry, dXs = xsWet - xsDry, dTh = thetaWet - thetaDry;
+    double tDry = 0.0, tWet = 1.0;
     Vec3 xDry = hull_.point(xsDry, thetaDry), xWet = hull_.point(xsWet, thetaWet);
+    double gDry = heightAboveSurface(xDry), gWet = heightAboveSurface(xWet);
+    const bool bracketed = gDry >= 0.0 && gWet < 0.0;
+    int kept = 0;  // the end the last step kept: +1 dry, -1 wet
     for (int it = 0; it < 200 && (xDry - xWet).norm() > options_.tolerance; ++it) {
-        const double xm = 0.5 * (xsDry + xsWet), tm = 0.5 * (thetaDry + thetaWet);
-        if (xm == xsDry && tm == thetaDry) break;  // parameters at round-off
-        const Vec3 p = hull_.point(xm, tm);
-        if (heightAboveSurface(p) < 0.0) {
-            xsWet = xm, thetaWet = tm, xWet = p;
+        double t = bracketed ? tDry + (tWet - tDry) * gDry / (gDry - gWet) : 0.5 * (tDry + tWet);
+        if (!(t > tDry && t < tWet)) t = 0.5 * (tDry + tWet);
+        if (!(t > tDry && t < tWet)) break;  // parameters at round-off
+        const Vec3 p = hull_.point(xs0 + t * dXs, th0 + t * dTh);
+        const double g = heightAboveSurface(p);
+        if (g < 0.0) {
+            tWet = t, gWet = g, xWet = p;
+            if (kept == +1) gDry *= 0.5;
+            kept = +1;
         } else {
-            xsDry = xm, thetaDry = tm, xDry = p;
+            tDry = t, gDry = g, xDry = p;
+            if (kept == -1) gWet *= 0.5;
+            kept = -1;
         }
     }
     HullPoint r;
-    r.xs = 0.5 * (xsDry + xsWet);
-    r.theta = wrapTheta(0.5 * (thetaDry + thetaWet));
+    const double t = 0.5 * (tDry + tWet);
+    r.xs = xs0 + t * dXs;
+    r.theta = wrapTheta(th0 + t * dTh);
     r.x = hull_.point(r.xs, r.theta);
     return r;
 }
 
-WaterlineSearch::SectionWaterline WaterlineSearch::sectionWaterline(double xs) const {
+WaterlineSearch::SectionWaterline WaterlineSearch::sectionWaterline(double xs, bool withCrossings) const {
     const HullSurface& hull = *hull_.hull;
     // Uniform angles plus the ones where narrow dry or wet arcs sit: deck centre, sheers, keel.
     std::vector<double> theta;
@@ -88,16 +107,28 @@ WaterlineSearch::SectionWaterline WaterlineSearch::sectionWaterline(double xs) c
     std::sort(theta.begin(), theta.end());
     theta.erase(std::unique(theta.begin(), theta.end()), theta.end());  // the keel may repeat
     const int n = static_cast<int>(theta.size());
-    std::vector<double> g(n);
-    int wettest = 0;
+    // Which samples are dry, and the lowest wet one (the walk round the wet arc starts there; a
+    // section has one wet arc, so the crossings do not depend on which of its samples starts
+    // it). Both from signs only, which the surface's range gives without h clear of it.
+    std::vector<Vec3> x(n);
+    std::vector<char> dry(n);
+    int wettest = -1;
     SectionWaterline s;
     for (int k = 0; k < n; ++k) {
-        g[k] = height(xs, theta[k]);
-        if (g[k] < g[wettest]) wettest = k;
-        s.anyDry = s.anyDry || g[k] >= 0.0;
+        x[k] = hull_.point(xs, theta[k]);
+        dry[k] = !wet(x[k]);
+        s.anyDry = s.anyDry || dry[k];
+        if (!dry[k] && (wettest < 0 || x[k].z() < x[wettest].z())) wettest = k;
+    }
+    if (wettest < 0) {
+        // No wet sample: the lowest sample above the surface, round which a narrow wet arc is
+        // sought below.
+        std::vector<double> g(n);
+        for (int k = 0; k < n; ++k) g[k] = heightAboveSurface(x[k]);
+        wettest = int(std::min_element(g.begin(), g.end()) - g.begin());
     }
     s.thetaWet = theta[wettest];
-    if (g[wettest] >= 0.0) {
+    if (dry[wettest]) {
         // A wet arc narrower than the sampling: golden-section search round the lowest sample.
         double a = theta[(wettest + n - 1) % n], b = theta[(wettest + 1) % n];
         if (wettest == 0) a -= kTwoPi;
@@ -116,7 +147,7 @@ WaterlineSearch::SectionWaterline WaterlineSearch::sectionWaterline(double xs) c
         s.thetaWet = gc < gd ? c : d;
     }
     s.anyWet = true;
-    if (!s.anyDry) return s;
+    if (!s.anyDry || !withCrossings) return s;
     // Walk from the wet angle both ways round to the first dry sample, then bisect (Fig. 8).
     // Angles are unwrapped about the wet angle, so that a bracket never jumps the seam.
     auto walk = [&](int dir) {
@@ -128,7 +159,7 @@ WaterlineSearch::SectionWaterline WaterlineSearch::sectionWaterline(double xs) c
             double dist = positiveAngle(dir * (theta[k] - s.thetaWet));
             if (dist == 0.0) dist = kTwoPi;  // back round to the wet angle's own sample (last)
             const double tn = s.thetaWet + dir * dist;
-            if (g[k] >= 0.0) return bisect(xs, tn, xs, prev);
+            if (dry[k]) return bisect(xs, tn, xs, prev);
             prev = tn;
         }
         return HullPoint{};  // not reached: a dry sample exists
@@ -170,10 +201,10 @@ WaterlineSearch::EndPoint WaterlineSearch::endPoint(double xsStart, int directio
             throw std::runtime_error("waterline search: section " + at(xs) + " is dry");
         }
         double thetaM = 0.5 * (s.portTheta + s.stbdTheta);
-        if (height(xs, thetaM) >= 0.0) thetaM = s.thetaWet;
+        if (!wet(hull_.point(xs, thetaM))) thetaM = s.thetaWet;
         double xsNext = xsLast;
         lineCrossing.reset();
-        if (height(xsLast, thetaM) >= 0.0) {
+        if (!wet(hull_.point(xsLast, thetaM))) {
             lineCrossing = bisect(xsLast, thetaM, xs, thetaM);
             xsNext = lineCrossing->xs;
         }
@@ -227,13 +258,25 @@ Waterlines WaterlineSearch::search() const {
     const HullSurface& hull = *hull_.hull;
     const double span = hull.xsMax() - hull.xsMin();
     // A start section with a waterline: the one whose wet arc is deepest.
+    // The sections on both cores, then taken in order as a serial loop would.
     constexpr int kStartStations = 64;
+    std::vector<SectionWaterline> start(kStartStations);
+    std::vector<std::exception_ptr> startFailure(kStartStations);
+#pragma omp parallel for schedule(static)
+    for (int i = 1; i < kStartStations; ++i) {
+        try {
+            start[std::size_t(i)] = sectionWaterline(hull.xsMin() + span * i / kStartStations, false);
+        } catch (...) {
+            startFailure[std::size_t(i)] = std::current_exception();
+        }
+    }
     bool anyWet = false, anyDry = false, anyAllWet = false;
     double startXs = 0.0, deepest = 0.0;
     bool haveStart = false;
     for (int i = 1; i < kStartStations; ++i) {
+        if (startFailure[std::size_t(i)]) std::rethrow_exception(startFailure[std::size_t(i)]);
         const double xs = hull.xsMin() + span * i / kStartStations;
-        const SectionWaterline s = sectionWaterline(xs);
+        const SectionWaterline& s = start[std::size_t(i)];
         anyWet = anyWet || s.anyWet;
         anyDry = anyDry || s.anyDry;
         anyAllWet = anyAllWet || (s.anyWet && !s.anyDry);
@@ -248,7 +291,21 @@ Waterlines WaterlineSearch::search() const {
         throw std::runtime_error("waterline search: deck edge immersed (sections entirely under water)");
 
     Waterlines w;
-    const EndPoint fore = endPoint(startXs, +1), aft = endPoint(startXs, -1);
+    // FP and AP one on each core; a failure at FP is reported first, as in a serial search.
+    EndPoint ends[2];
+    std::exception_ptr endFailure[2];
+#pragma omp parallel for schedule(static, 1)
+    for (int e = 0; e < 2; ++e) {
+        try {
+            ends[e] = endPoint(startXs, e == 0 ? +1 : -1);
+        } catch (...) {
+            endFailure[e] = std::current_exception();
+        }
+    }
+    for (const std::exception_ptr& f : endFailure)
+        if (f) std::rethrow_exception(f);
+    const EndPoint& fore = ends[0];
+    const EndPoint& aft = ends[1];
     w.fore = fore.point;
     w.aft = aft.point;
     w.foreOnEndFace = fore.faceCrossings.has_value();

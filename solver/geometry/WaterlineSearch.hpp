@@ -3,6 +3,7 @@
 // the hull surface between a dry and a wet point, and the fore and aft end points FP, AP by
 // repeated bisection. All positions in the ground frame; the hull placed by its attitude.
 #include <functional>
+#include <limits>
 #include <optional>
 #include <utility>
 #include <vector>
@@ -12,6 +13,16 @@
 namespace sailtank {
 
 using FreeSurfaceHeight = std::function<double(double x, double y)>;
+
+// Heights between which z = h(x, y) lies everywhere (the units of h), when the caller knows them
+// (the tank's sheets: their lowest and highest node). A point above `highest` is dry and one
+// below `lowest` wet without evaluating h: most of a section's girth samples lie well clear of
+// the waterline. The results are the same with or without it, bit for bit (see
+// WaterlineSearch::sectionWaterline); the default, unbounded, evaluates h everywhere.
+struct SurfaceHeightRange {
+    double lowest = -std::numeric_limits<double>::infinity();
+    double highest = std::numeric_limits<double>::infinity();
+};
 
 // A point on the hull surface in its parameters and in ground coordinates.
 struct HullPoint {
@@ -50,7 +61,8 @@ double stationFraction(int i, int n, double endSpacing);
 
 class WaterlineSearch {
 public:
-    WaterlineSearch(const PlacedHull& hull, FreeSurfaceHeight h, WaterlineOptions options = {});
+    WaterlineSearch(const PlacedHull& hull, FreeSurfaceHeight h, WaterlineOptions options = {},
+                    SurfaceHeightRange range = {});
 
     // Fig. 8: the waterline between a dry and a wet hull point (given by parameters).
     HullPoint bisect(double xsDry, double thetaDry, double xsWet, double thetaWet) const;
@@ -66,7 +78,8 @@ public:
 
 private:
     struct SectionWaterline;
-    SectionWaterline sectionWaterline(double xs) const;
+    // withCrossings false: only whether the section is wet, dry or both, and its wet angle.
+    SectionWaterline sectionWaterline(double xs, bool withCrossings = true) const;
     // Fig. 9 from a section with a waterline towards the bow (+1) or the stern (-1).
     struct EndPoint {
         HullPoint point;
@@ -75,10 +88,15 @@ private:
     EndPoint endPoint(double xsStart, int direction) const;
     void checkOnShell(const HullPoint& p) const;
     double height(double xs, double theta) const;
+    // heightAboveSurface(x) < 0, asking h only where the range leaves it open.
+    bool wet(const Vec3& x) const {
+        return x.z() < range_.lowest || (x.z() <= range_.highest && heightAboveSurface(x) < 0.0);
+    }
 
     PlacedHull hull_;
     FreeSurfaceHeight h_;
     WaterlineOptions options_;
+    SurfaceHeightRange range_;
 };
 
 }  // namespace sailtank

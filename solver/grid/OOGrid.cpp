@@ -31,18 +31,34 @@ void splitCellCount(int cells, OOGridOptions& options) {
 namespace {
 
 // Vinokur's one-sided tanh stretching s(zeta) = 1 + tanh(B (zeta - 1)) / tanh(B) on [0, 1],
-// clustered at zeta = 0. B = 0 stands for the uniform distribution. tanh(B) is kept for the
-// nodes of a line.
-class OneSidedStretching {
-public:
-    explicit OneSidedStretching(double B) : B_(B), tanhB_(std::tanh(B)) {}
-    double operator()(double zeta) const { return B_ == 0.0 ? zeta : 1.0 + std::tanh(B_ * (zeta - 1.0)) / tanhB_; }
+// clustered at zeta = 0; B = 0 stands for the uniform distribution. In exponentials,
+//   s = 2 (E - F) / ((1 + E) (1 - F)),  E = exp(-2 B (1 - zeta)),  F = exp(-2 B),
+// with E - F = F expm1(2 B zeta): no cancellation at the wall, where s ~ 1e-5.
+double oneSidedStretch(double zeta, double B) {
+    if (B == 0.0) return zeta;
+    const double F = std::exp(-2.0 * B), d = std::expm1(2.0 * B * zeta);
+    return 2.0 * F * d / ((1.0 + F * (1.0 + d)) * -std::expm1(-2.0 * B));
+}
 
-private:
-    double B_, tanhB_;
-};
-
-double oneSidedStretch(double zeta, double B) { return OneSidedStretching(B)(zeta); }
+// The same at the nodes zeta_k = k / n of a line, s[0] = 0 ... s[n] = 1. There E_k = F q^k with
+// q = exp(2 B / n), and q^k - 1 = q (q^(k-1) - 1) + (q - 1) accumulates from one expm1: two
+// exponentials a line instead of a tanh a node (the round-off grows by an ulp a node).
+void oneSidedStretchNodes(int n, double B, std::vector<double>& s) {
+    s.resize(n + 1);
+    s[0] = 0.0;
+    s[n] = 1.0;
+    if (B == 0.0) {
+        for (int k = 1; k < n; ++k) s[k] = double(k) / n;
+        return;
+    }
+    const double F = std::exp(-2.0 * B), oneMinusF = -std::expm1(-2.0 * B);
+    const double qMinus1 = std::expm1(2.0 * B / n), q = 1.0 + qMinus1;
+    double d = 0.0;  // q^k - 1
+    for (int k = 1; k < n; ++k) {
+        d = d * q + qMinus1;
+        s[k] = 2.0 * F * d / ((1.0 + F * (1.0 + d)) * oneMinusF);
+    }
+}
 
 // Symmetric two-sided tanh stretching, clustered at both ends.
 double twoSidedStretch(double u, double B) {
@@ -167,20 +183,22 @@ OOGridGenerator::OOGridGenerator(const HullSurface& hull, OOGridOptions options)
         }
 }
 
-OOGrid OOGridGenerator::generate(const Attitude& attitude, const FreeSurfaceHeight& h) const {
+OOGrid OOGridGenerator::generate(const Attitude& attitude, const FreeSurfaceHeight& h,
+                                 const SurfaceHeightRange& range) const {
     OOGrid out;
-    generate(attitude, h, out);
+    generate(attitude, h, out, range);
     return out;
 }
 
-void OOGridGenerator::generate(const Attitude& attitude, const FreeSurfaceHeight& h, OOGrid& out) const {
+void OOGridGenerator::generate(const Attitude& attitude, const FreeSurfaceHeight& h, OOGrid& out,
+                               const SurfaceHeightRange& range) const {
     const OOGridOptions& o = options_;
     const int ni = o.ni, nj = o.nj, nk = o.nk;
     const double L = o.referenceLength_m;
     const PlacedHull placed{hull_, attitude};
     WaterlineOptions waterlineOptions = o.waterline;
     waterlineOptions.stations = ni + 1;  // the grid's stations, see step 2
-    const WaterlineSearch search(placed, h, waterlineOptions);
+    const WaterlineSearch search(placed, h, waterlineOptions, range);
 
     try {
         out.waterlines = search.search();  // step 1: FP, AP (Fig. 9) and the waterlines (Fig. 8)
@@ -275,11 +293,14 @@ void OOGridGenerator::generate(const Attitude& attitude, const FreeSurfaceHeight
     const double R = o.outerRadius * L;
 
     // The volume grid is built in a flattened space where the free surface is zeta = 0 and then
-    // mapped by z = zeta + h(x, y) (1 + zeta / R), which keeps z = -R and puts the sheets, the
-    // pole lines and the rim of the hemisphere exactly on z = h; it is monotone in zeta, so a node
-    // below zeta = 0 stays under the free surface however steep the wave.
+    // mapped by z = zeta + eta (1 + zeta / R), which keeps z = -R. On the sheets, the pole lines,
+    // the hull and the outer hemisphere eta = h(x, y) at the node, so the sheets lie exactly on
+    // z = h; inside, eta is the transfinite interpolation of those edge values over the station's
+    // (j, k) plane (see fillStation), which costs no evaluation of h and is as smooth as they are.
+    // The map is monotone in zeta; near the sheets eta follows h at the sheet node above, so the
+    // nodes below zeta = 0 stay under the free surface.
     auto toFlat = [&](const Vec3& p, double hz) { return Vec3(p.x(), p.y(), (p.z() - hz) / (1.0 + hz / R)); };
-    auto fromFlat = [&](Vec3& p) { p.z() += h(p.x(), p.y()) * (1.0 + p.z() / R); };
+    auto fromFlat = [&](Vec3& p, double eta) { p.z() += eta * (1.0 + p.z() / R); };
 
     auto outerNode = [&](int i, int j) {
         const OuterNodeDirection& n = outerDirection_[i + std::size_t(ni + 1) * j];
@@ -292,19 +313,32 @@ void OOGridGenerator::generate(const Attitude& attitude, const FreeSurfaceHeight
     if (g.ni() != ni || g.nj() != nj || g.nk() != nk) g = StructuredGrid(ni, nj, nk);
     const double h1 = o.firstCellHeight * L;
     const double extent = o.normalExtent * L;
-    // One k-line: nodes from p0 to p1 (flattened space) with departure d, first cell height h1,
-    // on a free-surface sheet or pole line (inSurface) with zeta = 0, then mapped back to the
-    // physical space.
-    auto fillLine = [&](int i, int j, const Vec3& p0, const Vec3& p1, const Vec3& d, bool inSurface) {
+    // One k-line in the flattened space: nodes from p0 to p1 with departure d and first cell
+    // height h1, on a free-surface sheet or pole line (inSurface) with zeta = 0; s[k] receives
+    // the stretched line parameter of node k (0 at the hull, 1 at the outer node).
+    auto flatLine = [&](int i, int j, const Vec3& p0, const Vec3& p1, const Vec3& d, bool inSurface,
+                        std::vector<double>& s) {
         const Vec3 chord = p1 - p0;
         const double D = chord.norm();
         const Vec3 c = chord / D;
-        const OneSidedStretching stretch(stretchingFor(nk, h1 / D, oneSidedStretch));
+        oneSidedStretchNodes(nk, stretchingFor(nk, h1 / D, oneSidedStretch), s);
         for (int k = 1; k <= nk; ++k) {
             Vec3& x = g.node(i, j, k);
-            x = k == nk ? p1 : linePoint(p0, D, c, d, stretch(double(k) / nk), extent);
+            x = k == nk ? p1 : linePoint(p0, D, c, d, s[k], extent);
             if (inSurface && k < nk) x.z() = 0.0;
-            fromFlat(x);
+        }
+    };
+    // A sheet or pole line: every node mapped with h at the node; heights[k] = h there
+    // (heights[0] = h at the hull node).
+    auto surfaceLine = [&](int i, int j, const Vec3& p0, const Vec3& p1, const Vec3& d, double h0,
+                           std::vector<double>& s, std::vector<double>& heights) {
+        flatLine(i, j, p0, p1, d, true, s);
+        heights.resize(nk + 1);
+        heights[0] = h0;
+        for (int k = 1; k <= nk; ++k) {
+            Vec3& x = g.node(i, j, k);
+            heights[k] = h(x.x(), x.y());
+            fromFlat(x, heights[k]);
         }
     };
     auto at = [ni](int i, int j) { return i + std::size_t(ni + 1) * j; };
@@ -320,7 +354,8 @@ void OOGridGenerator::generate(const Attitude& attitude, const FreeSurfaceHeight
     std::vector<Vec3> dir(std::size_t(ni + 1) * (nj + 1));
     for (int i : {0, ni}) {
         const Vec3 p0 = hullFlat[at(i, 0)], p1 = outerNode(i, 0);
-        fillLine(i, 0, p0, p1, (p1 - p0).normalized(), true);
+        std::vector<double> s, heights;
+        surfaceLine(i, 0, p0, p1, (p1 - p0).normalized(), hullHeight[at(i, 0)], s, heights);
         for (int j = 0; j <= nj; ++j) dir[at(i, j)] = (p1 - p0).normalized();
     }
 
@@ -397,11 +432,35 @@ void OOGridGenerator::generate(const Attitude& attitude, const FreeSurfaceHeight
             d = unitOr(d, chord);
         }
 
-    // Steps 3 and 4: free-surface sheets and volume lines of the stations.
+    // Steps 3 and 4: free-surface sheets and volume lines of the stations. The sheets' nodes are
+    // mapped with h at the node (they lie on z = h), and so are the outer nodes; a volume node
+    // (j, k) inside is mapped with the transfinite interpolation (Boolean sum) of the edge heights
+    // of its station's (j, k) plane: the hull's H0(j) (k = 0), the outer sphere's Hn(j) (k = nk)
+    // and the sheets' S0(k) (j = 0) and S1(k) (j = nj), blended by the girth fraction w = tau_j
+    // and by the line's own stretched parameter u = s_k:
+    //   eta = (1 - u) (H0 - C0) + u (Hn - Cn) + (1 - w) S0 + w S1,  C = (1 - w) S0 + w S1 at k = 0, nk.
+    // It equals h on every edge; with u = s_k the first cells keep their height (u ~ 1e-5 there);
+    // near a sheet eta follows S0 (S1), h at the sheet node above, a small horizontal step away.
+    // It asks for h at 2 (nk + 1) + nj - 1 points a station instead of (nj + 1) nk.
 #pragma omp parallel for schedule(dynamic)
-    for (int i = 1; i < ni; ++i)
-        for (int j = 0; j <= nj; ++j)
-            fillLine(i, j, hullFlat[at(i, j)], outerNode(i, j), dir[at(i, j)], j == 0 || j == nj);
+    for (int i = 1; i < ni; ++i) {
+        std::vector<double> s, s0, s1, sheet0, sheet1;
+        surfaceLine(i, 0, hullFlat[at(i, 0)], outerNode(i, 0), dir[at(i, 0)], hullHeight[at(i, 0)], s0, sheet0);
+        surfaceLine(i, nj, hullFlat[at(i, nj)], outerNode(i, nj), dir[at(i, nj)], hullHeight[at(i, nj)], s1, sheet1);
+        for (int j = 1; j < nj; ++j) {
+            const Vec3 p1 = outerNode(i, j);
+            flatLine(i, j, hullFlat[at(i, j)], p1, dir[at(i, j)], false, s);
+            const double w = tau[j];
+            const double hull0 = hullHeight[at(i, j)] - ((1.0 - w) * sheet0[0] + w * sheet1[0]);
+            const double outer = h(p1.x(), p1.y());
+            const double outer0 = outer - ((1.0 - w) * sheet0[nk] + w * sheet1[nk]);
+            for (int k = 1; k <= nk; ++k) {
+                const double u = s[k];
+                const double eta = k == nk ? outer : (1.0 - u) * hull0 + u * outer0 + (1.0 - w) * sheet0[k] + w * sheet1[k];
+                fromFlat(g.node(i, j, k), eta);
+            }
+        }
+    }
     // The hull nodes exactly as found on the hull; the pole lines' copies.
     for (int j = 0; j <= nj; ++j)
         for (int i = 0; i <= ni; ++i) {

@@ -115,10 +115,13 @@ public:
     // Throws std::runtime_error with the reason if the hull is out of the water, fully submerged,
     // heeled until the deck edge is immersed, has a blunt end face (transom) under water, or the
     // grid would have a non-positive cell.
-    OOGrid generate(const Attitude& attitude, const FreeSurfaceHeight& h) const;
+    // `range`, when given, bounds h everywhere and spares the waterline search most of its
+    // evaluations of h (the same waterlines, see SurfaceHeightRange).
+    OOGrid generate(const Attitude& attitude, const FreeSurfaceHeight& h, const SurfaceHeightRange& range = {}) const;
     // The same into `grid`, reusing its storage when the sizes match (the time-stepping path:
     // keep two OOGrids and swap them). On an exception `grid` is left unusable.
-    void generate(const Attitude& attitude, const FreeSurfaceHeight& h, OOGrid& grid) const;
+    void generate(const Attitude& attitude, const FreeSurfaceHeight& h, OOGrid& grid,
+                  const SurfaceHeightRange& range = {}) const;
 
     const OOGridOptions& options() const { return options_; }
 

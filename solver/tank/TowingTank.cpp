@@ -394,10 +394,20 @@ FreeSurfaceHeight TowingTank::surfaceHeight(const TankState& state) const {
     return [field, L](double x, double y) { return L * (*field)(x / L, y / L); };
 }
 
+SurfaceHeightRange TowingTank::surfaceHeightRange(const TankState& state) const {
+    double lowest = 0.0, highest = 0.0;
+    for (const FreeSurfaceSheet* s : {&state.starboard, &state.port})
+        for (double v : s->h) lowest = std::min(lowest, v), highest = std::max(highest, v);
+    // Widened by far more than the round-off of an interpolated height, so that a point the
+    // range calls dry or wet is so whatever the last bit of h.
+    const double L = model_.scales.length_m, margin = 1e-9;
+    return {L * (lowest - margin), L * (highest + margin)};
+}
+
 void TowingTank::regenerateGrid(const TankState& state, double dt) { regenerateGrid(state, attitudeAt(state.time + dt)); }
 
 void TowingTank::regenerateGrid(const TankState& state, const Attitude& next) {
-    generator_->generate(next, surfaceHeight(state), next_);
+    generator_->generate(next, surfaceHeight(state), next_, surfaceHeightRange(state));
 }
 
 void TowingTank::flowStep(TankState& state, double dt, TankStepReport& report) {

@@ -163,6 +163,9 @@ public:
     // The free surface as the grid generator reads it: h [m] at (x, y) [m], interpolated on the
     // sheets (0 beyond the outer rim, the nearest waterline node's height inside the waterplane).
     FreeSurfaceHeight surfaceHeight(const TankState& state) const;
+    // Bounds of surfaceHeight [m]: the sheets' lowest and highest node (the interpolation stays
+    // between them; 0 beyond the rim), for the waterline search to skip h where it cannot matter.
+    SurfaceHeightRange surfaceHeightRange(const TankState& state) const;
 
 private:
     // The phases of a step to a given attitude and motion at t + dt.

@@ -3,6 +3,7 @@
 // overhangs is the tip of the wetted surface; the failures name their reason.
 #include <gtest/gtest.h>
 
+#include <atomic>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -177,6 +178,45 @@ TEST(WaterlineSearch, ImmersedEndFacesKeepTheWaterlinesApart) {
     EXPECT_LT(errPort, 1e-6);
     EXPECT_LT(errStbd, 1e-6);
     EXPECT_LT(errAft, 1e-6);
+}
+
+TEST(WaterlineSearch, SurfaceHeightRangeSparesEvaluationsNotResults) {
+    // With the surface's bounds given, points clear of them are not asked about h: the same
+    // waterlines bit for bit, from far fewer evaluations. Also for the attitudes that fail, the
+    // same reason.
+    const WigleyReference ref;
+    const HullSurface hull = HullSurface::wigley(ref.L, ref.B, ref.T, ref.F);
+    const SurfaceHeightRange range{-0.01, 0.01};  // wavy's amplitude
+    auto same = [](const HullPoint& a, const HullPoint& b) { return a.xs == b.xs && a.theta == b.theta && a.x == b.x; };
+    const Attitude attitudes[] = {Attitude::fromHeelTrimSinkage(degToRad(20.0), 0.0, 0.0),
+                                  Attitude::fromHeelTrimSinkage(degToRad(-25.0), degToRad(-2.0), 0.01, degToRad(10.0)),
+                                  Attitude::fromHeelTrimSinkage(0.0, degToRad(3.0), 0.0)};
+    for (const Attitude& a : attitudes) {
+        const PlacedHull placed{&hull, a};
+        std::atomic<long> all = 0, bounded = 0;  // the stations run on both cores
+        const Waterlines w = WaterlineSearch(placed, [&](double x, double y) { ++all; return wavy(x, y); }).search();
+        const Waterlines r =
+            WaterlineSearch(placed, [&](double x, double y) { ++bounded; return wavy(x, y); }, {}, range).search();
+        int differ = !same(w.fore, r.fore) + !same(w.aft, r.aft);
+        for (std::size_t i = 0; i < w.port.size(); ++i)
+            differ += !same(w.port[i], r.port[i]) + !same(w.starboard[i], r.starboard[i]);
+        std::printf("heel %5.1f deg: %ld evaluations of h unbounded, %ld with the range; %d waterline points "
+                    "differ\n", radToDeg(a.heel_rad), all.load(), bounded.load(), differ);
+        EXPECT_EQ(differ, 0);
+        EXPECT_LT(bounded.load(), all.load() / 2);
+    }
+    auto reason = [&](const Attitude& a, const SurfaceHeightRange& bounds) -> std::string {
+        try {
+            WaterlineSearch(PlacedHull{&hull, a}, wavy, {}, bounds).search();
+        } catch (const std::runtime_error& e) {
+            return e.what();
+        }
+        return "no error";
+    };
+    for (const Attitude& a : {Attitude::fromHeelTrimSinkage(0, 0, -0.2), Attitude::fromHeelTrimSinkage(0, 0, 0.3),
+                              Attitude::fromHeelTrimSinkage(degToRad(60.0), 0, 0)})
+        EXPECT_EQ(reason(a, {}), reason(a, range));
+    EXPECT_THROW(WaterlineSearch(PlacedHull{&hull, Attitude{}}, wavy, {}, {1.0, -1.0}), std::runtime_error);
 }
 
 TEST(WaterlineSearch, FailuresNameTheirReason) {

@@ -39,9 +39,11 @@ constexpr double kP95WallNonOrthogonalityLimit_deg = 50.0;
 constexpr double kMeanWallNonOrthogonalityLimit_deg = 25.0;
 
 // Largest distance of the free-surface sheet nodes from z = h(x, y) and of the hull nodes from
-// the hull surface at their parameters.
+// the hull surface at their parameters; the largest height of a volume node (between the
+// sheets, off the hull) above z = h(x, y), negative when every one is under the free surface
+// (the interior nodes are mapped with an interpolation of h, not h at the node).
 struct BoundaryFit {
-    double surface = 0.0, hull = 0.0;
+    double surface = 0.0, hull = 0.0, volumeAboveSurface = -1e300;
 };
 
 BoundaryFit boundaryFit(const OOGrid& og, const HullSurface& hull, const Attitude& att,
@@ -53,6 +55,12 @@ BoundaryFit boundaryFit(const OOGrid& og, const HullSurface& hull, const Attitud
             for (int j : {0, g.nj()}) {
                 const Vec3& x = g.node(i, j, k);
                 fit.surface = std::max(fit.surface, std::abs(x.z() - h(x.x(), x.y())));
+            }
+    for (int k = 1; k <= g.nk(); ++k)
+        for (int j = 1; j < g.nj(); ++j)
+            for (int i = 1; i < g.ni(); ++i) {
+                const Vec3& x = g.node(i, j, k);
+                fit.volumeAboveSurface = std::max(fit.volumeAboveSurface, x.z() - h(x.x(), x.y()));
             }
     const PlacedHull placed{&hull, att};
     for (int j = 0; j <= g.nj(); ++j)
@@ -77,6 +85,7 @@ GridQuality checkGrid(const OOGrid& og, const HullSurface& hull, const Attitude&
     EXPECT_LT(q.meanWallNonOrthogonality_deg, kMeanWallNonOrthogonalityLimit_deg) << what;
     EXPECT_LT(fit.surface, 1e-12) << what;
     EXPECT_LT(fit.hull, 1e-12) << what;
+    EXPECT_LT(fit.volumeAboveSurface, 0.0) << what;
     return q;
 }
 
@@ -275,6 +284,9 @@ TEST(OOGrid, DefaultSizeTopologyAndFaceBlocks) {
         }
     EXPECT_EQ(wrong, 0);
     checkGrid(og, hull, att, wavySurface(kWigleyLength), "default grid");
+    const BoundaryFit fit = boundaryFit(og, hull, att, wavySurface(kWigleyLength));
+    std::printf("free surface: sheet nodes off z = h by %.1e m at most, volume nodes %.3e m under it at "
+                "least; hull nodes off the hull by %.1e m\n", fit.surface, -fit.volumeAboveSurface, fit.hull);
 }
 
 TEST(OOGrid, WigleySweepCoarse) {
@@ -372,6 +384,21 @@ TEST(OOGrid, RegenerationInPlaceEqualsFresh) {
     std::printf("in place vs fresh: largest node difference %.1e m\n", worst);
     EXPECT_EQ(worst, 0.0);
     EXPECT_EQ(reused.grid.volumes(), fresh.grid.volumes());
+}
+
+TEST(OOGrid, SurfaceHeightRangeGivesTheSameGrid) {
+    // The waterline search's shortcut with the surface's bounds changes nothing in the grid.
+    const HullSurface hull = wigley();
+    const OOGridGenerator gen(hull, options(kWigleyLength, 40, 17, 20));
+    const Attitude att = attitude(20, 1, 0.01, 3, kWigleyLength);
+    const FreeSurfaceHeight h = wavySurface(kWigleyLength, 0.3);
+    const OOGrid plain = gen.generate(att, h);
+    const OOGrid bounded = gen.generate(att, h, SurfaceHeightRange{-0.01 * kWigleyLength, 0.01 * kWigleyLength});
+    double worst = 0.0;
+    for (std::size_t n = 0; n < plain.grid.nodeCount(); ++n)
+        worst = std::max(worst, (bounded.grid.nodes()[n] - plain.grid.nodes()[n]).norm());
+    std::printf("with vs without the surface height range: largest node difference %.1e m\n", worst);
+    EXPECT_EQ(worst, 0.0);
 }
 
 TEST(OOGrid, NondimensionalGridIsTheSiGridOverL) {
