@@ -3,7 +3,8 @@
 // swept volumes between two successive grids, for the default 45k-cell grid and for 360k (and
 // with --large 1.5M) cells; then the same against one flow step of the towing tank on the default
 // grid and on 360k cells, in the same process: the headline is (regeneration + swept volumes) /
-// flow step, which the grid issue wants below 5 % at both sizes.
+// flow step, which the grid issue wants below 5 % at both sizes; each with the volume nodes
+// mapped by h at the node (the default) and by the transfinite interpolation (OOGridOptions).
 // Median of repeats, wall clock, all OpenMP threads.
 //   bench_grid_regeneration            45k and 360k cells, then the tank at both
 //   bench_grid_regeneration --large    also 1.5M cells
@@ -94,7 +95,7 @@ void generatorTable(bool large) {
 // Then where the regeneration goes, with a generator of the tank's options on the tank's free
 // surface: the height field's set-up, the waterline search and the whole generation, and the
 // number of free-surface heights h(x, y) one generation asks for.
-void tankRatio(int cells) {
+void tankRatio(int cells, VolumeSurfaceMap map) {
     const double re = 1e6, fn = 0.316;
     TankModel m;
     m.hull = wigley();
@@ -104,6 +105,7 @@ void tankRatio(int cells) {
     m.grid.firstCellHeight = firstCellHeightForYPlus(1.0, re);
     m.attitude = Attitude::fromHeelTrimSinkage(degToRad(20.0), 0.0, 0.0);
     splitCellCount(cells, m.grid);
+    m.grid.volumeSurfaceMap = map;
     TowingTank tank(m);
     TankState state = tank.initialState();
     const int warmUp = 3, repeats = 7;  // the first step sets up the pressure solver
@@ -132,10 +134,11 @@ void tankRatio(int cells) {
         heights = counted;
     }
     const double regenerate = median(tRegenerate), swept = median(tSwept), flow = median(tFlow);
-    std::printf("towing tank: Wigley Fn %.3f Re %.0e heel 20 deg, grid %dx%dx%d = %zu cells, %d threads, "
-                "median of %d steps after %d\n",
-                fn, re, m.grid.ni, m.grid.nj, m.grid.nk, state.flow.grid.cellCount(), omp_get_max_threads(),
-                repeats, warmUp);
+    std::printf("towing tank: Wigley Fn %.3f Re %.0e heel 20 deg, grid %dx%dx%d = %zu cells, volume nodes "
+                "mapped with %s, %d threads, median of %d steps after %d\n",
+                fn, re, m.grid.ni, m.grid.nj, m.grid.nk, state.flow.grid.cellCount(),
+                map == VolumeSurfaceMap::AtNode ? "h at the node" : "the transfinite interpolation",
+                omp_get_max_threads(), repeats, warmUp);
     std::printf("  regenerateGrid %.1f ms + swept volumes %.1f ms = %.1f ms; flowStep %.1f ms\n", regenerate, swept,
                 regenerate + swept, flow);
     std::printf("  (regeneration + swept volumes) / flow step = %.1f %% (target < 5 %%)\n",
@@ -152,8 +155,8 @@ int main(int argc, char** argv) {
     for (int a = 1; a < argc; ++a) large = large || std::strcmp(argv[a], "--large") == 0;
     try {
         generatorTable(large);
-        tankRatio(45000);
-        tankRatio(360000);
+        for (int cells : {45000, 360000})
+            for (VolumeSurfaceMap map : {VolumeSurfaceMap::AtNode, VolumeSurfaceMap::Transfinite}) tankRatio(cells, map);
     } catch (const std::exception& e) {
         std::fprintf(stderr, "bench_grid_regeneration: %s\n", e.what());
         return 1;

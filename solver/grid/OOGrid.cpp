@@ -109,10 +109,10 @@ Vec3 unitOr(const Vec3& v, const Vec3& fallback) {
 
 // Node along the k-line from hull node p0 to outer node p1 = p0 + D c (c the unit chord) at
 // stretched parameter s: it leaves p0 along the unit departure direction d and turns to the
-// chord over the distance `extent`. Exactly p0 at s = 0 and p1 at s = 1; the first cell height
-// is s_1 D.
-Vec3 linePoint(const Vec3& p0, double D, const Vec3& c, const Vec3& d, double s, double extent) {
-    const double w = (1.0 - s) * std::exp(-s * D / extent);
+// chord over the distance `extent`, by the weight decay = exp(-s D / extent). Exactly p0 at
+// s = 0 and p1 at s = 1; the first cell height is s_1 D.
+Vec3 linePoint(const Vec3& p0, double D, const Vec3& c, const Vec3& d, double s, double decay) {
+    const double w = (1.0 - s) * decay;
     return p0 + s * D * (c + w * (d - c));
 }
 
@@ -295,10 +295,11 @@ void OOGridGenerator::generate(const Attitude& attitude, const FreeSurfaceHeight
     // The volume grid is built in a flattened space where the free surface is zeta = 0 and then
     // mapped by z = zeta + eta (1 + zeta / R), which keeps z = -R. On the sheets, the pole lines,
     // the hull and the outer hemisphere eta = h(x, y) at the node, so the sheets lie exactly on
-    // z = h; inside, eta is the transfinite interpolation of those edge values over the station's
-    // (j, k) plane (see fillStation), which costs no evaluation of h and is as smooth as they are.
-    // The map is monotone in zeta; near the sheets eta follows h at the sheet node above, so the
-    // nodes below zeta = 0 stay under the free surface.
+    // z = h. Inside, eta is h at the node too (AtNode: every node below zeta = 0 is under the free
+    // surface however steep the wave), or the transfinite interpolation of those edge values over
+    // the station's (j, k) plane (Transfinite, steps 3 and 4 below), which costs no evaluation of
+    // h and is as smooth as they are; near the sheets it follows h at the sheet node above, so
+    // the nodes below zeta = 0 stay under the free surface there too. The map is monotone in zeta.
     auto toFlat = [&](const Vec3& p, double hz) { return Vec3(p.x(), p.y(), (p.z() - hz) / (1.0 + hz / R)); };
     auto fromFlat = [&](Vec3& p, double eta) { p.z() += eta * (1.0 + p.z() / R); };
 
@@ -314,25 +315,32 @@ void OOGridGenerator::generate(const Attitude& attitude, const FreeSurfaceHeight
     const double h1 = o.firstCellHeight * L;
     const double extent = o.normalExtent * L;
     // One k-line in the flattened space: nodes from p0 to p1 with departure d and first cell
-    // height h1, on a free-surface sheet or pole line (inSurface) with zeta = 0; s[k] receives
-    // the stretched line parameter of node k (0 at the hull, 1 at the outer node).
+    // height h1, on a free-surface sheet or pole line (inSurface) with zeta = 0. Per node k it
+    // leaves the stretched line parameter line.s[k] (0 at the hull, 1 at the outer node) and the
+    // weight line.decay[k] = exp(-s D / extent) of the part near the hull.
+    struct LineParameters {
+        std::vector<double> s, decay;
+    };
     auto flatLine = [&](int i, int j, const Vec3& p0, const Vec3& p1, const Vec3& d, bool inSurface,
-                        std::vector<double>& s) {
+                        LineParameters& line) {
         const Vec3 chord = p1 - p0;
         const double D = chord.norm();
         const Vec3 c = chord / D;
-        oneSidedStretchNodes(nk, stretchingFor(nk, h1 / D, oneSidedStretch), s);
+        oneSidedStretchNodes(nk, stretchingFor(nk, h1 / D, oneSidedStretch), line.s);
+        line.decay.resize(nk + 1);
+        line.decay[0] = 1.0;
         for (int k = 1; k <= nk; ++k) {
+            line.decay[k] = std::exp(-line.s[k] * D / extent);
             Vec3& x = g.node(i, j, k);
-            x = k == nk ? p1 : linePoint(p0, D, c, d, s[k], extent);
+            x = k == nk ? p1 : linePoint(p0, D, c, d, line.s[k], line.decay[k]);
             if (inSurface && k < nk) x.z() = 0.0;
         }
     };
     // A sheet or pole line: every node mapped with h at the node; heights[k] = h there
     // (heights[0] = h at the hull node).
     auto surfaceLine = [&](int i, int j, const Vec3& p0, const Vec3& p1, const Vec3& d, double h0,
-                           std::vector<double>& s, std::vector<double>& heights) {
-        flatLine(i, j, p0, p1, d, true, s);
+                           LineParameters& line, std::vector<double>& heights) {
+        flatLine(i, j, p0, p1, d, true, line);
         heights.resize(nk + 1);
         heights[0] = h0;
         for (int k = 1; k <= nk; ++k) {
@@ -354,8 +362,9 @@ void OOGridGenerator::generate(const Attitude& attitude, const FreeSurfaceHeight
     std::vector<Vec3> dir(std::size_t(ni + 1) * (nj + 1));
     for (int i : {0, ni}) {
         const Vec3 p0 = hullFlat[at(i, 0)], p1 = outerNode(i, 0);
-        std::vector<double> s, heights;
-        surfaceLine(i, 0, p0, p1, (p1 - p0).normalized(), hullHeight[at(i, 0)], s, heights);
+        LineParameters line;
+        std::vector<double> heights;
+        surfaceLine(i, 0, p0, p1, (p1 - p0).normalized(), hullHeight[at(i, 0)], line, heights);
         for (int j = 0; j <= nj; ++j) dir[at(i, j)] = (p1 - p0).normalized();
     }
 
@@ -364,6 +373,8 @@ void OOGridGenerator::generate(const Attitude& attitude, const FreeSurfaceHeight
     // free-surface cells next to the hull (a y+ ~ 1 first cell is 1e-5 L), whose height
     // differences, divided by their own width, would tilt the lines from step to step.
     const double eps = 5e-3 * L;
+    // (h_x, h_y) at the hull nodes, for the transfinite map's tangent planes
+    std::vector<Eigen::Vector2d> hullSlope(hullFlat.size(), Eigen::Vector2d::Zero());
 #pragma omp parallel for schedule(static)
     for (int i = 1; i < ni; ++i) {
         // Outward normals of the surface grid: the mean of the unit normals of the faces round
@@ -383,6 +394,7 @@ void OOGridGenerator::generate(const Attitude& attitude, const FreeSurfaceHeight
             const Vec3& x = hullNode(i, j).x;
             const double hx = (h(x.x() + eps, x.y()) - h(x.x() - eps, x.y())) / (2.0 * eps);
             const double hy = (h(x.x(), x.y() + eps) - h(x.x(), x.y() - eps)) / (2.0 * eps);
+            hullSlope[at(i, j)] = Eigen::Vector2d(hx, hy);
             const double hz = hullHeight[at(i, j)], shear = 1.0 + hullFlat[at(i, j)].z() / R;
             normal[j] = Vec3(n.x(), n.y(), (n.z() - shear * (hx * n.x() + hy * n.y())) / (1.0 + hz / R)).normalized();
         }
@@ -433,32 +445,57 @@ void OOGridGenerator::generate(const Attitude& attitude, const FreeSurfaceHeight
         }
 
     // Steps 3 and 4: free-surface sheets and volume lines of the stations. The sheets' nodes are
-    // mapped with h at the node (they lie on z = h), and so are the outer nodes; a volume node
-    // (j, k) inside is mapped with the transfinite interpolation (Boolean sum) of the edge heights
-    // of its station's (j, k) plane: the hull's H0(j) (k = 0), the outer sphere's Hn(j) (k = nk)
-    // and the sheets' S0(k) (j = 0) and S1(k) (j = nj), blended by the girth fraction w = tau_j
-    // and by the line's own stretched parameter u = s_k:
-    //   eta = (1 - u) (H0 - C0) + u (Hn - Cn) + (1 - w) S0 + w S1,  C = (1 - w) S0 + w S1 at k = 0, nk.
-    // It equals h on every edge; with u = s_k the first cells keep their height (u ~ 1e-5 there);
-    // near a sheet eta follows S0 (S1), h at the sheet node above, a small horizontal step away.
-    // It asks for h at 2 (nk + 1) + nj - 1 points a station instead of (nj + 1) nk.
+    // mapped with h at the node (they lie on z = h), and so are the outer nodes. A volume node
+    // (j, k) inside is mapped with h at the node (VolumeSurfaceMap::AtNode) or with the
+    // transfinite interpolation (Boolean sum) of the edge heights of its station's (j, k)
+    // plane (Transfinite), which asks for no h of its own: the sheets' S0(k)
+    // (j = 0) and S1(k) (j = nj), the outer sphere's Hn(j) (k = nk), and at the hull the tangent
+    // plane of h at the hull node, T(j, k) = H0(j) + decay (grad h)(j) . (x_k - x_0), blended
+    // by the girth fraction w = tau_j and by the line's own stretched parameter u = s_k:
+    //   eta = (1 - u) (T - Tw) + u (Hn - Cn) + (1 - w) S0 + w S1,
+    //   Tw = (1 - w) T(0, k) + w T(nj, k),  Cn = (1 - w) S0(nk) + w S1(nk).
+    // It equals h on every edge. Near the hull it is h to first order at the line's nodes (the
+    // sheets' terms cancel against their tangent planes there), so the first cells keep the
+    // height and wall angle of the exact map (the departure directions above assume it); the
+    // decay of the line (over normalExtent) keeps the tangent plane from growing with the
+    // distance. Near a sheet eta follows S0 (S1), h at the sheet node a small step above.
+    // A station asks for h at 2 nk + nj - 1 points instead of (nj + 1) nk.
+    const bool transfinite = o.volumeSurfaceMap == VolumeSurfaceMap::Transfinite;
 #pragma omp parallel for schedule(dynamic)
     for (int i = 1; i < ni; ++i) {
-        std::vector<double> s, s0, s1, sheet0, sheet1;
-        surfaceLine(i, 0, hullFlat[at(i, 0)], outerNode(i, 0), dir[at(i, 0)], hullHeight[at(i, 0)], s0, sheet0);
-        surfaceLine(i, nj, hullFlat[at(i, nj)], outerNode(i, nj), dir[at(i, nj)], hullHeight[at(i, nj)], s1, sheet1);
+        LineParameters line, line0, line1;
+        std::vector<double> sheet0, sheet1, tangent0(nk + 1), tangent1(nk + 1);
+        // The tangent plane of h at hull node (i, j), at node k of its line.
+        auto tangent = [&](int j, int k, const LineParameters& l) {
+            const Vec3& x0 = hullFlat[at(i, j)];
+            const Vec3& x = g.node(i, j, k);
+            return hullHeight[at(i, j)] +
+                   l.decay[k] * hullSlope[at(i, j)].dot(Eigen::Vector2d(x.x() - x0.x(), x.y() - x0.y()));
+        };
+        surfaceLine(i, 0, hullFlat[at(i, 0)], outerNode(i, 0), dir[at(i, 0)], hullHeight[at(i, 0)], line0, sheet0);
+        surfaceLine(i, nj, hullFlat[at(i, nj)], outerNode(i, nj), dir[at(i, nj)], hullHeight[at(i, nj)], line1, sheet1);
+        if (transfinite)
+            for (int k = 1; k <= nk; ++k) tangent0[k] = tangent(0, k, line0), tangent1[k] = tangent(nj, k, line1);
         for (int j = 1; j < nj; ++j) {
             const Vec3 p1 = outerNode(i, j);
-            flatLine(i, j, hullFlat[at(i, j)], p1, dir[at(i, j)], false, s);
+            flatLine(i, j, hullFlat[at(i, j)], p1, dir[at(i, j)], false, line);
+            if (!transfinite) {
+                for (int k = 1; k <= nk; ++k) {
+                    Vec3& x = g.node(i, j, k);
+                    fromFlat(x, h(x.x(), x.y()));
+                }
+                continue;
+            }
             const double w = tau[j];
-            const double hull0 = hullHeight[at(i, j)] - ((1.0 - w) * sheet0[0] + w * sheet1[0]);
             const double outer = h(p1.x(), p1.y());
-            const double outer0 = outer - ((1.0 - w) * sheet0[nk] + w * sheet1[nk]);
-            for (int k = 1; k <= nk; ++k) {
-                const double u = s[k];
-                const double eta = k == nk ? outer : (1.0 - u) * hull0 + u * outer0 + (1.0 - w) * sheet0[k] + w * sheet1[k];
+            const double outerDeviation = outer - ((1.0 - w) * sheet0[nk] + w * sheet1[nk]);
+            for (int k = 1; k < nk; ++k) {
+                const double u = line.s[k];
+                const double hullDeviation = tangent(j, k, line) - ((1.0 - w) * tangent0[k] + w * tangent1[k]);
+                const double eta = (1.0 - u) * hullDeviation + u * outerDeviation + (1.0 - w) * sheet0[k] + w * sheet1[k];
                 fromFlat(g.node(i, j, k), eta);
             }
+            fromFlat(g.node(i, j, nk), outer);
         }
     }
     // The hull nodes exactly as found on the hull; the pole lines' copies.

@@ -44,6 +44,16 @@
 
 namespace sailtank {
 
+// How the volume nodes between the free-surface sheets follow the free surface, through the map
+// z = zeta + eta (1 + zeta / R) from the flattened space where the free surface is zeta = 0:
+//   AtNode       eta = h at the node: (nj - 1) nk evaluations of h a station;
+//   Transfinite  eta interpolated over each station's (j, k) plane from h on the sheets, the
+//                hull's tangent plane of h and the outer sphere (see OOGrid.cpp): no evaluation
+//                of h inside, about 6x fewer in all. The sheet, hull and outer nodes are those
+//                of AtNode; the inner nodes move by up to the wave height (the tank's heave
+//                decay test sees it, see the bench's RESULTS row).
+enum class VolumeSurfaceMap { AtNode, Transfinite };
+
 struct OOGridOptions {
     // Default 60 x 25 x 30 = 45,000 cells.
     int ni = 60;  // lengthwise cells, FP -> AP
@@ -68,6 +78,7 @@ struct OOGridOptions {
     double maxEndHalfAngle_deg = 45.0;
     // Points each side of the keel for the girth arc length of a section (0: 6 nj).
     int sectionSamples = 0;
+    VolumeSurfaceMap volumeSurfaceMap = VolumeSurfaceMap::AtNode;
     // Nodes in metres (false) or in units of L for the non-dimensional flow solver (true).
     bool nondimensional = false;
     WaterlineOptions waterline;

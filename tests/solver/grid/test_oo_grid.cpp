@@ -180,6 +180,14 @@ double gridDisplacedVolume(const OOGrid& og) {
 }
 
 HullSurface iacc() { return loadHullFile(std::string(SAILTANK_SOURCE_DIR) + "/hulls/iacc.hull"); }
+
+OOGridOptions transfinite(OOGridOptions o) {
+    o.volumeSurfaceMap = VolumeSurfaceMap::Transfinite;
+    return o;
+}
+const char* mapName(const OOGridOptions& o) {
+    return o.volumeSurfaceMap == VolumeSurfaceMap::Transfinite ? "transfinite" : "h at the node";
+}
 constexpr double kIaccLength = 17.8;  // LWL of hulls/iacc.hull
 
 }  // namespace
@@ -303,6 +311,53 @@ TEST(OOGrid, IaccSweepCoarse) {
     sweep(iacc(), kIaccLength, options(kIaccLength, 24, 11, 12), false, "IACC sweep 24x11x12");
 }
 
+TEST(OOGrid, TransfiniteVolumeMapSweeps) {
+    // The same checks (positive, closed cells, the quality limits, sheets on z = h, every volume
+    // node under it) with the volume nodes mapped by the transfinite interpolation.
+    sweep(wigley(), kWigleyLength, transfinite(options(kWigleyLength, 24, 11, 12)), false,
+          "Wigley sweep 24x11x12, transfinite");
+    sweep(wigley(), kWigleyLength, transfinite(options(kWigleyLength, 60, 25, 30)), true,
+          "Wigley corners 60x25x30, transfinite");
+    sweep(iacc(), kIaccLength, transfinite(options(kIaccLength, 24, 11, 12)), false, "IACC sweep 24x11x12, transfinite");
+}
+
+TEST(OOGrid, TransfiniteVolumeMapKeepsTheEdgesAndTheFirstCells) {
+    // The transfinite map moves only the volume nodes inside: the sheet, hull, pole and outer
+    // nodes are those of h at the node, bit for bit. Inside, the nodes move only vertically, by
+    // less than crest to trough (where the edges are at a crest and h at the node in a trough:
+    // the analytic wave runs on under the hull) plus the tangent plane's reach (normalExtent
+    // |grad h| / e), and the first node off the hull by a small part of the first cell height
+    // (the map is h to first order at the hull).
+    const HullSurface hull = wigley();
+    const double L = kWigleyLength, a = 0.01 * L;
+    OOGridOptions opt = options(L, 60, 25, 30);
+    opt.firstCellHeight = 1e-4;
+    const Attitude att = attitude(20, 1, 0.01, 3, L);
+    const FreeSurfaceHeight h = wavySurface(L, 0.3);
+    const OOGrid exact = OOGridGenerator(hull, opt).generate(att, h);
+    const OOGrid tfi = OOGridGenerator(hull, transfinite(opt)).generate(att, h);
+    const StructuredGrid& e = exact.grid;
+    const StructuredGrid& t = tfi.grid;
+    double edge = 0.0, inner = 0.0, horizontal = 0.0, first = 0.0;
+    for (int k = 0; k <= e.nk(); ++k)
+        for (int j = 0; j <= e.nj(); ++j)
+            for (int i = 0; i <= e.ni(); ++i) {
+                const Vec3 d = t.node(i, j, k) - e.node(i, j, k);
+                const bool onEdge = k == 0 || k == e.nk() || j == 0 || j == e.nj() || i == 0 || i == e.ni();
+                (onEdge ? edge : inner) = std::max(onEdge ? edge : inner, d.norm());
+                horizontal = std::max(horizontal, std::hypot(d.x(), d.y()));
+                if (k == 1 && !onEdge)
+                    first = std::max(first, std::abs(d.z()) / (e.node(i, j, 1) - e.node(i, j, 0)).norm());
+            }
+    std::printf("transfinite vs h at the node: edge nodes differ by %.1e m, inner nodes by %.3e m at most "
+                "(%.3f wave heights), horizontally %.1e m; first node off the hull by %.2e first cell heights\n",
+                edge, inner, inner / a, horizontal, first);
+    EXPECT_EQ(edge, 0.0);
+    EXPECT_EQ(horizontal, 0.0);
+    EXPECT_LT(inner, 2.0 * a + opt.normalExtent * L * (2.0 * kPi / (0.5 * L)) * a / std::exp(1.0));
+    EXPECT_LT(first, 0.05);
+}
+
 TEST(OOGrid, IaccSweepDefaultSizeCorners) {
     sweep(iacc(), kIaccLength, options(kIaccLength, 60, 25, 30), true, "IACC corners 60x25x30");
 }
@@ -421,7 +476,8 @@ TEST(OOGrid, GeometricConservationWhileRolling) {
     // the sum of its faces' swept volumes, to round-off.
     const HullSurface hull = wigley();
     const double L = kWigleyLength, dt = 0.05;
-    const OOGridGenerator gen(hull, options(L, 40, 17, 20));
+    for (const OOGridOptions& opt : {options(L, 40, 17, 20), transfinite(options(L, 40, 17, 20))}) {
+    const OOGridGenerator gen(hull, opt);
     OOGrid before = gen.generate(attitude(0, 0, 0, 0, L), wavySurface(L, 0.0));
     double worst = 0.0, worstAbs = 0.0, poleSwept = 0.0, maxMove = 0.0;
     for (int step = 1; step <= 20; ++step) {
@@ -452,13 +508,14 @@ TEST(OOGrid, GeometricConservationWhileRolling) {
         }
         before = after;
     }
-    std::printf("GCL over 20 steps (heel 0 -> 30 deg, moving wave): max |dV - sum swept| / (V0 + V1) "
+    std::printf("GCL over 20 steps (heel 0 -> 30 deg, moving wave, %s): max |dV - sum swept| / (V0 + V1) "
                 "= %.2e (absolute %.2e m^3); pole faces' swept volume %.1e; node velocity round trip "
                 "%.1e m\n",
-                worst, worstAbs, poleSwept, maxMove);
+                mapName(opt), worst, worstAbs, poleSwept, maxMove);
     EXPECT_LT(worst, 1e-11);
     EXPECT_EQ(poleSwept, 0.0);
     EXPECT_LT(maxMove, 1e-13);
+    }
 }
 
 TEST(OOGrid, NodesMoveInProportionToTheAttitudeChange) {
@@ -466,7 +523,8 @@ TEST(OOGrid, NodesMoveInProportionToTheAttitudeChange) {
     // change tends to a finite derivative (no index jumps or re-ordering).
     const HullSurface hull = wigley();
     const double L = kWigleyLength;
-    const OOGridGenerator gen(hull, options(L, 40, 17, 20));
+    for (const OOGridOptions& opt : {options(L, 40, 17, 20), transfinite(options(L, 40, 17, 20))}) {
+    const OOGridGenerator gen(hull, opt);
     const OOGrid base = gen.generate(attitude(20, 1, 0.01, 2, L), wavySurface(L, 0.2));
     auto maxShift = [&](const OOGrid& other) {
         double d = 0.0;
@@ -474,8 +532,8 @@ TEST(OOGrid, NodesMoveInProportionToTheAttitudeChange) {
             d = std::max(d, (other.grid.nodes()[n] - base.grid.nodes()[n]).norm());
         return d;
     };
-    std::printf("%12s %10s %16s %16s %16s\n", "perturbation", "delta", "heel: dx/(L d)", "trim: dx/(L d)",
-                "wave t: dx/(L d)");
+    std::printf("%s:\n%12s %10s %16s %16s %16s\n", mapName(opt), "perturbation", "delta", "heel: dx/(L d)",
+                "trim: dx/(L d)", "wave t: dx/(L d)");
     double prev[3] = {0, 0, 0};
     for (double delta : {1e-3, 1e-4, 1e-5}) {
         const double dHeel = maxShift(gen.generate(attitude(20 + radToDeg(delta), 1, 0.01, 2, L), wavySurface(L, 0.2))) / (L * delta);
@@ -490,6 +548,7 @@ TEST(OOGrid, NodesMoveInProportionToTheAttitudeChange) {
             }
             prev[c] = now[c];
         }
+    }
     }
 }
 
