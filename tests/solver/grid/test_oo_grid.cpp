@@ -456,6 +456,29 @@ TEST(OOGrid, SurfaceHeightRangeGivesTheSameGrid) {
     EXPECT_EQ(worst, 0.0);
 }
 
+TEST(OOGrid, SameGridOnOneAndTwoThreads) {
+    // The stations, lines and waterline sections are shared out between the cores; each node's
+    // value does not depend on which core computes it.
+    const HullSurface hull = wigley();
+    const Attitude att = attitude(20, 1, 0.01, 3, kWigleyLength);
+    const FreeSurfaceHeight h = wavySurface(kWigleyLength, 0.3);
+    const SurfaceHeightRange range{-0.01 * kWigleyLength, 0.01 * kWigleyLength};
+    const int threads = omp_get_max_threads();
+    for (const OOGridOptions& opt : {options(kWigleyLength, 60, 25, 30), transfinite(options(kWigleyLength, 60, 25, 30))}) {
+        const OOGridGenerator gen(hull, opt);
+        omp_set_num_threads(1);
+        const OOGrid one = gen.generate(att, h, range);
+        omp_set_num_threads(2);
+        const OOGrid two = gen.generate(att, h, range);
+        omp_set_num_threads(threads);
+        std::size_t differ = 0;
+        for (std::size_t n = 0; n < one.grid.nodeCount(); ++n) differ += one.grid.nodes()[n] != two.grid.nodes()[n];
+        std::printf("%s: %zu of %zu nodes differ between 1 and 2 threads\n", mapName(opt), differ, one.grid.nodeCount());
+        EXPECT_EQ(differ, 0u);
+        EXPECT_EQ(one.grid.volumes(), two.grid.volumes());
+    }
+}
+
 TEST(OOGrid, NondimensionalGridIsTheSiGridOverL) {
     const HullSurface hull = wigley();
     OOGridOptions opt = options(kWigleyLength, 20, 9, 8);
