@@ -34,10 +34,27 @@ namespace {
 // clustered at zeta = 0; B = 0 stands for the uniform distribution. In exponentials,
 //   s = 2 (E - F) / ((1 + E) (1 - F)),  E = exp(-2 B (1 - zeta)),  F = exp(-2 B),
 // with E - F = F expm1(2 B zeta): no cancellation at the wall, where s ~ 1e-5.
-double oneSidedStretch(double zeta, double B) {
-    if (B == 0.0) return zeta;
-    const double F = std::exp(-2.0 * B), d = std::expm1(2.0 * B * zeta);
-    return 2.0 * F * d / ((1.0 + F * (1.0 + d)) * -std::expm1(-2.0 * B));
+// The B whose first interval s(1/n) is `first` (0 if the uniform spacing 1/n is already as
+// fine): Newton on phi(B) = ln s(1/n, B) - ln first, which falls with B and is nearly linear in
+// it (ln s ~ ln 2 - 2 B (1 - 1/n) for large B, the start), kept inside the bracket its iterates
+// establish: about 4 evaluations to 1e-14 where bracketing takes 18 (one root per k-line).
+double oneSidedStretchingFor(int n, double first) {
+    const double z = 1.0 / n;
+    if (first >= z) return 0.0;
+    double lo = 0.0, hi = std::numeric_limits<double>::infinity();
+    double B = std::max(-std::log(first / (2.0 - first)) / (2.0 * (1.0 - z)), 1e-3);
+    for (int it = 0; it < 100; ++it) {
+        const double F = std::exp(-2.0 * B), oneMinusF = -std::expm1(-2.0 * B);
+        const double d = std::expm1(2.0 * B * z), E = F * (1.0 + d);
+        const double phi = std::log(2.0 * F * d / ((1.0 + E) * oneMinusF) / first);
+        (phi > 0.0 ? lo : hi) = B;
+        const double slope = -2.0 + 2.0 * z * (1.0 + d) / d + 2.0 * (1.0 - z) * E / (1.0 + E) - 2.0 * F / oneMinusF;
+        const double step = phi / slope;
+        if (std::abs(step) <= 1e-14 * B) return B - step;
+        B -= step;
+        if (!(B > lo && B < hi)) B = std::isinf(hi) ? 2.0 * std::max(lo, 1e-3) : 0.5 * (lo + hi);
+    }
+    return B;
 }
 
 // The same at the nodes zeta_k = k / n of a line, s[0] = 0 ... s[n] = 1. There E_k = F q^k with
@@ -68,7 +85,7 @@ double twoSidedStretch(double u, double B) {
 // The B for which stretch(1/n, B) = first; 0 if the uniform spacing 1/n is already as fine.
 // The stretch at 1/n falls monotonically with B: the root is bracketed by doubling and then
 // found by the Illinois variant of regula falsi, which keeps it bracketed and converges
-// superlinearly (about 10 evaluations to 1e-14 where bisection takes 50; one root per k-line).
+// superlinearly (about 10 evaluations to 1e-14 where bisection takes 50).
 template <class Stretch>
 double stretchingFor(int n, double first, Stretch stretch) {
     const double z1 = 1.0 / n;
@@ -326,7 +343,7 @@ void OOGridGenerator::generate(const Attitude& attitude, const FreeSurfaceHeight
         const Vec3 chord = p1 - p0;
         const double D = chord.norm();
         const Vec3 c = chord / D;
-        oneSidedStretchNodes(nk, stretchingFor(nk, h1 / D, oneSidedStretch), line.s);
+        oneSidedStretchNodes(nk, oneSidedStretchingFor(nk, h1 / D), line.s);
         line.decay.resize(nk + 1);
         line.decay[0] = 1.0;
         for (int k = 1; k <= nk; ++k) {
