@@ -101,10 +101,9 @@ WaterlineSearch::SectionWaterline WaterlineSearch::sectionWaterline(double xs, b
     std::vector<double> theta;
     theta.reserve(kGirthSamples + 4);
     for (int k = 0; k < kGirthSamples; ++k) theta.push_back(kThetaDeckStart + k * kTwoPi / kGirthSamples);
-    theta.push_back(wrapTheta(hull.portSheerTheta(xs)));
-    theta.push_back(wrapTheta(hull.starboardSheerTheta(xs)));
-    theta.push_back(kPi / 2.0);
-    std::sort(theta.begin(), theta.end());
+    // The uniform angles are in order: the three others go in where they belong.
+    for (double extra : {wrapTheta(hull.portSheerTheta(xs)), wrapTheta(hull.starboardSheerTheta(xs)), kPi / 2.0})
+        theta.insert(std::upper_bound(theta.begin(), theta.end(), extra), extra);
     theta.erase(std::unique(theta.begin(), theta.end()), theta.end());  // the keel may repeat
     const int n = static_cast<int>(theta.size());
     // Which samples are dry, and the lowest wet one (the walk round the wet arc starts there; a

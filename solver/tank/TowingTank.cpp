@@ -198,21 +198,18 @@ private:
         const auto near = firstFrom(x - maxSegmentWidth_);
         for (auto it = near == byX0_.begin() ? near : std::prev(near); it != byX0_.end() && it <= near + 1; ++it)
             bound = std::min(bound, distance2(waterline_[*it], h));
-        // Candidates: every segment whose box is within the bound, in the sheets' order.
+        // Candidates: every segment whose box is within the bound; of equally near ones the
+        // first in the sheets' order.
         const double r = std::sqrt(bound) * (1.0 + 1e-9) + 1e-300;
-        std::vector<int>& candidates = candidates_;
-        candidates.clear();
+        double best = std::numeric_limits<double>::infinity();
+        int bestSegment = std::numeric_limits<int>::max();
         for (auto it = firstFrom(x - r - maxSegmentWidth_); it != byX0_.end() && waterline_[*it].x0 <= x + r; ++it) {
             const WaterlineSegment& s = waterline_[*it];
             const double dx = std::max({s.x0 - x, 0.0, x - s.x1}), dy = std::max({s.y0 - y, 0.0, y - s.y1});
-            if (dx <= r && dy <= r) candidates.push_back(*it);
-        }
-        std::sort(candidates.begin(), candidates.end());
-        double best = std::numeric_limits<double>::infinity();
-        for (int c : candidates) {
+            if (dx > r || dy > r) continue;
             double hs = 0.0;
-            const double d2 = distance2(waterline_[c], hs);
-            if (d2 < best) best = d2, h = hs;
+            const double d2 = distance2(s, hs);
+            if (d2 < best || (d2 == best && *it < bestSegment)) best = d2, bestSegment = *it, h = hs;
         }
         return h;
     }
@@ -228,10 +225,7 @@ private:
     std::vector<WaterlineSegment> waterline_;  // in the sheets' order
     std::vector<int> byX0_;                    // waterline_ indices sorted by x0
     double maxSegmentWidth_ = 0.0;             // largest x1 - x0
-    static thread_local std::vector<int> candidates_;
 };
-
-thread_local std::vector<int> SheetHeightField::candidates_;
 
 // Centre and radius of the outer hemisphere of an O-O grid from its nodes (k = nk ring).
 std::pair<Eigen::Vector2d, double> outerRim(const StructuredGrid& g) {
