@@ -30,8 +30,10 @@
 //      waterline, horizontal where the raised side of a heeled hull faces up) and turning
 //      towards the chord over `normalExtent`, with a one-sided tanh stretching whose first cell
 //      height is set per line. The lines are built in a flattened space where the free surface
-//      is zeta = 0 and mapped by z = zeta + h (1 + zeta / R), so every node under zeta = 0 is
-//      under the free surface and the sheets lie on it exactly;
+//      is zeta = 0 and mapped by z = zeta + eta (1 + zeta / R), eta = h at the sheet, hull and
+//      outer nodes, so the sheets lie on the free surface exactly; inside, eta = h at the node
+//      or its transfinite interpolation from those edges (VolumeSurfaceMap), either way every
+//      node under zeta = 0 under the free surface;
 //   5. node velocities and face swept volumes from two successive grids (gridMotion), with the
 //      exact discrete geometric conservation of StructuredGrid.
 // Every node is a continuous function of the attitude and of h: no re-ordering, no index jumps.
