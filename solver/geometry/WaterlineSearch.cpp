@@ -15,6 +15,7 @@ namespace {
 constexpr double kTwoPi = 2.0 * kPi;
 constexpr int kGirthSamples = 192;  // sampling round a section to bracket its crossings
 constexpr int kMaxEndIterations = 200;
+constexpr double kEndBackOff = 1e-6;  // of the hull axis' span: see endPoint()
 
 // An angle in [0, 2 pi).
 double positiveAngle(double a) { return wrapTheta(a + kThetaDeckStart) - kThetaDeckStart; }
@@ -150,13 +151,20 @@ std::optional<HullPoint> WaterlineSearch::sectionCrossing(double xs, bool port) 
 WaterlineSearch::EndPoint WaterlineSearch::endPoint(double xsStart, int direction) const {
     // Fig. 9: section waterline points L, R; their midpoint M on the hull; the waterline on the
     // line from M towards the end (constant theta); move the section there; repeat until the
-    // section stops moving.
+    // end point stops moving.
     const HullSurface& hull = *hull_.hull;
     const double span = hull.xsMax() - hull.xsMin();
     // The end section itself may be degenerate (a stem line, where r jumps in theta); its waterline
     // is taken this close to it, where the angle still resolves the section to round-off.
     const double xsLast = (direction > 0 ? hull.xsMax() : hull.xsMin()) -
                           direction * std::max(options_.tolerance, 1e-8 * span);
+    // The section is moved to kEndBackOff short of the last line crossing, not onto it. At the
+    // crossing itself the wet arc is a sliver whose L and R are set by round-off: on a spoon bow,
+    // flat across at the tip, M then wandered 1e-4 m to either side from one time step to the next
+    // and the pole cells, y+ ~ 1 thin, saw that as a grid velocity. Behind the tip L and R are
+    // resolved and M moves smoothly with the attitude and the surface (on a symmetric hull and
+    // surface it is the centre line, as it should be).
+    const double backOff = kEndBackOff * span;
     double xs = xsStart;
     std::optional<HullPoint> lineCrossing;
     for (int it = 0; it < kMaxEndIterations; ++it) {
@@ -171,30 +179,35 @@ WaterlineSearch::EndPoint WaterlineSearch::endPoint(double xsStart, int directio
         }
         double thetaM = 0.5 * (s.portTheta + s.stbdTheta);
         if (height(xs, thetaM) >= 0.0) thetaM = s.thetaWet;
-        double xsNext = xsLast;
-        lineCrossing.reset();
         if (height(xsLast, thetaM) >= 0.0) {
-            lineCrossing = bisect(xsLast, thetaM, xs, thetaM);
-            xsNext = lineCrossing->xs;
-        }
-        if (std::abs(xsNext - xs) <= 10.0 * options_.tolerance) {
-            if (lineCrossing) {  // L, R and the end point have met on the line
-                checkOnShell(*lineCrossing);
-                return {*lineCrossing, std::nullopt};
+            const HullPoint crossing = bisect(xsLast, thetaM, xs, thetaM);
+            if (lineCrossing && std::abs(crossing.xs - lineCrossing->xs) <= 10.0 * options_.tolerance) {
+                // L, R and the end point have met on the line
+                checkOnShell(crossing);
+                return {crossing, std::nullopt};
             }
-            // The waterline reaches the end section: L and R meet there (a stem line, which
-            // tabulated r(theta) widens to a sliver) or stay apart across an immersed end face
-            // (a transom).
-            checkOnShell(s.port);
-            checkOnShell(s.stbd);
-            if ((s.port.x - s.stbd.x).norm() <= 1e-3 * span) return {s.port, std::nullopt};
-            HullPoint mid;
-            mid.xs = xs;
-            mid.theta = wrapTheta(thetaM);
-            mid.x = hull_.point(mid.xs, mid.theta);
-            return {mid, std::pair{s.port, s.stbd}};
+            lineCrossing = crossing;
+            // Short of the crossing, but never behind the section we came from.
+            const double behind = crossing.xs - direction * backOff;
+            xs = direction * (behind - xs) > 0.0 ? behind : 0.5 * (xs + crossing.xs);
+            continue;
         }
-        xs = xsNext;
+        lineCrossing.reset();
+        if (std::abs(xsLast - xs) > 10.0 * options_.tolerance) {
+            xs = xsLast;
+            continue;
+        }
+        // The waterline reaches the end section: L and R meet there (a stem line, which
+        // tabulated r(theta) widens to a sliver) or stay apart across an immersed end face
+        // (a transom).
+        checkOnShell(s.port);
+        checkOnShell(s.stbd);
+        if ((s.port.x - s.stbd.x).norm() <= 1e-3 * span) return {s.port, std::nullopt};
+        HullPoint mid;
+        mid.xs = xs;
+        mid.theta = wrapTheta(thetaM);
+        mid.x = hull_.point(mid.xs, mid.theta);
+        return {mid, std::pair{s.port, s.stbd}};
     }
     throw std::runtime_error("waterline search: the " +
                              std::string(direction > 0 ? "fore" : "aft") +

@@ -74,7 +74,7 @@ bool insideQuad(const FreeSurfaceSheet& s, int a, int b, double x, double y, dou
 
 // h on the two sheets at any (x, y) / L: quads found through a uniform bucket grid, refined where
 // they crowd (the cells next to the hull are y+ ~ 1 thin: hundreds of quads fall into the
-// buckets there), and inside the waterplane the nearest waterline node.
+// buckets there), and inside the waterplane interpolated across the beam between the waterlines.
 class SheetHeightField {
 public:
     SheetHeightField(const FreeSurfaceSheet& starboard, const FreeSurfaceSheet& port, Eigen::Vector2d centre,
@@ -111,18 +111,22 @@ public:
             fineOf_[c] = int(fine_.size());
             fine_.emplace_back().build(quads_, items, lo, coarse_.cell / m, m);
         }
-        for (const FreeSurfaceSheet* s : sheets_)
-            for (int b = 0; b < s->nb; ++b) {
-                const std::size_t m0 = s->index(0, b), m1 = s->index(0, b + 1);
-                waterline_.push_back({std::min(s->x[m0], s->x[m1]), std::max(s->x[m0], s->x[m1]),
-                                      std::min(s->y[m0], s->y[m1]), std::max(s->y[m0], s->y[m1]), s, b});
+        // The hull's axis in plan: from the AP pole to the FP pole (the b = nb and b = 0 rows
+        // start there; both sheets share them).
+        const FreeSurfaceSheet& st = *sheets_[0];
+        const Eigen::Vector2d fp(st.x[st.index(0, 0)], st.y[st.index(0, 0)]);
+        apPole_ = Eigen::Vector2d(st.x[st.index(0, st.nb)], st.y[st.index(0, st.nb)]);
+        axis_ = (fp - apPole_).normalized();
+        for (int sh = 0; sh < 2; ++sh) {
+            const FreeSurfaceSheet& sheet = *sheets_[sh];
+            Waterline& w = waterlines_[sh];
+            for (int b = 0; b <= sheet.nb; ++b) {
+                const std::size_t m = sheet.index(0, b);
+                const Eigen::Vector2d along = plan(sheet.x[m], sheet.y[m]);
+                w.xi.push_back(along.x()), w.eta.push_back(along.y()), w.h.push_back(sheet.h[m]);
             }
-        byX0_.resize(waterline_.size());
-        for (std::size_t k = 0; k < byX0_.size(); ++k) {
-            byX0_[k] = int(k);
-            maxSegmentWidth_ = std::max(maxSegmentWidth_, waterline_[k].x1 - waterline_[k].x0);
+            for (int b = 0; b < sheet.nb; ++b) w.monotone = w.monotone && w.xi[b + 1] <= w.xi[b];
         }
-        std::sort(byX0_.begin(), byX0_.end(), [&](int p, int q) { return waterline_[p].x0 < waterline_[q].x0; });
     }
 
     double operator()(double x, double y) const {
@@ -137,7 +141,7 @@ public:
             if (x >= q.x0 && x <= q.x1 && y >= q.y0 && y <= q.y1 && insideQuad(*sheets_[q.sheet], q.a, q.b, x, y, h))
                 return h;
         }
-        return nearestWaterlineHeight(x, y);
+        return waterplaneHeight(x, y);
     }
 
 private:
@@ -168,53 +172,60 @@ private:
             for (int q : subset) visit(quads[q], [&](std::size_t b) { items[fill[b]++] = q; });  // in quad order
         }
     };
-    struct WaterlineSegment {
-        double x0, x1, y0, y1;  // bounding box
-        const FreeSurfaceSheet* sheet;
-        int b;  // from node (0, b) to (0, b + 1)
+    // A waterline in the hull's plan axes: xi along the axis from the AP pole, eta across it; from
+    // the FP pole (b = 0) to the AP pole (b = nb).
+    struct Waterline {
+        std::vector<double> xi, eta, h;
+        bool monotone = true;  // xi falling with b, as it does unless the waterline doubles back
     };
     static constexpr int kFineAbove = 32;
 
-    // Inside the waterplane (the hull's waterline probes): h at the nearest point of the
-    // waterlines (the a = 0 rows), linear along them. Continuous, so that the grid generator's
-    // finite-difference surface slopes at the waterline stay bounded (a nearest-node value jumps
-    // between nodes and tilted the k-lines there from step to step). The segments near x (by
-    // their boxes, sorted by x0) bound the distance; those within it are taken in the sheets'
-    // order, so that the first of equally near segments wins as in a plain scan.
-    double nearestWaterlineHeight(double x, double y) const {
-        auto distance2 = [&](const WaterlineSegment& s, double& h) {
-            const std::size_t m0 = s.sheet->index(0, s.b), m1 = s.sheet->index(0, s.b + 1);
-            const Eigen::Vector2d p0(s.sheet->x[m0], s.sheet->y[m0]), e(s.sheet->x[m1] - s.sheet->x[m0], s.sheet->y[m1] - s.sheet->y[m0]);
-            const double len2 = e.squaredNorm();
-            const double t = len2 > 0.0 ? std::clamp((Eigen::Vector2d(x, y) - p0).dot(e) / len2, 0.0, 1.0) : 0.0;
-            h = (1.0 - t) * s.sheet->h[m0] + t * s.sheet->h[m1];
-            return (p0 + t * e - Eigen::Vector2d(x, y)).squaredNorm();
+    Eigen::Vector2d plan(double x, double y) const {
+        const Eigen::Vector2d d = Eigen::Vector2d(x, y) - apPole_;
+        return {d.dot(axis_), axis_.x() * d.y() - axis_.y() * d.x()};
+    }
+
+    // The point of waterline w at xi (eta, h), linear along its segments; the poles beyond the ends.
+    // Where the waterline doubles back the segment across xi nearest to eta wins.
+    std::pair<double, double> waterlineAt(const Waterline& w, double xi, double eta) const {
+        const int nb = int(w.xi.size()) - 1;
+        auto at = [&](int b) {
+            const double t = w.xi[b] == w.xi[b + 1] ? 0.0 : std::clamp((xi - w.xi[b]) / (w.xi[b + 1] - w.xi[b]), 0.0, 1.0);
+            return std::pair{(1 - t) * w.eta[b] + t * w.eta[b + 1], (1 - t) * w.h[b] + t * w.h[b + 1]};
         };
-        auto firstFrom = [&](double x0) {  // first segment (by x0) with x0 >= the value
-            return std::lower_bound(byX0_.begin(), byX0_.end(), x0, [&](int s, double v) { return waterline_[s].x0 < v; });
-        };
-        // An upper bound from the segments round x.
-        double bound = std::numeric_limits<double>::infinity(), h = 0.0;
-        const auto near = firstFrom(x - maxSegmentWidth_);
-        for (auto it = near == byX0_.begin() ? near : std::prev(near); it != byX0_.end() && it <= near + 1; ++it)
-            bound = std::min(bound, distance2(waterline_[*it], h));
-        // Candidates: every segment whose box is within the bound, in the sheets' order.
-        const double r = std::sqrt(bound) * (1.0 + 1e-9) + 1e-300;
-        std::vector<int>& candidates = candidates_;
-        candidates.clear();
-        for (auto it = firstFrom(x - r - maxSegmentWidth_); it != byX0_.end() && waterline_[*it].x0 <= x + r; ++it) {
-            const WaterlineSegment& s = waterline_[*it];
-            const double dx = std::max({s.x0 - x, 0.0, x - s.x1}), dy = std::max({s.y0 - y, 0.0, y - s.y1});
-            if (dx <= r && dy <= r) candidates.push_back(*it);
+        if (xi >= w.xi.front()) return {w.eta.front(), w.h.front()};
+        if (xi <= w.xi.back()) return {w.eta.back(), w.h.back()};
+        if (w.monotone) {
+            const auto it = std::lower_bound(w.xi.begin(), w.xi.end(), xi, std::greater<>());
+            return at(std::max(0, int(it - w.xi.begin()) - 1));
         }
-        std::sort(candidates.begin(), candidates.end());
-        double best = std::numeric_limits<double>::infinity();
-        for (int c : candidates) {
-            double hs = 0.0;
-            const double d2 = distance2(waterline_[c], hs);
-            if (d2 < best) best = d2, h = hs;
-        }
-        return h;
+        std::pair<double, double> best{w.eta.front(), w.h.front()};
+        double distance = std::numeric_limits<double>::infinity();
+        for (int b = 0; b < nb; ++b)
+            if (std::min(w.xi[b], w.xi[b + 1]) <= xi && xi <= std::max(w.xi[b], w.xi[b + 1])) {
+                const auto p = at(b);
+                if (std::abs(p.first - eta) < distance) distance = std::abs(p.first - eta), best = p;
+            }
+        return best;
+    }
+
+    // Inside the waterplane (the hull's waterline probes) there is no water: h is interpolated
+    // linearly across the beam between the two waterlines at the same station of the plan axis.
+    // Continuous with the sheets at both waterlines, so that the grid generator's finite-difference
+    // slopes stay bounded, and with no cross slope of its own where the two waterlines carry the same
+    // height: the lateral position of FP and AP, where the waterlines meet (on a spoon bow the
+    // section is flat there), then follows the water alone. The nearest waterline point instead gave
+    // the field a cross slope from the pole's own lateral offset, which moved the pole across on the
+    // next step and back on the one after: a two-step oscillation of fixed size that drove the
+    // Courant limit of the pole cells to zero on the IACC hull.
+    double waterplaneHeight(double x, double y) const {
+        const Eigen::Vector2d p = plan(x, y);
+        const auto [etaS, hS] = waterlineAt(waterlines_[0], p.x(), p.y());
+        const auto [etaP, hP] = waterlineAt(waterlines_[1], p.x(), p.y());
+        const double beam = etaP - etaS;
+        if (std::abs(beam) < 1e-300) return 0.5 * (hS + hP);
+        const double t = std::clamp((p.y() - etaS) / beam, 0.0, 1.0);
+        return (1 - t) * hS + t * hP;
     }
 
     std::array<const FreeSurfaceSheet*, 2> sheets_;
@@ -225,13 +236,9 @@ private:
     Buckets coarse_;
     std::vector<int> fineOf_;  // per coarse bucket: its refinement in fine_, or -1
     std::vector<Buckets> fine_;
-    std::vector<WaterlineSegment> waterline_;  // in the sheets' order
-    std::vector<int> byX0_;                    // waterline_ indices sorted by x0
-    double maxSegmentWidth_ = 0.0;             // largest x1 - x0
-    static thread_local std::vector<int> candidates_;
+    std::array<Waterline, 2> waterlines_;  // starboard, port
+    Eigen::Vector2d apPole_ = Eigen::Vector2d::Zero(), axis_ = Eigen::Vector2d::UnitX();
 };
-
-thread_local std::vector<int> SheetHeightField::candidates_;
 
 // Centre and radius of the outer hemisphere of an O-O grid from its nodes (k = nk ring).
 std::pair<Eigen::Vector2d, double> outerRim(const StructuredGrid& g) {
