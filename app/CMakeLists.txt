@@ -22,7 +22,9 @@ target_sources(sailtank_app PRIVATE
   results/SurfacePolyData.cpp
   results/ResultDirectory.cpp
   results/TankResults.cpp
+  results/BoatScene.cpp
   SessionTank.cpp
+  SessionRun.cpp
   cli/CommandLine.cpp
   cli/CommandTable.cpp
   cli/SessionArguments.cpp

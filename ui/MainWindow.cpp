@@ -3,6 +3,7 @@
 #include <QAction>
 #include <QApplication>
 #include <QCloseEvent>
+#include <QComboBox>
 #include <QDoubleSpinBox>
 #include <QFileDialog>
 #include <QFileInfo>
@@ -21,6 +22,8 @@
 #include <QStatusBar>
 #include <QVBoxLayout>
 
+#include <cstdio>
+#include <iterator>
 #include <string>
 #include <vector>
 
@@ -40,6 +43,7 @@ namespace sailtank {
 namespace {
 
 constexpr int kMaxRecentFiles = 8;
+constexpr std::size_t kMaxFlowScenes = 200;
 constexpr const char* kRecentFilesKey = "recentFiles";
 
 // The session fields behind the live controls.
@@ -232,6 +236,16 @@ QWidget* MainWindow::buildRunPanel() {
     connect(stopButton_, &QPushButton::clicked, this, [this] { controller_->requestStop(); });
     connect(stepButton_, &QPushButton::clicked, this, [this] { controller_->step(); });
     layout->addLayout(buttons);
+    auto* source = new QHBoxLayout;
+    source->addWidget(new QLabel(tr("hull forces")));
+    hullForces_ = new QComboBox;
+    hullForces_->setObjectName("hullForces");
+    hullForces_->addItem(tr("fast model (DSYHS + ITTC-1957)"), static_cast<int>(HullForceSource::Fast));
+    hullForces_->addItem(tr("CFD (towing-tank flow)"), static_cast<int>(HullForceSource::Cfd));
+    hullForces_->setToolTip(tr("Where the hull's loads come from in the next run; a towing procedure "
+                               "with CFD runs the CFD towing tank"));
+    source->addWidget(hullForces_, 1);
+    layout->addLayout(source);
     progress_ = new QProgressBar;
     progress_->setRange(0, 1);
     progress_->setValue(0);
@@ -301,6 +315,7 @@ bool MainWindow::openResults(const QString& dir, std::optional<int> step) {
         TankScene& scene = view_->scene();
         scene.setData(readResultDirectory(path, step));
         scene.setRig({});  // the results' hull stands at its own attitude
+        shownFlow_.reset();
         const std::vector<int> steps = resultSteps(path);
         scene.setCaption(steps.empty() ? path.filename().string()
                                        : path.filename().string() + ", step " +
@@ -428,8 +443,17 @@ void MainWindow::revalidate() {
     saveAction_->setEnabled(!invalidReason_.has_value());
 }
 
+HullForceSource MainWindow::hullForceSource() const {
+    return static_cast<HullForceSource>(hullForces_->currentData().toInt());
+}
+
+void MainWindow::setHullForceSource(HullForceSource source) {
+    hullForces_->setCurrentIndex(hullForces_->findData(static_cast<int>(source)));
+}
+
 void MainWindow::loadDocumentIntoUi() {
     clearHistory();  // a run of another session
+    setHullForceSource(sessionHullForceSource(session_));
     updateLiveControls();
     updateScene();
     applyViewSpec();
@@ -447,6 +471,7 @@ void MainWindow::applyViewSpec() {
 }
 
 void MainWindow::updateScene() {
+    shownFlow_.reset();
     sceneBoat_ = BoatSpec{session_.hull, session_.appendages, session_.sails};
     try {
         boat_ = std::make_unique<SessionBoat>(session_, file_);
@@ -463,12 +488,19 @@ void MainWindow::updateScene() {
 
 void MainWindow::showBoat(const BoatPose& pose) {
     if (!boat_) return;
-    // The tank is drawn moving with the boat: heel, trim, heading and sinkage as the run has
-    // them, the horizontal position at the centre of the water shown.
-    BoatPose inTank = pose;
-    inTank.attitude.origin.x() = 0.0;
-    inTank.attitude.origin.y() = 0.0;
-    boat_->draw(view_->scene(), inTank);
+    // The tank is drawn moving with the boat.
+    shownFlow_.reset();
+    drawBoat(view_->scene(), *boat_, tankPose(pose));
+    view_->refresh();
+}
+
+void MainWindow::showFlow(const TankSceneData& scene, const std::optional<BoatPose>& pose) {
+    // The flow's hull and free surface stand where the flow has them: the rig goes there too.
+    view_->scene().setData(scene);
+    view_->scene().setRig(boat_ && pose ? boat_->rig(*pose) : RigMeshes{});
+    char caption[64];
+    std::snprintf(caption, sizeof caption, "\nCFD flow at t = %.2f s", scene.time_s);
+    view_->scene().setCaption(session_.description + caption);
     view_->refresh();
 }
 
@@ -547,7 +579,7 @@ void MainWindow::run() {
     }
     SimulationRun simulation;
     try {
-        simulation = factory_(session_, file_);
+        simulation = factory_(session_, file_, hullForceSource());
     } catch (const std::exception& e) {
         showError(tr("Cannot run"), e.what());
         return;
@@ -566,8 +598,8 @@ void MainWindow::takeRunReports() {
     // The slider follows the run while it is at its end; moved back, it stays on its step.
     const bool following = historySlider_->value() == historySlider_->maximum();
     const std::size_t before = history_.size();
-    for (const RunReport& report : reports_->take()) {
-        if (report.sample) onSample(*report.sample);
+    for (RunReport& report : reports_->take()) {
+        if (report.sample) onSample(std::move(*report.sample));
         if (report.state) onRunState(*report.state, QString::fromStdString(report.message));
     }
     if (history_.size() == before) return;
@@ -605,6 +637,8 @@ QWidget* MainWindow::buildHistoryBar() {
 void MainWindow::clearHistory() {
     plot_->clear();
     history_.clear();
+    flowScenes_.clear();
+    shownFlow_.reset();
     const QSignalBlocker block(historySlider_);
     historySlider_->setRange(0, 0);
     historySlider_->setEnabled(false);
@@ -632,10 +666,18 @@ void MainWindow::showHistoryStep(int index) {
     // The cursor marks a step in the past; at the end of the history the curves speak for
     // themselves.
     plot_->setCursorTime(latest ? std::nullopt : std::optional<double>(sample.time_s));
-    if (sample.pose) showBoat(*sample.pose);
+    // A CFD run: the latest flow at or before the step; the fast model: the boat at its pose.
+    auto flow = flowScenes_.upper_bound(sample.step);
+    if (flow != flowScenes_.begin()) {
+        if (shownFlow_ != std::prev(flow)->first) {
+            showFlow(std::prev(flow)->second.data, std::prev(flow)->second.pose);
+            shownFlow_ = std::prev(flow)->first;
+        }
+    } else if (sample.pose)
+        showBoat(*sample.pose);
 }
 
-void MainWindow::onSample(const RunSample& sample) {
+void MainWindow::onSample(RunSample sample) {
     progress_->setValue(static_cast<int>(std::min<long>(sample.step, progress_->maximum())));
     runStatus_->setText(tr("%1: step %2, t = %3 s")
                             .arg(runStateName(controller_->state()))
@@ -645,7 +687,19 @@ void MainWindow::onSample(const RunSample& sample) {
     values.reserve(sample.values.size());
     for (const auto& [name, v] : sample.values) values.emplace_back(QString::fromStdString(name), v);
     plot_->addSample(sample.time_s, values);
-    history_.push_back(sample);
+    if (sample.scene) {
+        flowScenes_[sample.step] = FlowScene{std::move(*sample.scene), sample.pose};
+        sample.scene.reset();
+        if (flowScenes_.size() > kMaxFlowScenes) {
+            // Every other one goes (the latest stays): the history keeps its whole span, coarser.
+            bool drop = true;
+            for (auto it = flowScenes_.begin(); it != std::prev(flowScenes_.end());) {
+                it = drop ? flowScenes_.erase(it) : std::next(it);
+                drop = !drop;
+            }
+        }
+    }
+    history_.push_back(std::move(sample));
 }
 
 void MainWindow::onRunState(RunController::State state, const QString& message) {
@@ -664,6 +718,7 @@ void MainWindow::updateRunButtons(RunController::State state) {
     resumeButton_->setEnabled(state == S::Paused);
     stepButton_->setEnabled(state == S::Paused);
     stopButton_->setEnabled(active);
+    hullForces_->setEnabled(!active);
 }
 
 }  // namespace sailtank

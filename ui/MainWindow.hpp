@@ -6,14 +6,17 @@
 
 #include <filesystem>
 #include <functional>
+#include <map>
 #include <memory>
 #include <optional>
 
 #include "app/Session.hpp"
+#include "app/SessionRun.hpp"
 #include "ui/run/RunController.hpp"
 #include "ui/run/RunReportQueue.hpp"
 
 class QAction;
+class QComboBox;
 class QDoubleSpinBox;
 class QLabel;
 class QMenu;
@@ -28,10 +31,10 @@ class SessionForm;
 class TankView;
 class TimeHistoryPlot;
 
-// Makes a run from a session and its file (hull files are found relative to it); throws (the
-// message is shown) when it cannot.
-using SimulationFactory =
-    std::function<SimulationRun(const Session&, const std::filesystem::path& sessionFile)>;
+// Makes a run from a session and its file (hull files are found relative to it) with the hull
+// forces chosen in the window; throws (the message is shown) when it cannot.
+using SimulationFactory = std::function<SimulationRun(
+    const Session&, const std::filesystem::path& sessionFile, HullForceSource hullForces)>;
 
 class MainWindow : public QMainWindow {
     Q_OBJECT
@@ -59,10 +62,16 @@ public:
     TankView* tankView() const { return view_; }
     TimeHistoryPlot* plot() const { return plot_; }
     RunController::State runState() const { return controller_->state(); }
+    // The hull forces of the next run: the session's (sessionHullForceSource) when it is opened,
+    // then the run panel's choice.
+    HullForceSource hullForceSource() const;
+    void setHullForceSource(HullForceSource source);
     // The recorded run: one sample per step since Run, and the one the view and plot show
     // (the history slider; the latest while it is at its end).
     const std::vector<RunSample>& history() const { return history_; }
     std::optional<long> shownStep() const;
+    // The step of the CFD flow the view shows; nullopt while it shows no flow.
+    std::optional<long> shownFlowStep() const { return shownFlow_; }
 
 signals:
     void errorShown(const QString& message);
@@ -91,6 +100,8 @@ private:
     void loadDocumentIntoUi();
     void updateScene();
     void showBoat(const BoatPose& pose);
+    // A flow scene of a CFD run (ground frame) with the appendages and sails at `pose`.
+    void showFlow(const TankSceneData& scene, const std::optional<BoatPose>& pose);
     void showHistoryStep(int index);   // the view, plot cursor and label at a recorded step
     void showHistoryLabel(int index);
     void clearHistory();
@@ -101,7 +112,7 @@ private:
     void updateRunButtons(RunController::State state);
 
     void run();
-    void onSample(const RunSample& sample);
+    void onSample(RunSample sample);
     void onRunState(RunController::State state, const QString& message);
 
     Session session_;
@@ -117,7 +128,15 @@ private:
     };
     std::optional<BoatSpec> sceneBoat_;
     std::unique_ptr<SessionBoat> boat_;  // null when the hull cannot be made
-    std::vector<RunSample> history_;
+    std::vector<RunSample> history_;  // without their scenes, which are kept in flowScenes_
+    // The flow scenes a CFD run reported, by step, thinned to at most kMaxFlowScenes so that a
+    // long run's history stays bounded; the slider shows the latest at or before its step.
+    struct FlowScene {
+        TankSceneData data;
+        std::optional<BoatPose> pose;
+    };
+    std::map<long, FlowScene> flowScenes_;
+    std::optional<long> shownFlow_;  // the step of the flow scene in the view, if one is
     std::optional<ViewSpec> sceneView_;  // the view section last applied to the 3-D view
     SimulationFactory factory_;
     std::function<void(const LiveControls&)> applyControls_;
@@ -128,6 +147,7 @@ private:
     TimeHistoryPlot* plot_ = nullptr;
     QMenu* recentMenu_ = nullptr;
     QAction* saveAction_ = nullptr;
+    QComboBox* hullForces_ = nullptr;
     QPushButton* runButton_ = nullptr;
     QPushButton* pauseButton_ = nullptr;
     QPushButton* resumeButton_ = nullptr;

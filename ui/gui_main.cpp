@@ -33,14 +33,18 @@ int main(int argc, char** argv) {
                                     "Press Run once the session is open, and take the screenshot "
                                     "after this many seconds of the run.",
                                     "SECONDS");
+    const QCommandLineOption hullForces("hull-forces",
+                                        "Hull forces of the run: fast or cfd (default: the session's).",
+                                        "SOURCE");
     parser.addOption(screenshot);
+    parser.addOption(hullForces);
     parser.addOption(runFor);
     parser.addOption(view);
     parser.addOption(tab);
     parser.process(app);
 
     sailtank::MainWindow window;
-    window.setSimulationFactory(sailtank::yachtSimulation);
+    window.setSimulationFactory(sailtank::sessionSimulation);
     window.show();
     if (!parser.positionalArguments().isEmpty())
         window.openSession(parser.positionalArguments().first(), true);
@@ -51,6 +55,14 @@ int main(int argc, char** argv) {
             return 2;
         }
         window.tankView()->setView(*v);
+    }
+    if (parser.isSet(hullForces)) {
+        const auto source = sailtank::hullForceSourceFromName(parser.value(hullForces).toStdString());
+        if (!source) {
+            std::fprintf(stderr, "sailtank: --hull-forces: expected fast or cfd\n");
+            return 2;
+        }
+        window.setHullForceSource(*source);
     }
     if (parser.isSet(tab)) window.sessionForm()->showTab(parser.value(tab));
     int screenshotDelay_ms = 1500;

@@ -1,7 +1,7 @@
 // sailtank-cli run SESSION --out DIR: the session's procedure with the coupled boat of
 // solver/motion and the fast hull model (not CFD); with --hull-forces cfd a towing procedure runs
 // the CFD towing tank (solver/tank), any other the coupled boat with the CFD hull forces
-// (CfdHullForces); history.csv, summary.json, and on SIGINT (or --stop-after-steps) restart.json,
+// (CfdHullForces) (the set-up in app/SessionRun); history.csv, summary.json, and on SIGINT (or --stop-after-steps) restart.json,
 // from which --resume continues bit for bit.
 #include <fcntl.h>
 #include <spawn.h>
@@ -19,8 +19,11 @@
 #include "app/SessionError.hpp"
 #include "app/SessionFile.hpp"
 #include "app/SessionRestart.hpp"
+#include "app/SessionRun.hpp"
 #include "app/SessionTank.hpp"
 #include "app/SessionYacht.hpp"
+#include "app/results/BoatScene.hpp"
+#include "app/results/ResultDirectory.hpp"
 #include "app/results/TankResults.hpp"
 #include "solver/tank/MichellWaveResistance.hpp"
 #include "solver/tank/TankStateFile.hpp"
@@ -108,12 +111,6 @@ void writeJson(const std::filesystem::path& path, const nlohmann::ordered_json& 
     if (!f) throw ComputationError("cannot write " + path.string());
 }
 
-// The session without its run state: what a restart file must share with the session resumed.
-Session withoutRestart(Session s) {
-    s.restart.reset();
-    return s;
-}
-
 void writeWaveProfile(const std::filesystem::path& path, const TankState& state, const ReferenceScales& scales) {
     std::ofstream f(path);
     f << "x_over_L,h_over_L_starboard,h_over_L_port\n";
@@ -149,33 +146,32 @@ void renderFrame(const std::filesystem::path& snapshot, const std::filesystem::p
         io.err << "run: could not render " << frame.string() << " from " << snapshot.string() << "\n";
 }
 
+// Frame `step` of a --screenshot-every sequence, frames/frame_NNNNNN.png, drawn from the step's
+// snapshot folder, whichever run wrote it (the CFD flow, or the boat at its pose on flat water).
+void writeFrame(const std::filesystem::path& out, long step, Streams& io) {
+    std::filesystem::create_directories(out / "frames");
+    char name[32];
+    std::snprintf(name, sizeof name, "frame_%06ld.png", step);
+    renderFrame(out / snapshotFolder(step), out / "frames" / name, io);
+}
+
 // The CFD towing tank: the hull towed at the session's attitude (issue 5).
 int runTank(const ParsedArguments& args, Streams& io, const InterruptFlag& interrupt, const Session& session) {
     const auto outText = args.text("--out");
     if (!outText) throw UsageError("run: --out DIR is required");
     const std::filesystem::path out(*outText);
     const std::filesystem::path file = args.positional(0);
-    const TankModel model = sessionTankModel(session, file);
-    TowingRunCriterion criterion = sessionTowingCriterion(session, model);
-    TowingTank tank(model);
-    TankState state = tank.initialState();
+    SessionTowingTank run(session, file);
     const auto resume = args.text("--resume");
     if (resume) {
-        const LoadedSession restart = loadSession(*resume);
-        const auto& section = restart.session.restart;
-        if (!section || !section->contains("tank_state") || !(*section)["tank_state"].is_string())
-            throw SessionError(*resume, "/restart/tank_state", "the tank state file of an interrupted CFD run");
-        if (!(withoutRestart(restart.session) == withoutRestart(session)))
-            throw SessionError(*resume, "", "the restart state of " + file.string() +
-                                                " (this file was written for another session)");
-        const std::filesystem::path stateFile =
-            std::filesystem::path(*resume).parent_path() / (*section)["tank_state"].get<std::string>();
-        try {
-            state = readTankState(stateFile, model.grid.ni, model.grid.nj, model.grid.nk);
-        } catch (const std::runtime_error& e) {
-            throw SessionError(*resume, "/restart/tank_state", std::string("a readable tank state: ") + e.what());
-        }
+        std::vector<std::string> warnings;
+        run.resume(*resume, warnings);
+        for (const std::string& w : warnings) io.err << w << "\n";
     }
+    const TankModel& model = run.model();
+    TowingRunCriterion& criterion = run.criterion();
+    TowingTank& tank = run.tank();
+    TankState& state = run.state();
     if (const auto n = args.integer("--steps", 1, 1000000000)) criterion.maxSteps = *n;
     if (const auto d = args.number("--duration")) criterion.maxTime = *d / model.scales.timeScale_s();
     const std::optional<int> stopAfter = args.integer("--stop-after-steps", 0, 1000000000);
@@ -223,12 +219,7 @@ int runTank(const ParsedArguments& args, Streams& io, const InterruptFlag& inter
             writeTankSnapshot(out / snapshotFolder(s.step), s, scales);
             snapshots.push_back({s.step, s.time * scales.timeScale_s()});
             writeSnapshotCollections(out, snapshots);
-            if (screenshotEvery && s.step % *screenshotEvery == 0) {
-                std::filesystem::create_directories(out / "frames");
-                char name[32];
-                std::snprintf(name, sizeof name, "frame_%06ld.png", s.step);
-                renderFrame(out / snapshotFolder(s.step), out / "frames" / name, io);
-            }
+            if (screenshotEvery && s.step % *screenshotEvery == 0) writeFrame(out, s.step, io);
         };
     }
     cb.stopRequested = [&] { return interrupt.raised() || (stopAfter && state.step >= *stopAfter); };
@@ -307,12 +298,15 @@ int runTank(const ParsedArguments& args, Streams& io, const InterruptFlag& inter
 
 int runRun(const ParsedArguments& args, Streams& io) {
     const InterruptFlag interrupt;
-    const std::string source = args.text("--hull-forces").value_or("fast");
-    if (source != "fast" && source != "cfd")
-        throw UsageError("run: --hull-forces: expected fast or cfd, got '" + source + "'");
-    const bool cfd = source == "cfd";
     const Session session = loadSessionArgument(args, io).session;
-    if (cfd && session.procedure.type == ProcedureType::Towing) return runTank(args, io, interrupt, session);
+    HullForceSource source = sessionHullForceSource(session);
+    if (const auto name = args.text("--hull-forces")) {
+        const auto s = hullForceSourceFromName(*name);
+        if (!s) throw UsageError("run: --hull-forces: expected fast or cfd, got '" + *name + "'");
+        source = *s;
+    }
+    if (runsInTowingTank(session, source)) return runTank(args, io, interrupt, session);
+    const bool cfd = source == HullForceSource::Cfd;
     const auto outText = args.text("--out");
     if (!outText) throw UsageError("run: --out DIR is required");
     if (args.flag("--steps") && args.flag("--duration"))
@@ -320,47 +314,18 @@ int runRun(const ParsedArguments& args, Streams& io) {
     const std::filesystem::path out(*outText);
     const std::filesystem::path file = args.positional(0);
 
-    YachtModel model = sessionYachtModel(session, file);
-    YachtState state = initialYachtState(session);
-    std::vector<std::string> warnings;
-    // The CFD flow starts from the water at rest around the initial state (a resumed run
-    // replaces it with the interrupted run's flow below).
-    std::shared_ptr<CfdHullForces> cfdHull = cfd ? sessionCfdHullForces(session, file, state.body) : nullptr;
-    std::shared_ptr<HullForces> hullForces = cfdHull;
-    if (!cfd) hullForces = sessionFastHullModel(session, file, warnings);
-    SailingYacht yacht(std::move(model), hullForces);
-    for (const std::string& w : warnings) io.err << w << "\n";
-    double dt = sessionTimeStep(session);
+    SessionYacht run(session, file, source);
+    for (const std::string& w : run.warnings()) io.err << w << "\n";
     const auto resume = args.text("--resume");
-    std::optional<long> resumedLastStep;
     if (resume) {
-        const LoadedSession restart = loadSession(*resume);
-        for (const std::string& w : restart.warnings) io.err << w << "\n";
-        if (!restart.session.restart)
-            throw SessionError(*resume, "/restart",
-                               "a restart section (written by an interrupted run)");
-        if (!(withoutRestart(restart.session) == withoutRestart(session)))
-            throw SessionError(*resume, "",
-                               "the restart state of " + file.string() +
-                                   " (this file was written for another session)");
-        state = yachtStateFromRestart(*restart.session.restart, *resume);
-        const auto& section = *restart.session.restart;
-        if (section.contains("last_step") && section["last_step"].is_number_integer())
-            resumedLastStep = section["last_step"].get<long>();
-        dt = restartTimeStep(*restart.session.restart, *resume);
-        if (cfdHull) {
-            if (!section.contains("tank_state") || !section["tank_state"].is_string())
-                throw SessionError(*resume, "/restart/tank_state", "the CFD flow state of an interrupted CFD run");
-            const std::filesystem::path stateFile =
-                std::filesystem::path(*resume).parent_path() / section["tank_state"].get<std::string>();
-            const TankModel& tank = cfdHull->tank().model();
-            try {
-                cfdHull->resume(readTankState(stateFile, tank.grid.ni, tank.grid.nj, tank.grid.nk), state.body);
-            } catch (const std::runtime_error& e) {
-                throw SessionError(*resume, "/restart/tank_state", std::string("a readable tank state: ") + e.what());
-            }
-        }
+        std::vector<std::string> warnings;
+        run.resume(*resume, warnings);
+        for (const std::string& w : warnings) io.err << w << "\n";
     }
+    SailingYacht& yacht = run.yacht();
+    YachtState& state = run.state();
+    const double dt = run.timeStep();
+    const std::shared_ptr<CfdHullForces>& cfdHull = run.cfdHullForces();
     if (cfdHull)
         io.err << "run: coupled boat with CFD hull forces, Fn " << cfdHull->tank().froudeNumber() << ", Re "
                << cfdHull->tank().model().scales.reynoldsNumber() << ", " << cfdHull->tank().model().grid.ni << " x "
@@ -369,15 +334,32 @@ int runRun(const ParsedArguments& args, Streams& io) {
 
     // Where to stop: --steps (a total, counted from the start of the run), --duration, the
     // session's duration, or its max_steps.
-    long lastStep = sessionLastStep(session, dt);
+    // A resumed run goes on to where the interrupted one was going unless told otherwise.
+    long lastStep = run.lastStep();
     if (const auto n = args.integer("--steps", 1, 1000000000))
         lastStep = *n;
     else if (const auto d = args.number("--duration"))
         lastStep = std::lround(*d / dt);
-    // A resumed run goes on to where the interrupted one was going unless told otherwise.
-    if (resumedLastStep && !args.flag("--steps") && !args.flag("--duration"))
-        lastStep = *resumedLastStep;
     const std::optional<int> stopAfter = args.integer("--stop-after-steps", 0, 1000000000);
+    const std::optional<int> screenshotEvery = args.integer("--screenshot-every", 1, 1000000000);
+    std::optional<int> snapshotEvery = args.integer("--snapshot-every", 1, 1000000000);
+    if (screenshotEvery && !snapshotEvery) snapshotEvery = screenshotEvery;
+    // Snapshots of the boat: the CFD flow round it, or (fast model) the boat at its pose.
+    const std::optional<SessionBoat> boat =
+        snapshotEvery && !cfdHull ? std::optional<SessionBoat>(std::in_place, session, file) : std::nullopt;
+    std::vector<SnapshotEntry> snapshots;
+    const auto snapshot = [&](const HistoryRow& row) {
+        const std::filesystem::path folder = out / snapshotFolder(state.stepCount);
+        if (cfdHull) {
+            const ReferenceScales& scales = cfdHull->tank().model().scales;
+            writeTankSnapshot(folder, cfdHull->flow(), scales);
+            snapshots.push_back({state.stepCount, row.time_s});
+            writeSnapshotCollections(out, snapshots);
+        } else {
+            writeResultDirectory(folder, boat->place(tankPose(historyPose(row, session.mass.cg_m))));
+        }
+        if (screenshotEvery && state.stepCount % *screenshotEvery == 0) writeFrame(out, state.stepCount, io);
+    };
 
     std::filesystem::create_directories(out);
     const std::filesystem::path historyPath = out / "history.csv";
@@ -398,6 +380,7 @@ int runRun(const ParsedArguments& args, Streams& io) {
         }
         last = yacht.advance(state, dt);
         history.write(last);
+        if (snapshotEvery && state.stepCount % *snapshotEvery == 0) snapshot(last);
         const auto now = Clock::now();
         if (now - reported >= std::chrono::seconds(1)) {
             reported = now;
@@ -442,13 +425,13 @@ const Command& runCommand() {
         "run the session's procedure: the coupled boat (fast or CFD hull forces) or the CFD towing tank",
         {"SESSION"},
         {{"--out", "DIR", "write DIR/history.csv, DIR/summary.json (and DIR/restart.json)"},
-         {"--hull-forces", "SOURCE", "fast (DSYHS + ITTC-57 + hydrostatics; default) or cfd"},
+         {"--hull-forces", "SOURCE", "fast (DSYHS + ITTC-57 + hydrostatics) or cfd; default: the restart section's, else fast"},
          {"--steps", "N", "stop at step N (counted from the start of the run)"},
          {"--duration", "S", "stop at time S seconds"},
          {"--resume", "FILE", "continue from FILE, the restart.json of an interrupted run"},
          {"--stop-after-steps", "K", "stop at step K as SIGINT would (restart.json, exit 130)"},
-         {"--snapshot-every", "N", "cfd: ParaView snapshots DIR/step_NNNNNN/ every N steps (*.pvd)"},
-         {"--screenshot-every", "N", "cfd: also DIR/frames/frame_NNNNNN.png every N steps (OSMesa)"}},
+         {"--snapshot-every", "N", "snapshots DIR/step_NNNNNN/ every N steps (cfd: the flow, *.pvd; fast: the boat)"},
+         {"--screenshot-every", "N", "also DIR/frames/frame_NNNNNN.png every N steps (OSMesa)"}},
         "Runs free-running, forced-motion and towed procedures with SailingYacht. Without\n"
         "--steps or --duration it stops at the session's procedure duration_s, else at its\n"
         "numerics max_steps. The time step is numerics time_step_s, or the Courant number times\n"

@@ -37,4 +37,12 @@ struct TankSceneData {
     double time_s = 0.0;
 };
 
+// The boat's appendages (keel fin, bulb, rudder, trim tab) and sails: geometry from the session
+// at the boat's pose, without fields, ground coordinates [m]. Kept apart from TankSceneData,
+// which carries what the flow solver computes.
+struct RigMeshes {
+    std::optional<SurfaceMesh> appendages;
+    std::optional<SurfaceMesh> sails;
+};
+
 }  // namespace sailtank

@@ -24,3 +24,12 @@ sailtank_add_test(test_ui_yacht_simulation
   SOURCES test_yacht_simulation.cpp
   LIBS sailtank_ui
   LABELS ui)
+
+# sailtank-cli run --screenshot-every with the fast hull model: the real binaries.
+sailtank_add_test(test_ui_cli_frames
+  SOURCES test_cli_frames.cpp
+  LIBS sailtank_app
+  LABELS ui)
+target_compile_definitions(test_ui_cli_frames PRIVATE SAILTANK_CLI="$<TARGET_FILE:sailtank-cli>")
+add_dependencies(test_ui_cli_frames sailtank-cli sailtank-render)
+target_compile_definitions(test_ui_main_window PRIVATE SAILTANK_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -5,6 +5,7 @@
 #include <QMessageBox>
 #include <QDoubleSpinBox>
 #include <QAction>
+#include <QComboBox>
 #include <QLabel>
 #include <QPushButton>
 #include <QSlider>
@@ -18,6 +19,10 @@
 #include <QWheelEvent>
 
 #include <vtkActor.h>
+#include <vtkDataArray.h>
+#include <vtkDataSet.h>
+#include <vtkMapper.h>
+#include <vtkPointData.h>
 #include <vtkCamera.h>
 #include <vtkRenderer.h>
 
@@ -33,6 +38,7 @@
 #include "ui/scene/SessionScene.hpp"
 #include "app/SessionFile.hpp"
 #include "ui/MainWindow.hpp"
+#include "ui/run/YachtSimulation.hpp"
 #include "ui/widgets/SessionForm.hpp"
 #include "ui/widgets/TankView.hpp"
 #include "ui/widgets/TimeHistoryPlot.hpp"
@@ -283,7 +289,7 @@ private slots:
         auto gate = std::make_shared<std::atomic<bool>>(false);
         const std::unique_ptr<void, std::function<void(void*)>> openGate(
             gate.get(), [gate](void*) { *gate = true; });
-        w.setSimulationFactory([gainSeen, gate](const Session& s, const std::filesystem::path&) {
+        w.setSimulationFactory([gainSeen, gate](const Session& s, const std::filesystem::path&, HullForceSource) {
             SimulationRun run;
             auto k = std::make_shared<long>(0);
             const double heel0 = s.hull.attitude.heel_deg;
@@ -363,7 +369,7 @@ private slots:
             gate.get(), [gate](void*) { *gate = true; });
         // Heel 15 + 10 sin(t) deg, 0.05 s a step; step 100 waits for the gate.
         auto heelAt = [](long step) { return 15.0 + 10.0 * std::sin(0.05 * step); };
-        w.setSimulationFactory([gate, heelAt](const Session&, const std::filesystem::path&) {
+        w.setSimulationFactory([gate, heelAt](const Session&, const std::filesystem::path&, HullForceSource) {
             SimulationRun run;
             auto k = std::make_shared<long>(0);
             run.step = [k, gate, heelAt](RunSample& sample) {
@@ -534,6 +540,72 @@ private slots:
         QVERIFY(!w.openResults(path("results"), 15));
         QCOMPARE(errors.count(), 1);
         QVERIFY(errors.first().first().toString().contains("no step 15"));
+    }
+
+    // A CFD run of the coarse Wigley towing session in the window (its hull forces chosen in the
+    // run panel): the tank's resistance reaches the plot, Pause and Step act within one step, and
+    // the view fills in with the flow's hull Cp and free-surface heights of the step just taken.
+    void cfdRunFillsInHullPressureAndWaves() {
+        const QString file = QString(SAILTANK_SOURCE_DIR) + "/resources/sessions/wigley-fn0316-coarse.json";
+        MainWindow w;
+        w.setSimulationFactory(sessionSimulation);
+        w.show();
+        QVERIFY(w.openSession(file));
+        auto* source = w.findChild<QComboBox*>("hullForces");
+        QVERIFY(source && source->isEnabled());
+        QCOMPARE(w.hullForceSource(), HullForceSource::Fast);  // the session continues no CFD run
+        source->setCurrentIndex(source->findData(static_cast<int>(HullForceSource::Cfd)));
+        QCOMPARE(w.hullForceSource(), HullForceSource::Cfd);
+        w.findChild<QPushButton*>("run")->click();
+        QTRY_VERIFY(!source->isEnabled());  // not while a run goes on
+        QTRY_VERIFY_WITH_TIMEOUT(w.history().size() >= 20, 25000);
+        QVERIFY(w.shownFlowStep().has_value());  // the flow of an early step is already in the view
+        w.findChild<QPushButton*>("pause")->click();
+        QTRY_COMPARE(w.runState(), RunController::State::Paused);
+        QTest::qWait(static_cast<int>(kFlowSceneInterval.count()) + 100);  // the next step's flow is due
+        const std::size_t paused = w.history().size();
+        QTest::qWait(100);
+        QCOMPARE(w.history().size(), paused);  // paused: no step is taken
+        w.findChild<QPushButton*>("step")->click();
+        QTRY_COMPARE(w.history().size(), paused + 1);
+        const long step = w.history().back().step;
+        QTRY_VERIFY(w.shownFlowStep() == step);
+
+        // The view's hull carries Cp, not all equal, and its free surface h.
+        auto range = [&](SceneLayer layer, const char* field) -> std::optional<std::array<double, 3>> {
+            vtkMapper* mapper = w.tankView()->scene().actor(layer)->GetMapper();
+            mapper->Update();
+            vtkDataArray* a = mapper->GetInput()->GetPointData()->GetArray(field);
+            if (!a) return std::nullopt;
+            double r[2];
+            a->GetRange(r);
+            return std::array<double, 3>{r[0], r[1], double(a->GetNumberOfTuples())};
+        };
+        const auto cp = range(SceneLayer::Hull, "Cp");
+        const auto h = range(SceneLayer::FreeSurface, "h");
+        QVERIFY(cp && h);
+        const RunSample& last = w.history().back();
+        auto value = [&](const char* name) {
+            for (const auto& [n, v] : last.values)
+                if (n == name) return v;
+            return std::nan("");
+        };
+        std::printf("CFD run in the window, step %ld (t = %.3f s): hull Cp from %.4f to %.4f on %.0f points, "
+                    "h from %.3e to %.3e m on %.0f points; resistance %.3f N, 1000 Ct %.3f\n",
+                    step, last.time_s, (*cp)[0], (*cp)[1], (*cp)[2], (*h)[0], (*h)[1], (*h)[2],
+                    value("resistance [N]"), value("1000 Ct [-]"));
+        QVERIFY((*cp)[1] - (*cp)[0] > 0.01);  // a pressure distribution, not a uniform field
+        QVERIFY(std::max(std::abs((*h)[0]), std::abs((*h)[1])) > 0.0);  // the waves have begun
+        QVERIFY((*h)[2] > 100);
+        QVERIFY(w.plot()->quantities().contains("resistance [N]"));
+        QVERIFY(w.plot()->quantities().contains("1000 Ct [-]"));
+        QVERIFY(std::isfinite(value("resistance [N]")));
+        QVERIFY(value("resistance [N]") != 0.0);
+
+        w.findChild<QPushButton*>("stop")->click();
+        QTRY_COMPARE(w.runState(), RunController::State::Stopped);
+        QVERIFY(source->isEnabled());
+        QVERIFY(w.shownFlowStep() == step);  // the last flow stays in view
     }
 
     void runWithoutASolverSaysSo() {

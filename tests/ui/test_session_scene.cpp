@@ -253,7 +253,7 @@ TEST(SessionScene, AppendageAndSailActorsStandWhereTheSessionPutsThem) {
     const RigMeshes rig = boat.rig(boat.sessionPose());
     ASSERT_TRUE(rig.appendages && rig.sails);
     TankScene scene;
-    boat.draw(scene, boat.sessionPose());
+    drawBoat(scene, boat, boat.sessionPose());
     vtkActor* appendages = scene.actor(SceneLayer::Appendages);
     vtkActor* sails = scene.actor(SceneLayer::Sails);
     ASSERT_TRUE(appendages->GetVisibility() && sails->GetVisibility());
@@ -291,7 +291,7 @@ TEST(SessionScene, AppendageAndSailActorsStandWhereTheSessionPutsThem) {
     EXPECT_TRUE(appendages->GetVisibility() && sails->GetVisibility());
     // A session without them draws neither, shown or not.
     const SessionBoat wigley(testsession::heeledWigley(), "wigley.json");
-    wigley.draw(scene, wigley.sessionPose());
+    drawBoat(scene, wigley, wigley.sessionPose());
     EXPECT_TRUE(appendages->GetVisibility());  // the Wigley test session has a rudder
     EXPECT_FALSE(sails->GetVisibility());
 }
@@ -303,7 +303,7 @@ TEST(SessionScene, TheAppendagesAreDrawnUnderTheHull) {
     s.hull.attitude = HullAttitude{};
     TankScene scene;
     const SessionBoat boat(s, kIaccSession);
-    boat.draw(scene, boat.sessionPose());
+    drawBoat(scene, boat, boat.sessionPose());
     scene.setColouredField(SceneField::WaveHeight);
     scene.setColourRange(SceneField::WaveHeight, ColourRange{-0.05, 0.05});
     scene.setView(CameraView::Side);

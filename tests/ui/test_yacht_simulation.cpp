@@ -2,6 +2,7 @@
 // step, and a live change of the target heading (paper Eq. 23 autopilot) turns the boat onto it.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -12,6 +13,8 @@
 #include "solver/core/Scales.hpp"
 #include "ui/run/RunReportQueue.hpp"
 #include "ui/run/YachtSimulation.hpp"
+#include "app/SessionRun.hpp"
+#include "app/results/SceneData.hpp"
 
 using namespace sailtank;
 
@@ -138,4 +141,57 @@ TEST(YachtSimulation, OnTheWorkerThreadALiveChangeLandsBetweenTwoSteps) {
                 kBefore, kAfter, worst, effect);
     EXPECT_EQ(worst, 0.0);
     EXPECT_GT(effect, 1e-6);  // the change did reach the boat
+}
+
+// The desktop's CFD towing tank steps one step per call of the same run as `sailtank-cli run
+// --hull-forces cfd` (runTowingTank over the whole criterion): the same Ct at every step, the end
+// at the same step, the flow's scene with the first step and the last.
+TEST(TowingTankSimulation, MatchesTheTowingRunStepForStep) {
+    const std::filesystem::path file =
+        std::filesystem::path(SAILTANK_SOURCE_DIR) / "resources/sessions/wigley-fn0316-coarse.json";
+    Session session = loadSession(file).session;
+    constexpr long kSteps = 12;
+    session.numerics.max_steps = kSteps;
+    ASSERT_TRUE(runsInTowingTank(session, HullForceSource::Cfd));
+    ASSERT_FALSE(runsInTowingTank(session, HullForceSource::Fast));
+    SimulationRun run = sessionSimulation(session, file, HullForceSource::Cfd);
+    EXPECT_EQ(run.totalSteps, kSteps);
+    EXPECT_FALSE(run.applyControls);
+
+    SessionTowingTank whole(session, file);
+    std::vector<double> ct;
+    TowingRunCallbacks callbacks;
+    callbacks.history = [&ct](const TankHistoryRow& row) { ct.push_back(row.report.forces.ct); };
+    const TowingRunResult result = runTowingTank(whole.tank(), whole.state(), whole.criterion(), callbacks);
+    ASSERT_EQ(long(ct.size()), kSteps);
+
+    double worst = 0.0;
+    long steps = 0, scenes = 0;
+    bool more = true;
+    std::optional<TankSceneData> first, last;
+    while (more) {
+        RunSample sample;
+        more = run.step(sample);
+        ++steps;
+        ASSERT_LE(steps, kSteps);
+        EXPECT_EQ(sample.step, steps);
+        worst = std::max(worst, std::abs(value(sample, "1000 Ct [-]") - 1000.0 * ct[std::size_t(steps - 1)]));
+        if (sample.scene) {
+            ++scenes;
+            if (!first) first = sample.scene;
+            last = sample.scene;
+        }
+    }
+    std::printf("towing tank stepped by the desktop: %ld steps (the whole run: %ld, %s), largest 1000 Ct difference "
+                "%.3e, final Ct %.5f; %ld flow scenes\n",
+                steps, long(ct.size()), result.stopReason.c_str(), worst, ct.back(), scenes);
+    EXPECT_EQ(steps, kSteps);
+    EXPECT_EQ(worst, 0.0);
+    ASSERT_TRUE(first && last && first->hull && last->hull && last->freeSurface);
+    EXPECT_GE(scenes, 2);  // the first step's and the last's, and a few a second between
+    const auto& cp = last->hull->pointScalars.at("Cp");
+    const auto [lo, hi] = std::minmax_element(cp.begin(), cp.end());
+    std::printf("last scene: hull Cp from %.4f to %.4f on %zu points, %zu free-surface points\n", *lo, *hi,
+                cp.size(), last->freeSurface->points.size());
+    EXPECT_GT(*hi - *lo, 0.01);
 }

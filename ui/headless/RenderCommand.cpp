@@ -117,7 +117,7 @@ void loadScene(RenderOptions& o, TankScene& scene) {
     if (!o.field) o.field = sceneField(session.view.field);
     if (!o.range) o.range = sceneColourRange(session.view);
     const SessionBoat boat(session, o.input);
-    boat.draw(scene, boat.sessionPose());
+    drawBoat(scene, boat, boat.sessionPose());
 }
 
 }  // namespace

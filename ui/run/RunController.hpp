@@ -12,7 +12,8 @@
 #include <optional>
 #include <vector>
 
-#include "ui/scene/BoatPose.hpp"
+#include "app/results/BoatPose.hpp"
+#include "app/results/SceneData.hpp"
 
 namespace sailtank {
 
@@ -23,6 +24,9 @@ struct RunSample {
     double time_s = 0.0;
     std::vector<std::pair<std::string, double>> values;
     std::optional<BoatPose> pose;  // where the boat is after the step, where the run knows it
+    // The flow's fields after the step (CFD runs, a few times a second): a copy made on the
+    // worker, handed over with the sample, never shared with the solver's state.
+    std::optional<TankSceneData> scene;
 };
 
 // Advances the run by one step and fills the sample; returns false once the run is complete.

@@ -5,14 +5,29 @@
 #include <optional>
 
 #include "app/SessionYacht.hpp"
+#include "app/results/BoatScene.hpp"
+#include "app/results/TankResults.hpp"
 #include "solver/motion/MotionHistory.hpp"
 
 namespace sailtank {
 
 namespace {
 
-// The time histories of the paper's Fig. 15 and the loads a designer watches; the label of the
-// plot's first curve names the hull-force source, so that fast-model runs are never mistaken for CFD.
+// Due at most once per kFlowSceneInterval; a run's first step is always due.
+class FlowSceneRate {
+public:
+    bool due() {
+        const auto now = std::chrono::steady_clock::now();
+        if (last_ && now - *last_ < kFlowSceneInterval) return false;
+        last_ = now;
+        return true;
+    }
+
+private:
+    std::optional<std::chrono::steady_clock::time_point> last_;
+};
+
+// The time histories of the paper's Fig. 15 and the loads a designer watches.
 void fillSample(const HistoryRow& row, const Vec3& cg, long step, RunSample& sample) {
     sample.step = step;
     sample.time_s = row.time_s;
@@ -30,28 +45,23 @@ void fillSample(const HistoryRow& row, const Vec3& cg, long step, RunSample& sam
                      {"rudder [deg]", radToDeg(row.rudder_rad)},
                      {"hull resistance [N]", -hydrodynamic.dot(forward)},
                      {"hull side force [N]", hydrodynamic.dot(port)}};
-    // The hull-fixed origin from the CG: x = R X + origin.
-    BoatPose pose;
-    pose.attitude.heel_rad = row.euler_rad.x();
-    pose.attitude.trim_rad = row.euler_rad.y();
-    pose.attitude.heading_rad = row.euler_rad.z();
-    pose.attitude.origin = row.position - pose.attitude.rotation() * cg;
-    pose.rudder_rad = row.rudder_rad;
-    pose.trimTab_rad = row.trimTab_rad;
-    sample.pose = pose;
+    sample.pose = historyPose(row, cg);
 }
 
 }  // namespace
 
-SimulationRun yachtSimulation(const Session& session, const std::filesystem::path& file) {
-    std::vector<std::string> warnings;
-    auto yacht = std::make_shared<SailingYacht>(sessionYachtModel(session, file),
-                                                sessionFastHullModel(session, file, warnings));
-    auto state = std::make_shared<YachtState>(initialYachtState(session));
-    const double dt = sessionTimeStep(session);
-    const long lastStep = sessionLastStep(session, dt);
+SimulationRun sessionSimulation(const Session& session, const std::filesystem::path& file, HullForceSource source) {
+    return runsInTowingTank(session, source) ? towingTankSimulation(session, file)
+                                             : yachtSimulation(session, file, source);
+}
+
+SimulationRun yachtSimulation(const Session& session, const std::filesystem::path& file, HullForceSource source) {
+    auto run = std::make_shared<SessionYacht>(session, file, source);
+    const double dt = run->timeStep();
+    const long lastStep = run->lastStep();
     const ReferenceScales scales = sessionScales(session);
     const double referenceHeading = sessionReferenceHeading(session);
+    YachtState* state = &run->state();
 
     // Live controls, once given, hold for the rest of the run: they are applied again after
     // every step, so a procedure phase that begins later (e.g. the autopilot engaging with the
@@ -68,18 +78,23 @@ SimulationRun yachtSimulation(const Session& session, const std::filesystem::pat
         state->wind = o.wind;
     };
 
-    SimulationRun run;
-    run.totalSteps = lastStep;
+    SimulationRun simulation;
+    simulation.totalSteps = lastStep;
     const Vec3 cg = session.mass.cg_m;
-    run.step = [yacht, state, dt, lastStep, live, apply, cg](RunSample& sample) {
-        const HistoryRow row = yacht->advance(*state, dt);
+    auto rate = std::make_shared<FlowSceneRate>();
+    simulation.step = [run, state, dt, lastStep, live, apply, cg, rate](RunSample& sample) {
+        const HistoryRow row = run->yacht().advance(*state, dt);
         if (*live) apply(**live);
         fillSample(row, cg, state->stepCount, sample);
-        return state->stepCount < lastStep;
+        const bool more = state->stepCount < lastStep;
+        // The CFD flow round the boat, copied here on the worker: the view never shares it.
+        if (const auto& cfd = run->cfdHullForces(); cfd && (rate->due() || !more))
+            sample.scene = tankSceneData(cfd->flow(), cfd->tank().model().scales);
+        return more;
     };
     // Called on the worker thread between two steps: Eq. 23's gains per L/U as in the session,
     // the target relative to the initial heading, the true wind angle off the present heading.
-    run.applyControls = [state, scales, referenceHeading, live, apply](const LiveControls& c) {
+    simulation.applyControls = [run, state, scales, referenceHeading, live, apply](const LiveControls& c) {
         Override o;
         o.gains = AutopilotGains::fromNonDimensionalGains(c.gp, c.gd, scales);
         o.targetHeading_rad = referenceHeading + degToRad(c.target_heading_deg);
@@ -90,7 +105,40 @@ SimulationRun yachtSimulation(const Session& session, const std::filesystem::pat
         *live = o;
         apply(o);
     };
-    return run;
+    return simulation;
+}
+
+SimulationRun towingTankSimulation(const Session& session, const std::filesystem::path& file) {
+    auto tank = std::make_shared<SessionTowingTank>(session, file);
+    auto rate = std::make_shared<FlowSceneRate>();
+    // The hull stands where the flow has it; its rudder and trim tab as the session sets them.
+    BoatPose pose;
+    if (session.appendages.rudder) pose.rudder_rad = degToRad(session.appendages.rudder->deflection_deg);
+    if (session.appendages.trim_tab) pose.trimTab_rad = degToRad(session.appendages.trim_tab->deflection_deg);
+    SimulationRun simulation;
+    simulation.totalSteps = tank->criterion().maxSteps;
+    simulation.step = [tank, rate, pose](RunSample& sample) mutable {
+        TankStepReport report;
+        TowingRunCallbacks callbacks;
+        callbacks.history = [&report](const TankHistoryRow& row) { report = row.report; };
+        const bool more = tank->stepOnce(callbacks);
+        const TankState& state = tank->state();
+        const ReferenceScales& scales = tank->scales();
+        const TankForces& f = report.forces;
+        sample.step = state.step;
+        sample.time_s = state.time * scales.timeScale_s();
+        // Towed along +x: the resistance is -Fx; the coefficients on 0.5 rho U^2 S, in 1e-3.
+        sample.values = {{"resistance [N]", -f.force_n.x()},
+                         {"side force [N]", f.force_n.y()},
+                         {"1000 Ct [-]", 1000.0 * f.ct},
+                         {"1000 Cf [-]", 1000.0 * f.cf},
+                         {"1000 Cp [-]", 1000.0 * f.cp}};
+        pose.attitude = state.attitude;
+        sample.pose = pose;
+        if (rate->due() || !more) sample.scene = tankSceneData(state, scales);
+        return more;
+    };
+    return simulation;
 }
 
 }  // namespace sailtank

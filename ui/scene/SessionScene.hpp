@@ -1,23 +1,13 @@
 #pragma once
-// The scene of a session before any flow is computed: its hull, placed at the session's
-// attitude, on a flat free surface (h = 0).
-#include <filesystem>
+// The session in the VTK scene: its view section as camera, field and colour range, and its boat
+// (app/results/BoatScene.hpp) drawn at a pose.
 #include <optional>
 
 #include "app/Session.hpp"
-#include "solver/geometry/HullSurface.hpp"
-#include "app/results/SceneData.hpp"
-#include "ui/scene/BoatPose.hpp"
+#include "app/results/BoatScene.hpp"
 #include "ui/scene/TankScene.hpp"
 
 namespace sailtank {
-
-// The hull surface as quads over (Xs, theta): `stations` along the axis, `girth` points once
-// round the closed section (shell and deck), in ground coordinates of `placed`.
-SurfaceMesh hullSurfaceMesh(const PlacedHull& placed, int stations = 81, int girth = 96);
-
-// z = 0 over a rectangle round the hull: one length ahead and behind, 0.75 length abeam.
-SurfaceMesh flatFreeSurfaceMesh(double xMin, double xMax, double yMin, double yMax, int nx, int ny);
 
 // The session's view section in scene terms; nullopt where the scene has no equivalent
 // (eddy viscosity is not drawn yet). "perspective" is the three-quarter bow view.
@@ -25,47 +15,7 @@ CameraView sceneView(CameraPreset preset);
 std::optional<SceneField> sceneField(ViewField field);
 std::optional<ColourRange> sceneColourRange(const ViewSpec& view);  // nullopt: automatic
 
-// A wing-like appendage as a thin planform (one quad, no thickness) in hull-fixed coordinates:
-// root quarter-chord point at `position_m`, the span hanging down raked aft by `rake_deg`, the
-// quarter-chord line swept aft by `sweep_deg` (as solver/motion/LiftingSurface), turned by
-// `deflection_rad` about its span axis (trailing edge to port +).
-SurfaceMesh foilPlanformMesh(const FoilSpec& foil, double deflection_rad);
-// The bulb as a body of revolution about a hull-fixed X axis through its centre: an ellipsoid of
-// its length and diameter.
-SurfaceMesh bulbMesh(const BulbSpec& bulb, int stations = 24, int girth = 16);
-// The sails as triangles in the centre plane, hull-fixed, with the session's areas and centres of
-// effort (a triangle's centroid) and the rig proportions the yacht model assumes
-// (app/SessionYacht: the main's centre of effort at 0.4 of the mast height, boom at 0.1, luff on
-// the mast; the jib's tack and clew on deck, head on the mast), reefed by `reef` (heights and
-// chords scaled, areas by reef^2).
-SurfaceMesh sailPlanMesh(const SailPlanSpec& sails);
-
-// The session's boat meshed once in hull-fixed coordinates (hull, appendages, sails) and placed
-// at any pose on flat water round it. `sessionFile` locates a relative hull file
-// (app/SessionHull); throws SessionError for a hull file that cannot be read.
-class SessionBoat {
-public:
-    SessionBoat(const Session& session, const std::filesystem::path& sessionFile);
-
-    // The session's own attitude, with its initial rudder and trim-tab angles.
-    BoatPose sessionPose() const { return pose_; }
-    // The hull at `pose`; the free surface (h = 0) stays centred on the hull's mid-length at
-    // z = 0 in ground x, y: the tank is drawn moving with the boat.
-    TankSceneData place(const BoatPose& pose) const;
-    // Appendages and sails at `pose`, with its rudder and trim-tab angles.
-    RigMeshes rig(const BoatPose& pose) const;
-    // Both into the scene.
-    void draw(TankScene& scene, const BoatPose& pose) const;
-
-private:
-    Session session_;
-    BoatPose pose_;
-    SurfaceMesh hull_;   // hull-fixed
-    std::optional<SurfaceMesh> sails_;
-    double xMid_ = 0.0, length_ = 1.0;
-};
-
-// SessionBoat(session, sessionFile).place(its session pose).
-TankSceneData sessionSceneData(const Session& session, const std::filesystem::path& sessionFile);
+// The boat at `pose` into the scene: hull on flat water, appendages and sails.
+void drawBoat(TankScene& scene, const SessionBoat& boat, const BoatPose& pose);
 
 }  // namespace sailtank

@@ -30,14 +30,6 @@ const char* cameraViewName(CameraView view);
 // The colour-bar title: quantity and units, e.g. "Cp [-]", "h [m]".
 std::string sceneFieldTitle(SceneField field);
 
-// The boat's appendages (keel fin, bulb, rudder, trim tab) and sails: geometry from the session
-// at the boat's pose, without fields, ground coordinates [m]. Kept apart from TankSceneData,
-// which carries what the flow solver computes.
-struct RigMeshes {
-    std::optional<SurfaceMesh> appendages;
-    std::optional<SurfaceMesh> sails;
-};
-
 // The surfaces of the scene, each one actor.
 enum class SceneLayer { Hull, FreeSurface, Section, Appendages, Sails };
 
