@@ -101,6 +101,8 @@ bool SessionTowingTank::stepOnce(const TowingRunCallbacks& callbacks) {
 
 SessionYacht::SessionYacht(const Session& session, const std::filesystem::path& file, HullForceSource source)
     : session_(session), file_(file), state_(initialYachtState(session)) {
+    // The yacht model first: its errors (a missing keel) say more than the hull model's.
+    YachtModel model = sessionYachtModel(session, file);
     std::shared_ptr<HullForces> hull;
     if (source == HullForceSource::Cfd) {
         cfd_ = sessionCfdHullForces(session, file, state_.body);
@@ -108,7 +110,7 @@ SessionYacht::SessionYacht(const Session& session, const std::filesystem::path& 
     } else {
         hull = sessionFastHullModel(session, file, warnings_);
     }
-    yacht_ = std::make_unique<SailingYacht>(sessionYachtModel(session, file), std::move(hull));
+    yacht_ = std::make_unique<SailingYacht>(std::move(model), std::move(hull));
     dt_ = sessionTimeStep(session);
     lastStep_ = sessionLastStep(session, dt_);
 }
