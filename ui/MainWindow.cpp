@@ -495,12 +495,12 @@ void MainWindow::showBoat(const BoatPose& pose) {
 }
 
 void MainWindow::showFlow(const TankSceneData& scene, const std::optional<BoatPose>& pose) {
-    // The flow's hull and free surface stand where the flow has them: the rig goes there too.
-    view_->scene().setData(scene);
-    view_->scene().setRig(boat_ && pose ? boat_->rig(*pose) : RigMeshes{});
+    // The tank is drawn moving with the boat, as the fast model's: the flow moved with the hull.
+    view_->scene().setData(pose ? sceneInTank(scene, *pose) : scene);
+    view_->scene().setRig(boat_ && pose ? boat_->rig(tankPose(*pose)) : RigMeshes{});
     char caption[64];
-    std::snprintf(caption, sizeof caption, "\nCFD flow at t = %.2f s", scene.time_s);
-    view_->scene().setCaption(session_.description + caption);
+    std::snprintf(caption, sizeof caption, "CFD flow at t = %.2f s: ", scene.time_s);
+    view_->scene().setCaption(caption + session_.description);
     view_->refresh();
 }
 

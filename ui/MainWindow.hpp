@@ -100,7 +100,8 @@ private:
     void loadDocumentIntoUi();
     void updateScene();
     void showBoat(const BoatPose& pose);
-    // A flow scene of a CFD run (ground frame) with the appendages and sails at `pose`.
+    // A flow scene of a CFD run (ground frame) with the appendages and sails of the boat at
+    // `pose`, moved with the boat as showBoat draws it.
     void showFlow(const TankSceneData& scene, const std::optional<BoatPose>& pose);
     void showHistoryStep(int index);   // the view, plot cursor and label at a recorded step
     void showHistoryLabel(int index);

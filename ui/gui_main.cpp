@@ -36,8 +36,11 @@ int main(int argc, char** argv) {
     const QCommandLineOption hullForces("hull-forces",
                                         "Hull forces of the run: fast or cfd (default: the session's).",
                                         "SOURCE");
+    const QCommandLineOption field("field", "Coloured field: cp, h or speed (default: the session's).",
+                                   "NAME");
     parser.addOption(screenshot);
     parser.addOption(hullForces);
+    parser.addOption(field);
     parser.addOption(runFor);
     parser.addOption(view);
     parser.addOption(tab);
@@ -63,6 +66,14 @@ int main(int argc, char** argv) {
             return 2;
         }
         window.setHullForceSource(*source);
+    }
+    if (parser.isSet(field)) {
+        const auto f = sailtank::sceneFieldFromName(parser.value(field).toStdString());
+        if (!f) {
+            std::fprintf(stderr, "sailtank: --field: expected cp, h or speed\n");
+            return 2;
+        }
+        window.tankView()->scene().setColouredField(*f);
     }
     if (parser.isSet(tab)) window.sessionForm()->showTab(parser.value(tab));
     int screenshotDelay_ms = 1500;

@@ -196,6 +196,14 @@ BoatPose tankPose(BoatPose pose) {
     return pose;
 }
 
+TankSceneData sceneInTank(TankSceneData scene, const BoatPose& pose) {
+    const Vec3 shift = tankPose(pose).attitude.origin - pose.attitude.origin;
+    for (std::optional<SurfaceMesh>* mesh : {&scene.hull, &scene.freeSurface, &scene.section})
+        if (*mesh)
+            for (Vec3& p : (*mesh)->points) p += shift;
+    return scene;
+}
+
 TankSceneData sessionSceneData(const Session& session, const std::filesystem::path& sessionFile) {
     const SessionBoat boat(session, sessionFile);
     return boat.place(boat.sessionPose());

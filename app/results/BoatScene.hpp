@@ -59,4 +59,8 @@ private:
 // SessionBoat(session, sessionFile).place(its session pose).
 TankSceneData sessionSceneData(const Session& session, const std::filesystem::path& sessionFile);
 
+// A flow's scene (ground frame) moved with the boat as tankPose moves it: the hull whose pose is
+// `pose` to the horizontal position tankPose(pose) draws it at.
+TankSceneData sceneInTank(TankSceneData scene, const BoatPose& pose);
+
 }  // namespace sailtank
