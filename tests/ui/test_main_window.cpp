@@ -608,6 +608,35 @@ private slots:
         QVERIFY(w.shownFlowStep() == step);  // the last flow stays in view
     }
 
+    // A CFD run that blows up (the coarse Wigley at Courant number 8): the error dialog says
+    // where, the run ends failed, the view keeps the flow of the last good step and the window
+    // can run again.
+    void cfdBlowUpIsShownAndTheLastGoodFlowKept() {
+        LoadedSession loaded =
+            loadSession(std::string(SAILTANK_SOURCE_DIR) + "/resources/sessions/wigley-fn0316-coarse.json");
+        loaded.session.numerics.time_step = TimeStepSpec{TimeStepSpec::Kind::Cfl, 8.0};
+        saveSession(loaded.session, path("blow-up.json").toStdString());
+        MainWindow w;
+        w.setSimulationFactory(sessionSimulation);
+        w.show();
+        QVERIFY(w.openSession(path("blow-up.json")));
+        w.setHullForceSource(HullForceSource::Cfd);
+        QSignalSpy errors(&w, &MainWindow::errorShown);
+        w.findChild<QPushButton*>("run")->click();
+        QTRY_COMPARE_WITH_TIMEOUT(w.runState(), RunController::State::Failed, 20000);
+        QTRY_COMPARE(errors.count(), 1);
+        const QString message = errors.first().first().toString();
+        std::printf("blow-up after %zu good steps: %s\n", w.history().size(), qPrintable(message));
+        QVERIFY(message.contains("blew up"));
+        QVERIFY(message.contains("cell"));
+        QVERIFY(!w.history().empty());
+        QVERIFY(w.shownFlowStep() == w.history().back().step);  // the last good flow (step 1) in view
+        QVERIFY(w.findChild<QPushButton*>("run")->isEnabled());
+        QVERIFY(w.findChild<QComboBox*>("hullForces")->isEnabled());
+        if (auto* box = w.findChild<QMessageBox*>("errorDialog")) box->button(QMessageBox::Ok)->click();
+        QTRY_VERIFY(w.findChild<QMessageBox*>("errorDialog") == nullptr);
+    }
+
     void runWithoutASolverSaysSo() {
         MainWindow w;
         w.show();
