@@ -35,6 +35,12 @@ gui wigley-fn0316.json gui-wigley.png --view side --tab procedure
 # A run under way: the coupled boat (fast hull model) turning onto its new heading, plots filling in.
 gui iacc-course-change-case2.json gui-iacc-course-change-running.png --view plan --tab autopilot \
     --run-for 12
+# The CFD towing tank under way in the window (coarse Wigley, Fn 0.316): hull Cp and the waves
+# filling in, resistance and Ct in the plot; from below coloured by Cp, from ahead by h.
+gui wigley-fn0316-coarse.json gui-wigley-cfd-running.png --hull-forces cfd --view underwater \
+    --field cp --tab numerics --run-for 15
+gui wigley-fn0316-coarse.json gui-wigley-cfd-waves.png --hull-forces cfd --view bow --field h \
+    --tab procedure --run-for 15
 headless iacc-heel21-leeway2.json render-iacc-heel21-bow.png --view bow --width 1280 --height 800
 headless iacc-heel21-leeway2.json render-iacc-heel21-underwater.png --view underwater \
     --width 1280 --height 800
