@@ -673,8 +673,9 @@ void MainWindow::showHistoryStep(int index) {
             showFlow(std::prev(flow)->second.data, std::prev(flow)->second.pose);
             shownFlow_ = std::prev(flow)->first;
         }
-    } else if (sample.pose)
+    } else if (sample.pose) {
         showBoat(*sample.pose);
+    }
 }
 
 void MainWindow::onSample(RunSample sample) {

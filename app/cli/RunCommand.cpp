@@ -1,8 +1,8 @@
 // sailtank-cli run SESSION --out DIR: the session's procedure with the coupled boat of
 // solver/motion and the fast hull model (not CFD); with --hull-forces cfd a towing procedure runs
 // the CFD towing tank (solver/tank), any other the coupled boat with the CFD hull forces
-// (CfdHullForces) (the set-up in app/SessionRun); history.csv, summary.json, and on SIGINT (or --stop-after-steps) restart.json,
-// from which --resume continues bit for bit.
+// (CfdHullForces), set up by app/SessionRun as the desktop's runs are; history.csv, summary.json,
+// and on SIGINT (or --stop-after-steps) restart.json, from which --resume continues bit for bit.
 #include <fcntl.h>
 #include <spawn.h>
 #include <sys/wait.h>
@@ -332,9 +332,8 @@ int runRun(const ParsedArguments& args, Streams& io) {
                << cfdHull->tank().model().grid.nj << " x " << cfdHull->tank().model().grid.nk << " cells, dt " << dt
                << " s\n";
 
-    // Where to stop: --steps (a total, counted from the start of the run), --duration, the
-    // session's duration, or its max_steps.
-    // A resumed run goes on to where the interrupted one was going unless told otherwise.
+    // Where to stop: --steps (a total, counted from the start of the run), --duration, else
+    // where an interrupted run was going, else the session's duration or its max_steps.
     long lastStep = run.lastStep();
     if (const auto n = args.integer("--steps", 1, 1000000000))
         lastStep = *n;

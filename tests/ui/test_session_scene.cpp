@@ -1,5 +1,6 @@
 // The scene of a session: the hull from HullSurface at the session's attitude on flat water,
 // and `render SESSION` against a baseline image.
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -85,6 +86,33 @@ TEST(SessionScene, SessionGivesHullAndFlatWaterAroundIt) {
     EXPECT_NEAR(xMin, -6.0, 1e-12);
     EXPECT_NEAR(xMax, 6.0, 1e-12);
     EXPECT_EQ(hMax, 0.0);
+}
+
+// A CFD flow's scene is drawn in the tank that moves with the boat: every surface moved by the
+// horizontal offset between the boat's pose and tankPose's, heights and depths kept; and the boat's
+// own scene at that pose coincides with the moved flow hull.
+TEST(SessionScene, FlowSceneMovesWithTheBoatAsTheBoatDoes) {
+    const Session session = testsession::heeledWigley();
+    const SessionBoat boat(session, "untitled");
+    BoatPose pose = boat.sessionPose();
+    pose.attitude.origin = Vec3(7.25, -1.5, -0.02);
+    pose.attitude.heading_rad = degToRad(12.0);
+    TankSceneData flow = boat.place(pose);  // as a flow would have it: the hull at its ground place
+    flow.freeSurface->points = {Vec3(7.0, -1.0, 0.01), Vec3(9.0, 2.0, -0.03)};
+    const TankSceneData moved = sceneInTank(flow, pose);
+    const TankSceneData drawn = boat.place(tankPose(pose));
+    double worst = 0.0;
+    for (std::size_t n = 0; n < drawn.hull->points.size(); ++n)
+        worst = std::max(worst, (moved.hull->points[n] - drawn.hull->points[n]).norm());
+    std::printf("moved flow hull vs the boat drawn at tankPose: largest distance %.2e m over %zu points; "
+                "free surface (7, -1, 0.01) -> (%.3f, %.3f, %.3f)\n",
+                worst, drawn.hull->points.size(), moved.freeSurface->points[0].x(),
+                moved.freeSurface->points[0].y(), moved.freeSurface->points[0].z());
+    EXPECT_LT(worst, 1e-12);
+    EXPECT_NEAR(moved.freeSurface->points[0].x(), -0.25, 1e-12);
+    EXPECT_NEAR(moved.freeSurface->points[0].y(), 0.5, 1e-12);
+    EXPECT_EQ(moved.freeSurface->points[0].z(), 0.01);
+    EXPECT_EQ(moved.freeSurface->points[1].z(), -0.03);
 }
 
 TEST(SessionScene, ViewSectionMapsToScenePresets) {
