@@ -602,10 +602,16 @@ private slots:
         QVERIFY(std::isfinite(value("resistance [N]")));
         QVERIFY(value("resistance [N]") != 0.0);
 
+        w.findChild<QPushButton*>("resume")->click();
+        QTRY_VERIFY_WITH_TIMEOUT(w.history().size() >= paused + 6, 25000);
+        QTRY_VERIFY(w.shownFlowStep() > step);  // the view follows the resumed run
         w.findChild<QPushButton*>("stop")->click();
         QTRY_COMPARE(w.runState(), RunController::State::Stopped);
         QVERIFY(source->isEnabled());
-        QVERIFY(w.shownFlowStep() == step);  // the last flow stays in view
+        const std::size_t stopped = w.history().size();
+        QTest::qWait(200);
+        QCOMPARE(w.history().size(), stopped);  // no step after the stop
+        QVERIFY(w.shownFlowStep().has_value());  // the last flow stays in view
     }
 
     // A CFD run that blows up (the coarse Wigley at Courant number 8): the error dialog says
