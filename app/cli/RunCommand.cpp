@@ -283,7 +283,9 @@ int runTank(const ParsedArguments& args, Streams& io, const InterruptFlag& inter
     if (result.interrupted) {
         writeTankState(out / "restart_tank.bin", state);
         Session restart = session;
-        restart.restart = nlohmann::json{{"hull_forces", "cfd"}, {"tank_state", "restart_tank.bin"}, {"step", state.step}};
+        restart.restart = nlohmann::json{{"hull_forces", hullForceSourceName(HullForceSource::Cfd)},
+                                         {"tank_state", "restart_tank.bin"},
+                                         {"step", state.step}};
         saveSession(restart, out / "restart.json");
         io.err << "run: interrupted at step " << state.step << " (t = " << state.time
                << " L/U); resume with: sailtank-cli run " << file.string() << " --hull-forces cfd --out " << out.string()
@@ -399,7 +401,7 @@ int runRun(const ParsedArguments& args, Streams& io) {
         (*restart.restart)["last_step"] = lastStep;
         if (cfdHull) {
             writeTankState(out / "restart_tank.bin", cfdHull->flow());
-            (*restart.restart)["hull_forces"] = "cfd";
+            (*restart.restart)["hull_forces"] = hullForceSourceName(HullForceSource::Cfd);
             (*restart.restart)["tank_state"] = "restart_tank.bin";
         }
         saveSession(restart, out / "restart.json");
