@@ -607,7 +607,7 @@ private slots:
         QTRY_VERIFY(w.shownFlowStep() > step);  // the view follows the resumed run
         w.findChild<QPushButton*>("stop")->click();
         QTRY_COMPARE(w.runState(), RunController::State::Stopped);
-        QVERIFY(source->isEnabled());
+        QTRY_VERIFY(source->isEnabled());  // once the window has the report
         const std::size_t stopped = w.history().size();
         QTest::qWait(200);
         QCOMPARE(w.history().size(), stopped);  // no step after the stop
