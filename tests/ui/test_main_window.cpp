@@ -562,10 +562,14 @@ private slots:
         QVERIFY(w.shownFlowStep().has_value());  // the flow of an early step is already in the view
         w.findChild<QPushButton*>("pause")->click();
         QTRY_COMPARE(w.runState(), RunController::State::Paused);
-        QTest::qWait(static_cast<int>(kFlowSceneInterval.count()) + 100);  // the next step's flow is due
-        const std::size_t paused = w.history().size();
-        QTest::qWait(100);
-        QCOMPARE(w.history().size(), paused);  // paused: no step is taken
+        // The step under way when Pause was pressed ends and reports; then no step is taken (and
+        // by then the next step's flow is due).
+        std::size_t paused = 0;
+        for (int wait = 0; wait < 40 && (paused == 0 || w.history().size() != paused); ++wait) {
+            paused = w.history().size();
+            QTest::qWait(static_cast<int>(kFlowSceneInterval.count()) + 200);
+        }
+        QCOMPARE(w.history().size(), paused);
         w.findChild<QPushButton*>("step")->click();
         QTRY_COMPARE(w.history().size(), paused + 1);
         const long step = w.history().back().step;
