@@ -1,7 +1,9 @@
 #include "solver/motion/HullForces.hpp"
 
 #include <array>
+#include <algorithm>
 #include <cmath>
+#include <optional>
 #include <stdexcept>
 
 namespace sailtank {
@@ -54,26 +56,107 @@ Wrench HullHydrostaticRestoring::restoring(const RigidBodyState& s, const MassPr
     return forceAtPoint(buoyancy, r.centreOfBuoyancy, s.position);
 }
 
+namespace {
+
+// The applied wrench of Eqs. 12-13 with the added-mass estimate M on both sides of the free DOFs:
+// the wrench W' for which the rigid body's m a = W' gives (m + M) a = W + M a_held, a_held the
+// acceleration the held hull load answered. Translations:
+// W'_i = m (W_i + M_i a_held,i) / (m + M_i). Rotations, in body axes with A = R^T M_rot R and the
+// gyroscopic part G = omega x I omega: M' = G + I (I + A)^-1 (M_b - G + A alpha_held).
+Wrench withAddedMass(Wrench w, const RigidBodyState& b, const MassProperties& mass, const MotionConstraints& c,
+                     const AddedMass& added, const DofVector& held) {
+    for (int i = 0; i < 3; ++i)
+        if (c.isFree(i) && added(i) > 0.0)
+            w.force(i) = mass.mass_kg * (w.force(i) + added(i) * held(i)) / (mass.mass_kg + added(i));
+    Vec3 rotational = Vec3::Zero();
+    for (int i = 0; i < 3; ++i) rotational(i) = c.isFree(3 + i) ? std::max(added(3 + i), 0.0) : 0.0;
+    if (rotational.isZero()) return w;
+    const Mat3 R = b.rotation(), I = mass.inertia_kgm2;
+    const Mat3 A = R.transpose() * Mat3(rotational.asDiagonal()) * R;
+    const Vec3 gyro = b.angularVelocity.cross(I * b.angularVelocity);
+    const Vec3 alphaHeld = R.transpose() * Vec3(held.tail<3>());
+    const Vec3 moment = R.transpose() * w.moment;
+    w.moment = R * (gyro + I * (I + A).ldlt().solve(moment - gyro + A * alphaHeld));
+    return w;
+}
+
+}  // namespace
+
 RigidBodyState coupledStep(HullForces& hull, const MassProperties& mass, const RigidBodyState& body,
-                           const MotionConstraints& c, const CoupledLoads& loads, double dt, int subIterations) {
+                           const MotionConstraints& c, const CoupledLoads& loads, double dt,
+                           const CouplingOptions& options, CouplingReport* report) {
+    CouplingReport done;
     if (hull.evaluatesTrialStates()) {
         const LoadFunction f = [&](const RigidBodyState& b) { return loads(b, hull.forces(b)); };
+        done.iterations = 1;
+        if (report) *report = done;
         return step(mass, body, c, f, dt);
     }
+    // The first solve holds the loads of n, which answered the acceleration a^n of the step
+    // before: (m + M) a = F + M a^n. A sub-iteration holds the mean of the loads at n and at the
+    // trial, whose reaction to the unknown acceleration is half the trial's:
+    // (m + M / 2) a = F + M / 2 a_trial, which leaves the trapezoidal fixed point m a = F as it is.
+    // Only where the estimate exceeds the body's own mass (inertia) is the explicit coupling
+    // unstable (the lagged reaction amplifies by M_true / m a step); below it the lag damps and
+    // the DOF is left explicit.
+    AddedMass estimate = options.addedMassStabilisation ? hull.addedMass() : AddedMass::Zero();
+    for (int i = 0; i < kDofCount; ++i)
+        if (estimate(i) <= (i < 3 ? mass.mass_kg : mass.inertia_kgm2(i - 3, i - 3))) estimate(i) = 0.0;
     const HullLoad h0 = hull.forces(body);
     HullLoad held = h0;
-    const LoadFunction f = [&](const RigidBodyState& b) { return loads(b, held); };
+    AddedMass added = estimate;
+    DofVector answered = h0.bodyAcceleration;
+    const LoadFunction f = [&](const RigidBodyState& b) {
+        return withAddedMass(loads(b, held), b, mass, c, added, answered);
+    };
     RigidBodyState trial = step(mass, body, c, f, dt);
-    for (int k = 1; k < subIterations; ++k) {
+    done.iterations = 1;
+    // Scales of the convergence test: the weight, and the weight at the radius of gyration.
+    const double weight = mass.mass_kg * PhysicalConstants{}.gravity;
+    const double arm = std::sqrt(mass.inertia_kgm2.trace() / (3.0 * mass.mass_kg));
+    std::optional<HullLoad> previous;
+    for (int k = 1; k < options.subIterations; ++k) {
         hull.advance(body, trial, dt);
         const HullLoad h1 = hull.forces(trial);
         held.total.force = 0.5 * (h0.total.force + h1.total.force);
         held.total.moment = 0.5 * (h0.total.moment + h1.total.moment);
+        if (previous) {
+            // The flow's own added mass in this step, -dF/da between the last two trials (a
+            // secant: the response is linear in the acceleration), where the trials differ:
+            // the grid's motion over the step adds to the wall's acceleration, so the flow may
+            // answer more than the estimate, and the iteration then converges at the secant's
+            // (Newton's) rate instead of diverging.
+            const DofVector da = h1.bodyAcceleration - previous->bodyAcceleration;
+            for (int i = 0; i < kDofCount; ++i) {
+                const double dF = i < 3 ? h1.total.force(i) - previous->total.force(i)
+                                        : h1.total.moment(i - 3) - previous->total.moment(i - 3);
+                if (std::abs(da(i)) > 1e-9 * (1.0 + std::abs(h1.bodyAcceleration(i))) && -dF / da(i) > 0.0)
+                    added(i) = -0.5 * dF / da(i);
+            }
+        } else {
+            added = 0.5 * estimate;
+        }
+        answered = h1.bodyAcceleration;
         trial = step(mass, body, c, f, dt);
+        ++done.iterations;
+        if (previous) {
+            done.change = std::max((h1.total.force - previous->total.force).norm() / weight,
+                                   (h1.total.moment - previous->total.moment).norm() / (weight * arm));
+            if (done.change < options.tolerance) break;
+        }
+        previous = h1;
     }
     hull.advance(body, trial, dt);
     hull.accept();
+    if (report) *report = done;
     return trial;
+}
+
+RigidBodyState coupledStep(HullForces& hull, const MassProperties& mass, const RigidBodyState& body,
+                           const MotionConstraints& c, const CoupledLoads& loads, double dt, int subIterations) {
+    CouplingOptions options;
+    options.subIterations = subIterations;
+    return coupledStep(hull, mass, body, c, loads, dt, options);
 }
 
 void validate(const CanoeBody& h) {

@@ -3,10 +3,13 @@
 // hydrostatic part, and viscous stress; the hull's gravity is applied with the whole mass by the
 // rigid body, not here). One interface, two kinds of source:
 //  - a fast model that can be evaluated at any trial state (FastHullModel below);
-//  - a flow solver (the CFD of solver/flow, later), whose forces belong to its current flow: the
+//  - a flow solver (CfdHullForces of solver/tank), whose forces belong to its current flow: the
 //    coupled step holds them over the step (forces at n move the boat to n+1) and may sub-iterate
 //    by advancing the flow repeatedly from the same accepted flow to refined trial states.
-// The hull's added mass comes with the flow solver's pressure integral; the fast model has none.
+// The hull's added mass comes with the flow solver's pressure integral (its answer to the wall
+// acceleration of Eq. 8); the fast model has none. A flow solver may also give an estimate of it,
+// which the coupled step puts on both sides of Eqs. 12-13 against the added-mass instability of
+// explicit coupling (coupledStep below): the estimate changes the iteration, not its fixed point.
 #include <functional>
 #include <memory>
 #include <string>
@@ -26,7 +29,15 @@ struct HullLoad {
     double inducedResistance_n = 0.0;
     double sideForce_n = 0.0;     // + to port of the track
     double leeway_rad = 0.0;      // heading minus course of the hull's reference point
+    // The hull's acceleration whose added-mass reaction `total` carries: the CG's dv/dt and the
+    // angular acceleration d omega/dt, both ground frame [m/s^2, rad/s^2], that the flow's wall
+    // moved with over its last step (Eq. 8). Zero for models without added mass.
+    DofVector bodyAcceleration = DofVector::Zero();
 };
+
+// Added mass on the diagonal of the DOFs: surge, sway, heave [kg] along the ground axes; roll,
+// pitch, yaw [kg m^2] about the ground axes through the CG.
+using AddedMass = DofVector;
 
 class HullForces {
 public:
@@ -42,18 +53,53 @@ public:
     virtual void advance(const RigidBodyState& /*from*/, const RigidBodyState& /*trial*/,
                          double /*dt*/) {}
     virtual void accept() {}
+    // An estimate of the added mass in the flow's loads, for the coupling's stabilisation (the
+    // loads themselves carry the true one). Zero: the model has none.
+    virtual AddedMass addedMass() const { return AddedMass::Zero(); }
 };
 
 // The applied loads on the body at a state with the hull's part given (the rest: appendages,
 // sails, gravity), for coupledStep.
 using CoupledLoads = std::function<Wrench(const RigidBodyState&, const HullLoad&)>;
 
+// How a flow solver's hull forces are coupled to the rigid body.
+struct CouplingOptions {
+    // Rigid-body solves per step: 1 = explicit (forces at n move the boat to n+1); k > 1 repeats
+    // the step from n with the mean of the forces at n and at the latest trial n+1 (trapezoidal,
+    // second order), the flow advanced afresh from n to each trial.
+    int subIterations = 1;
+    // Stop the sub-iterations once the hull load of a trial changes from the trial before by
+    // less than this, relative to the weight (forces) and the weight times the radius of
+    // gyration (moments); 0: always subIterations.
+    double tolerance = 0.0;
+    // The hull's addedMass() estimate M on both sides of Eqs. 12-13 in the DOFs where it exceeds
+    // the body's own mass or inertia (see coupledStep).
+    bool addedMassStabilisation = true;
+};
+
+// What one coupled step did.
+struct CouplingReport {
+    int iterations = 0;      // rigid-body solves
+    double change = 0.0;     // relative change of the hull load at the last sub-iteration
+};
+
 // One rigid-body step of dt from `body` with the hull forces of `hull` (paper Fig. 2). A fast
 // model is evaluated at every RK4 stage. A flow solver's forces at n are held over the step
-// (forces at n move the boat to n+1, whose motion moves the grid); with subIterations k > 1 the
-// step is repeated from n with the mean of the forces at n and at the latest trial n+1, the flow
-// advanced afresh from n to each trial, against the instability of explicit coupling when the
-// added mass is large against the body's mass. The flow of the returned state is accepted.
+// (forces at n move the boat to n+1, whose motion moves the grid); with sub-iterations the step
+// is repeated from n with the mean of the forces at n and at the latest trial n+1.
+// A flow's force answers the hull's acceleration a with -M_true a: explicitly, a body lighter
+// than its added mass (M_true > m) overshoots more each step. With the estimate M of
+// hull.addedMass() the free DOFs where it exceeds the body's own mass (inertia) solve
+//   explicit:       (m + M) a^{n+1} = F(loads of n) + M a^n
+//   sub-iteration:  (m + M/2) a = F(mean of the loads at n and at the trial) + M/2 a_trial
+// with a^n, a_trial the accelerations those loads answered (HullLoad::bodyAcceleration). The
+// estimate cancels most of the lagged reaction: the error left grows by (M - M_true) / (m + M)
+// a step (sub-iterations: (M - M_true) / (2 m + M) an iteration). The sub-iterations converge to
+// a = a_trial, where the equation is m a = F: the added mass is counted once, by the flow, and the
+// fixed point does not depend on M. The flow of the returned state is accepted.
+RigidBodyState coupledStep(HullForces& hull, const MassProperties& mass, const RigidBodyState& body,
+                           const MotionConstraints& constraints, const CoupledLoads& loads, double dt,
+                           const CouplingOptions& options, CouplingReport* report = nullptr);
 RigidBodyState coupledStep(HullForces& hull, const MassProperties& mass, const RigidBodyState& body,
                            const MotionConstraints& constraints, const CoupledLoads& loads, double dt,
                            int subIterations = 1);

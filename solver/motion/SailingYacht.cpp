@@ -16,6 +16,7 @@ void validate(const YachtModel& m) {
     if (!(m.rudderLimits.maxAngle_rad > 0.0)) fail("rudderLimits.maxAngle_rad", "> 0");
     if (!(m.rudderLimits.maxRate_radps > 0.0)) fail("rudderLimits.maxRate_radps", "> 0");
     if (m.coupling.subIterations < 1) fail("coupling.subIterations", ">= 1");
+    if (!(m.coupling.tolerance >= 0.0)) fail("coupling.tolerance", ">= 0");
     for (const LiftingSurface* s : {&m.appendages.keel, &m.appendages.rudder}) {
         if (!(s->planform.span_m > 0.0 && s->planform.rootChord_m > 0.0 && s->planform.tipChord_m > 0.0))
             fail(s->name + ".planform", "span and chords > 0");
@@ -75,7 +76,7 @@ YachtLoads SailingYacht::loads(const YachtState& s, const RigidBodyState& body,
 
 RigidBodyState SailingYacht::moveBody(const YachtState& s, double dt) {
     const CoupledLoads f = [&](const RigidBodyState& b, const HullLoad& h) { return loads(s, b, h).total; };
-    return coupledStep(*hull_, model_.mass, s.body, constraints(s), f, dt, model_.coupling.subIterations);
+    return coupledStep(*hull_, model_.mass, s.body, constraints(s), f, dt, model_.coupling);
 }
 
 void SailingYacht::steer(YachtState& s, const RigidBodyState& before, double targetBefore,

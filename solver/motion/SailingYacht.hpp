@@ -29,12 +29,6 @@ struct Appendages {
     KeelRudderInteraction interaction{};
 };
 
-struct CouplingOptions {
-    // For hull forces from a flow solver: 1 = explicit (forces at n move the boat to n+1);
-    // k > 1 repeats the step from n with the mean of the forces at n and at the latest trial.
-    int subIterations = 1;
-};
-
 struct YachtModel {
     MassProperties mass{};
     Appendages appendages{};
@@ -42,7 +36,7 @@ struct YachtModel {
     RudderLimits rudderLimits{};
     Procedure procedure{};
     PhysicalConstants constants{};
-    CouplingOptions coupling{};
+    CouplingOptions coupling{};  // for hull forces from a flow solver
 };
 // Throws std::invalid_argument naming the field and the expected value.
 void validate(const YachtModel& m);

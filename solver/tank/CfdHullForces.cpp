@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <limits>
 #include <stdexcept>
 
@@ -75,21 +76,103 @@ RigidBodyState interpolateBodyState(const RigidBodyState& from, const RigidBodyS
     return r;
 }
 
-CfdHullForces::CfdHullForces(TankModel model, MassProperties mass, const RigidBodyState& initial)
+CfdHullForces::CfdHullForces(TankModel model, MassProperties mass, const RigidBodyState& initial,
+                             CfdStartOptions start)
     : mass_(mass),
       tank_(bodyDrivenModel(std::move(model), mass, initial)),
       restoring_(tank_.model().hull, waterOf(tank_.model()), tank_.model().scales.constants.gravity) {
-    const RigidBodyMotion motion = flowHullMotion(initial, initial, 0.0, tank_.model().scales);
-    accepted_.flow = tank_.initialState(initial.attitude(mass_), motion);
+    accepted_.flow = startedFlow(initial, start);
     accepted_.time_s = initial.time_s;
-    accepted_.load = hullLoad(tank_.computeForces(accepted_.flow), initial);
+    accepted_.load = hullLoad(tank_.computeForces(accepted_.flow), accepted_.flow, initial);
+    addedMass_ = probeAddedMass(initial);
+}
+
+TankState CfdHullForces::startedFlow(const RigidBodyState& initial, const CfdStartOptions& start) {
+    const ReferenceScales& scales = tank_.model().scales;
+    if (initial.velocity.isZero())
+        return tank_.initialState(initial.attitude(mass_), flowHullMotion(initial, initial, 0.0, scales));
+    // The CG's three translations forced along the smooth rate ramp to the initial velocity,
+    // anchored so that the hull arrives at the initial position at t = 0; the attitude held (an
+    // initial rotation rate is taken up at t = 0).
+    const double T = scales.timeScale_s();
+    const double ramp = T * (start.rampTime > 0.0             ? start.rampTime
+                             : tank_.model().startupTime > 0.0 ? tank_.model().startupTime
+                                                               : TankModel{}.startupTime);
+    const double total = ramp + T * std::max(start.holdTime, 0.0);
+    MotionConstraints tow;
+    tow.anchor.t0 = initial.time_s - total;
+    for (int i = 0; i < 3; ++i) {
+        tow.settings[i] = DofSetting::forcedBy({ForcedMotion::Kind::Rate, 0.0, initial.velocity(i), ramp});
+        tow.anchor.q0(i) = initial.position(i) - initial.velocity(i) * (total - 0.5 * ramp);
+    }
+    RigidBodyState arrived = initial;
+    arrived.angularVelocity = Vec3::Zero();
+    const auto towed = [&](double t) {
+        RigidBodyState s = arrived;
+        s.time_s = t;
+        for (int i = 0; i < 3; ++i) {
+            const DofKinematics k = prescribedKinematics(tow.settings[i], i, tow.anchor, t);
+            s.position(i) = k.q;
+            s.velocity(i) = k.rate;
+        }
+        return s;
+    };
+    const RigidBodyState first = towed(tow.anchor.t0);
+    TankState flow = tank_.initialState(first.attitude(mass_), flowHullMotion(first, first, 0.0, scales));
+    stepFlow(flow, [&](double s) { return s < 1.0 ? towed(tow.anchor.t0 + s * total) : arrived; }, total);
+    return flow;
+}
+
+AddedMass CfdHullForces::probeAddedMass(const RigidBodyState& body) {
+    const ReferenceScales& scales = tank_.model().scales;
+    const double L = scales.length_m, U = scales.speed_mps;
+    const TankState& base = accepted_.flow;
+    const RigidBodyMotion moving = flowHullMotion(body, body, 0.0, scales);
+    // One flow step at the flow's stable step, as a rigid-body step of one flow step moves it.
+    const double step = std::min(tank_.stableTimeStep(base), motionTimeStep(base.flow.grid, base.flow.velocity, moving,
+                                                                             tank_.model().scheme.courantNumber));
+    const double dt = step * scales.timeScale_s();
+    RigidBodyState next = body;
+    next.time_s += dt;
+    next.position += dt * body.velocity;
+    const auto response = [&](const RigidBodyState& to) {
+        TankState s = base;
+        return tank_.stepTo(s, step, to.attitude(mass_), flowHullMotion(body, to, dt, scales)).forces;
+    };
+    const TankForces without = response(next);
+    // The flow answers the hull's acceleration over a step through the wall's velocity and
+    // the grid's motion (Eqs. 3, 4 and 8, the swept volumes): the body state at the end of the
+    // step moved by a unit acceleration (U^2 / L, U^2 / L^2) of one DOF against none, from the
+    // same flow, gives the added mass as the coupling meets it, free of the flow's own change.
+    AddedMass added;
+    for (int d = 0; d < kDofCount; ++d) {
+        const double a = d < 3 ? U * U / L : U * U / (L * L);
+        RigidBodyState to = next;
+        if (d < 3) {
+            to.position(d) += 0.5 * a * dt * dt;
+            to.velocity(d) += a * dt;
+        } else {
+            const Vec3 axis = Vec3::Unit(d - 3);
+            to.orientation = (Eigen::AngleAxisd(0.5 * a * dt * dt, axis) * to.orientation).normalized();
+            to.angularVelocity += to.orientation.inverse() * (a * dt * axis);
+        }
+        const TankForces with = response(to);
+        const double reaction = d < 3 ? (with.force_n - without.force_n)(d) : (with.moment_nm - without.moment_nm)(d - 3);
+        added(d) = std::max(0.0, -reaction / a);
+    }
+    return added;
 }
 
 std::string CfdHullForces::name() const { return "CFD (finite-volume free-surface RANS/LES, paper Eqs. 1-16)"; }
 
-HullLoad CfdHullForces::hullLoad(const TankForces& f, const RigidBodyState& state) const {
+HullLoad CfdHullForces::hullLoad(const TankForces& f, const TankState& flow, const RigidBodyState& state) const {
     HullLoad h;
     h.total = Wrench{f.force_n, f.moment_nm};
+    const ReferenceScales& scales = tank_.model().scales;
+    const double L = scales.length_m, U = scales.speed_mps;
+    if (!flow.flow.bodies.empty())
+        h.bodyAcceleration << flow.flow.bodies.front().acceleration * (U * U / L),
+            flow.flow.bodies.front().angularAcceleration * (U * U / (L * L));
     // The split the history reports: buoyancy in the flat surface at this attitude, the rest
     // (waves, dynamic pressure with the added mass, friction) hydrodynamic.
     h.hydrostatic = restoring_.restoring(state, mass_);
@@ -118,31 +201,37 @@ HullLoad CfdHullForces::forces(const RigidBodyState& state) {
                            ", not at the state's t = " + std::to_string(state.time_s) + " s");
 }
 
-void CfdHullForces::advance(const RigidBodyState& from, const RigidBodyState& trial, double dt) {
-    if (!(dt > 0.0)) throw std::invalid_argument("CfdHullForces::advance: dt must be > 0, got " + std::to_string(dt));
+int CfdHullForces::stepFlow(TankState& flow, const std::function<RigidBodyState(double)>& path, double dt_s) {
     const ReferenceScales& scales = tank_.model().scales;
-    Evaluated next{accepted_.flow, trial.time_s, {}};
     // The rigid body's step may exceed the flow's stable step: the flow sub-steps along the
-    // interpolated body motion, each sub-step at the stable step of the flow it starts from (the
-    // loads hold over the whole rigid-body step anyway).
-    const double T = scales.timeScale_s(), step = dt / T;
+    // body's path, each sub-step at the stable step of the flow it starts from.
+    const double T = scales.timeScale_s(), step = dt_s / T;
     double done = 0.0;
     int n = 0;
-    RigidBodyState previous = from;
+    RigidBodyState previous = path(0.0);
     while (done < step) {
         const RigidBodyMotion moving = flowHullMotion(previous, previous, 0.0, scales);
-        double h = std::min({step - done, tank_.stableTimeStep(next.flow),
-                             motionTimeStep(next.flow.flow.grid, next.flow.flow.velocity, moving,
+        double h = std::min({step - done, tank_.stableTimeStep(flow),
+                             motionTimeStep(flow.flow.grid, flow.flow.velocity, moving,
                                             tank_.model().scheme.courantNumber)});
         if (step - done - h < 1e-9 * step) h = step - done;  // no sliver of a last sub-step
         done = h == step - done ? step : done + h;
-        const RigidBodyState s = done == step ? trial : interpolateBodyState(from, trial, done / step);
-        lastReport_ = tank_.stepTo(next.flow, h, s.attitude(mass_), flowHullMotion(previous, s, h * T, scales));
+        const RigidBodyState s = path(done / step);
+        lastReport_ = tank_.stepTo(flow, h, s.attitude(mass_), flowHullMotion(previous, s, h * T, scales));
         previous = s;
         ++n;
     }
-    lastFlowSteps_ = n;
-    next.load = hullLoad(lastReport_.forces, trial);
+    return n;
+}
+
+void CfdHullForces::advance(const RigidBodyState& from, const RigidBodyState& trial, double dt) {
+    if (!(dt > 0.0)) throw std::invalid_argument("CfdHullForces::advance: dt must be > 0, got " + std::to_string(dt));
+    Evaluated next{accepted_.flow, trial.time_s, {}};
+    // The loads hold over the whole rigid-body step anyway: the body moves along the
+    // interpolated state between the flow's sub-steps.
+    lastFlowSteps_ = stepFlow(
+        next.flow, [&](double s) { return s < 1.0 ? interpolateBodyState(from, trial, s) : trial; }, dt);
+    next.load = hullLoad(lastReport_.forces, next.flow, trial);
     trial_ = std::move(next);
 }
 
@@ -153,7 +242,7 @@ void CfdHullForces::accept() {
 }
 
 void CfdHullForces::resume(TankState flow, const RigidBodyState& body) {
-    accepted_.load = hullLoad(tank_.computeForces(flow), body);
+    accepted_.load = hullLoad(tank_.computeForces(flow), flow, body);
     accepted_.flow = std::move(flow);
     accepted_.time_s = body.time_s;
     trial_.reset();

@@ -5,6 +5,7 @@
 // 4-8), the loads of Eqs. 14-15 of the new flow returned in SI, ground frame, about the CG; the
 // hull's weight is left to the rigid body. A flow solver's forces belong to its current flow,
 // so forces() answers at the accepted or the latest trial state only.
+#include <functional>
 #include <optional>
 #include <string>
 
@@ -24,12 +25,23 @@ RigidBodyMotion flowHullMotion(const RigidBodyState& from, const RigidBodyState&
 // and time linear, orientation by slerp (the flow's sub-steps inside one rigid-body step).
 RigidBodyState interpolateBodyState(const RigidBodyState& from, const RigidBodyState& to, double s);
 
+struct CfdStartOptions {
+    // A body that starts moving starts in a flow that moves with it: the hull towed at its initial
+    // attitude from rest to its initial velocity over rampTime along the rigid body's smooth
+    // rate ramp (ForcedMotion::Kind::Rate), then holdTime at that velocity, before t = 0 (in
+    // L / U; rampTime <= 0: the model's startupTime, or TankModel's default where that is 0).
+    // A hull set moving through water at rest throws the bow wave over the deck in its first step.
+    double rampTime = 0.0;
+    double holdTime = 0.0;
+};
+
 class CfdHullForces final : public HullForces {
 public:
     // The tank's hull, scales, grid, numerics and free surface; its attitude, towing and
-    // moment reference are replaced by the body's: the hull starts at `initial`, the water at
-    // rest. Throws std::invalid_argument naming the field for an unusable model.
-    CfdHullForces(TankModel model, MassProperties mass, const RigidBodyState& initial);
+    // moment reference are replaced by the body's: the hull starts at `initial` in the flow of
+    // CfdStartOptions (the water at rest where the body is at rest). Throws
+    // std::invalid_argument naming the field for an unusable model.
+    CfdHullForces(TankModel model, MassProperties mass, const RigidBodyState& initial, CfdStartOptions start = {});
 
     std::string name() const override;
     bool evaluatesTrialStates() const override { return false; }
@@ -40,6 +52,9 @@ public:
     // the flow's stable time step, the body moving along interpolateBodyState between them.
     void advance(const RigidBodyState& from, const RigidBodyState& trial, double dt) override;
     void accept() override;
+    // The pressure's answer to the wall acceleration (Eq. 8) of the initial flow: one flow step
+    // with a unit acceleration of each DOF against one without, -dF/da on the diagonal.
+    AddedMass addedMass() const override { return addedMass_; }
 
     const TowingTank& tank() const { return tank_; }
     // The accepted flow: with the rigid body's state, everything a run needs to resume.
@@ -56,7 +71,13 @@ private:
         double time_s = 0.0;  // the body's time this flow belongs to
         HullLoad load;
     };
-    HullLoad hullLoad(const TankForces& forces, const RigidBodyState& state) const;
+    // The loads of `flow` at the body's state, with the acceleration its wall last moved with.
+    HullLoad hullLoad(const TankForces& forces, const TankState& flow, const RigidBodyState& state) const;
+    // The flow stepped over dt [s] with the body along path(s), s in [0, 1], in flow steps no
+    // longer than its stable step; returns the number of flow steps.
+    int stepFlow(TankState& flow, const std::function<RigidBodyState(double)>& path, double dt_s);
+    TankState startedFlow(const RigidBodyState& initial, const CfdStartOptions& start);
+    AddedMass probeAddedMass(const RigidBodyState& body);
 
     MassProperties mass_;
     TowingTank tank_;
@@ -65,6 +86,7 @@ private:
     std::optional<Evaluated> trial_;
     TankStepReport lastReport_;
     int lastFlowSteps_ = 0;
+    AddedMass addedMass_ = AddedMass::Zero();
 };
 
 }  // namespace sailtank
