@@ -128,9 +128,11 @@ AddedMass CfdHullForces::probeAddedMass(const RigidBodyState& body) {
     const double L = scales.length_m, U = scales.speed_mps;
     const TankState& base = accepted_.flow;
     const RigidBodyMotion moving = flowHullMotion(body, body, 0.0, scales);
-    // One flow step at the flow's stable step, as a rigid-body step of one flow step moves it.
-    const double step = std::min(tank_.stableTimeStep(base), motionTimeStep(base.flow.grid, base.flow.velocity, moving,
-                                                                             tank_.model().scheme.courantNumber));
+    // One flow step of a tenth of the flow's stable step (whose bound knows nothing of the probe's
+    // own velocity change): the answer is linear in the acceleration, whatever the step.
+    const double step = 0.1 * std::min(tank_.stableTimeStep(base),
+                                       motionTimeStep(base.flow.grid, base.flow.velocity, moving,
+                                                      tank_.model().scheme.courantNumber));
     const double dt = step * scales.timeScale_s();
     RigidBodyState next = body;
     next.time_s += dt;

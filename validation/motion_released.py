@@ -1,0 +1,59 @@
+#!/usr/bin/env python3
+"""Numbers of validation/motion_released.sh from the runs' history.csv.
+
+wigley DIR: the released Wigley's sinkage (+ down) and trim (+ bow down) over the last L/U
+            (mean and peak-to-peak), the hull's net vertical force and pitch moment there, and
+            the towed run's vertical force and pitch moment at the rest attitude over its last
+            100 steps (the loads the free hull sheds by sinking and trimming).
+iacc DIR:   the heel history of the forced roll: the extremes reached, the time reached, and
+            whether the run ended before the procedure did (grid failure or flow blow-up).
+"""
+import csv
+import json
+import math
+import sys
+
+
+def rows(path):
+    with open(path) as f:
+        lines = [l for l in f if not l.startswith("#")]
+    return list(csv.DictReader(lines))
+
+
+def wigley(root):
+    released = rows(f"{root}/wigley-fn0316-released/history.csv")
+    session = json.load(open(f"{root}/wigley-fn0316-released/session.json"))
+    L = session["hull"]["reference_length_m"]
+    U = session["procedure"]["froude_number"] * math.sqrt(9.80665 * L)
+    t_end = float(released[-1]["time_s"])
+    window = [r for r in released if float(r["time_s"]) >= t_end - L / U]
+    z0 = float(released[0]["z_m"])
+    sink = [z0 - float(r["z_m"]) for r in window]
+    trim = [float(r["trim_deg"]) for r in window]
+    fz = [float(r["hull_hydrostatic_Fz_n"]) + float(r["hull_hydrodynamic_Fz_n"]) + float(r["gravity_Fz_n"]) for r in window]
+    my = [float(r["hull_hydrostatic_My_nm"]) + float(r["hull_hydrodynamic_My_nm"]) for r in window]
+    mean = lambda v: sum(v) / len(v)
+    print(f"released Wigley, Fn {session['procedure']['froude_number']}, t = {t_end:.3f} s "
+          f"({t_end * U / L:.2f} L/U), last L/U:")
+    print(f"  sinkage {mean(sink) * 1e3:.3f} mm = {mean(sink) / L:.5f} L (peak-to-peak {(max(sink) - min(sink)) / L:.5f} L)")
+    print(f"  trim    {mean(trim):.4f} deg (peak-to-peak {max(trim) - min(trim):.4f} deg), + bow down")
+    print(f"  net vertical force {mean(fz):.3f} N, pitch moment {mean(my):.4f} N m "
+          f"(weight {-float(released[0]['gravity_Fz_n']):.2f} N)")
+    towed = rows(f"{root}/wigley-fn0316-coarse/history.csv")
+    last = towed[-100:]
+    print(f"towed at the rest attitude, steps {last[0]['step']}-{last[-1]['step']} (t = {float(last[-1]['time']):.3f} L/U): "
+          f"Fz {mean([float(r['Fz_N']) for r in last]):.3f} N, My {mean([float(r['My_Nm']) for r in last]):.4f} N m; "
+          f"at rest (step 1) Fz {float(towed[0]['Fz_N']):.3f} N")
+
+
+def iacc(root):
+    h = rows(f"{root}/history.csv")
+    session = json.load(open(f"{root}/session.json"))
+    heel = [float(r["heel_deg"]) for r in h]
+    t = float(h[-1]["time_s"])
+    print(f"IACC forced roll: t = {t:.3f} s of {session['procedure']['duration_s']} s, heel from "
+          f"{min(heel):.2f} to {max(heel):.2f} deg, sinkage at the end {float(h[0]['z_m']) - float(h[-1]['z_m']):.4f} m")
+
+
+if __name__ == "__main__":
+    {"wigley": wigley, "iacc": iacc}[sys.argv[1]](sys.argv[2])
