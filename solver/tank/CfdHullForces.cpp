@@ -91,35 +91,28 @@ TankState CfdHullForces::startedFlow(const RigidBodyState& initial, const CfdSta
     const ReferenceScales& scales = tank_.model().scales;
     if (initial.velocity.isZero())
         return tank_.initialState(initial.attitude(mass_), flowHullMotion(initial, initial, 0.0, scales));
-    // The CG's three translations forced along the smooth rate ramp to the initial velocity,
-    // anchored so that the hull arrives at the initial position at t = 0; the attitude held (an
-    // initial rotation rate is taken up at t = 0).
+    // The towing tank's start (TankModel::startupTime): the speed 0.5 (1 - cos(pi t / T_r)) of
+    // the initial velocity, then held, the hull arriving at the initial position at t = 0; the
+    // attitude held (an initial rotation rate is taken up at t = 0).
     const double T = scales.timeScale_s();
     const double ramp = T * (start.rampTime > 0.0             ? start.rampTime
                              : tank_.model().startupTime > 0.0 ? tank_.model().startupTime
                                                                : TankModel{}.startupTime);
-    const double total = ramp + T * std::max(start.holdTime, 0.0);
-    MotionConstraints tow;
-    tow.anchor.t0 = initial.time_s - total;
-    for (int i = 0; i < 3; ++i) {
-        tow.settings[i] = DofSetting::forcedBy({ForcedMotion::Kind::Rate, 0.0, initial.velocity(i), ramp});
-        tow.anchor.q0(i) = initial.position(i) - initial.velocity(i) * (total - 0.5 * ramp);
-    }
+    const double total = ramp + T * std::max(start.holdTime, 0.0), t0 = initial.time_s - total;
     RigidBodyState arrived = initial;
     arrived.angularVelocity = Vec3::Zero();
     const auto towed = [&](double t) {
+        const double tau = std::min(t - t0, ramp);  // time into the ramp
+        const double covered = 0.5 * (tau - ramp / kPi * std::sin(kPi * tau / ramp)) + (t - t0 - tau);
         RigidBodyState s = arrived;
         s.time_s = t;
-        for (int i = 0; i < 3; ++i) {
-            const DofKinematics k = prescribedKinematics(tow.settings[i], i, tow.anchor, t);
-            s.position(i) = k.q;
-            s.velocity(i) = k.rate;
-        }
+        s.position = initial.position - (total - 0.5 * ramp - covered) * initial.velocity;
+        s.velocity = 0.5 * (1.0 - std::cos(kPi * tau / ramp)) * initial.velocity;
         return s;
     };
-    const RigidBodyState first = towed(tow.anchor.t0);
+    const RigidBodyState first = towed(t0);
     TankState flow = tank_.initialState(first.attitude(mass_), flowHullMotion(first, first, 0.0, scales));
-    stepFlow(flow, [&](double s) { return s < 1.0 ? towed(tow.anchor.t0 + s * total) : arrived; }, total);
+    stepFlow(flow, [&](double s) { return s < 1.0 ? towed(t0 + s * total) : arrived; }, total);
     return flow;
 }
 

@@ -27,10 +27,11 @@ RigidBodyState interpolateBodyState(const RigidBodyState& from, const RigidBodyS
 
 struct CfdStartOptions {
     // A body that starts moving starts in a flow that moves with it: the hull towed at its initial
-    // attitude from rest to its initial velocity over rampTime along the rigid body's smooth
-    // rate ramp (ForcedMotion::Kind::Rate), then holdTime at that velocity, before t = 0 (in
-    // L / U; rampTime <= 0: the model's startupTime, or TankModel's default where that is 0).
-    // A hull set moving through water at rest throws the bow wave over the deck in its first step.
+    // attitude from rest to its initial velocity over rampTime along the towing tank's start
+    // (TankModel::startupTime, 0.5 (1 - cos(pi t / T))), then holdTime at that velocity, before
+    // t = 0 (in L / U; rampTime <= 0: the model's startupTime, or TankModel's default where that
+    // is 0). A hull set moving through water at rest throws the bow wave over the deck in its
+    // first step.
     double rampTime = 0.0;
     double holdTime = 0.0;
 };

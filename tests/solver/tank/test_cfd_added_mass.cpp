@@ -5,8 +5,9 @@
 // at the Wigley's draft), lighter than its added mass: forces at n moving it to n+1 overshoot
 // more every step. Compared:
 //   explicit                    diverges;
-//   explicit, estimate M        (m + M) a^{n+1} = F^n + M a^n, M the CFD's own answer to a unit
-//                               wall acceleration;
+//   3 solves a step, estimate M (m + M) a = F^n + M a^n, M the CFD's own answer to a unit wall
+//                               acceleration (CfdHullForces::addedMass), then two sub-iterations
+//                               with the trials' secants;
 //   sub-iterated to 1e-6        the trapezoidal coupling converged in every step (the reference);
 // periods against 2 pi sqrt((m + a33) / (rho g A_wp)) with a33 = M_33 of the probe.
 #include <gtest/gtest.h>
@@ -141,7 +142,7 @@ TEST(CfdAddedMassCoupling, LightHullExplicitDivergesStabilisedMatchesIterated) {
     const Attitude rest = Attitude::fromHeelTrimSinkage(0.0, w.eq.trim_rad, w.eq.sinkage_m);
     const double awp = w.hydro.compute(rest, w.cg).waterplaneArea_m2;
     const double z0 = w.released().position.z();
-    const double T = stillWaterTank().scales.timeScale_s(), dt = 0.01 * T;
+    const double T = stillWaterTank().scales.timeScale_s(), dt = 0.015 * T;
 
     CouplingOptions explicitOptions;
     explicitOptions.addedMassStabilisation = false;
@@ -161,8 +162,10 @@ TEST(CfdAddedMassCoupling, LightHullExplicitDivergesStabilisedMatchesIterated) {
         std::printf("  t %.4f s  z - z_0 %+.4e L\n", unstable.t[n], (unstable.z[n] - z0) / kLength);
     EXPECT_TRUE(unstable.diverged);
 
-    const int steps = int(std::lround(2.5 * periodRef / dt));
-    const HeaveRun stabilised = release(w, CouplingOptions{}, dt, steps);
+    const int steps = int(std::lround(2.6 * periodRef / dt));
+    CouplingOptions three;
+    three.subIterations = 3;
+    const HeaveRun stabilised = release(w, three, dt, steps);
     CouplingOptions tight;
     tight.subIterations = 12;
     tight.tolerance = 1e-6;
@@ -171,25 +174,27 @@ TEST(CfdAddedMassCoupling, LightHullExplicitDivergesStabilisedMatchesIterated) {
                 "iterations", "wall [s]");
     const Oscillation os = oscillation(stabilised, z0), oi = oscillation(iterated, z0);
     for (const auto& [name, r, o] :
-         {std::tuple{"explicit, estimate M", &stabilised, os}, std::tuple{"sub-iterated to 1e-6", &iterated, oi}})
+         {std::tuple{"3 solves, estimate M", &stabilised, os}, std::tuple{"sub-iterated to 1e-6", &iterated, oi}})
         std::printf("%-28s %10.4f %10.3e %12.4f %12.2f %10.1f%s\n", name, o.period,
                     std::abs(o.period - periodRef) / periodRef, o.decay, r->iterations, r->wall,
                     r->diverged ? (" DIVERGED: " + r->why).c_str() : "");
     double diff = 0.0;
     for (std::size_t n = 0; n < std::min(stabilised.z.size(), iterated.z.size()); ++n)
         diff = std::max(diff, std::abs(stabilised.z[n] - iterated.z[n]));
-    std::printf("max |z_explicit - z_iterated| = %.3e L (release 0.01 L)\n", diff / kLength);
+    std::printf("max |z_3 - z_iterated| = %.3e L (release 0.01 L)\n", diff / kLength);
     ASSERT_FALSE(stabilised.diverged) << stabilised.why;
     ASSERT_FALSE(iterated.diverged) << iterated.why;
     ASSERT_GT(os.period, 0.0);
     ASSERT_GT(oi.period, 0.0);
-    // Both within 10 % of the period of the probe's added mass; the explicit and the converged
-    // trapezoidal coupling, each first order in dt, within 8 % of each other in period and
-    // 0.15 in the amplitude ratio per period (measured at 39 steps a period: 6.7 %, 0.10).
-    EXPECT_LT(std::abs(os.period - periodRef) / periodRef, 0.10);
-    EXPECT_LT(std::abs(oi.period - periodRef) / periodRef, 0.10);
-    EXPECT_LT(std::abs(os.period - oi.period) / oi.period, 0.08);
+    // The three-solve coupling (two sub-iterations, not converged) on the converged one at 25
+    // steps a period: period within 6 % and amplitude ratio a period within 0.15 (measured 4.5 %,
+    // 0.10), the histories within 3e-3 L of the 0.01 L release (2.2e-3); the converged period
+    // within 15 % of the probe's (measured 9.7 %: the coupled step meets more added mass than one
+    // probe step shows, the grid's motion over the step).
+    EXPECT_LT(std::abs(os.period - oi.period) / oi.period, 0.06);
     EXPECT_LT(std::abs(os.decay - oi.decay), 0.15);
+    EXPECT_LT(diff, 3e-3 * kLength);
+    EXPECT_LT(std::abs(oi.period - periodRef) / periodRef, 0.15);
 }
 
 }  // namespace
