@@ -1,10 +1,13 @@
 #!/usr/bin/env bash
 # The coupled boat with the CFD hull forces (sailtank-cli run --hull-forces cfd, SailingYacht +
 # CfdHullForces with the added-mass stabilisation of coupledStep):
-#   wigley   resources/sessions/wigley-fn0316-released.json: the Wigley accelerated to Fn 0.316,
-#            heave and pitch free -> dynamic sinkage and trim (history.csv), against the towed
-#            run wigley-fn0316-coarse.json at the rest attitude (vertical force and pitch moment
-#            that the free hull must shed).
+#   wigley   resources/sessions/wigley-fn0316-coarse.json made a released run (below): the Wigley
+#            accelerated from rest to Fn 0.316 over 4 s (2 L/U), heave and pitch free, 16 s ->
+#            dynamic sinkage and trim (history.csv), against the towed session itself at the rest
+#            attitude (the vertical force and pitch moment the free hull must shed). The yacht
+#            model needs a keel and a rudder: 1 cm x 1 cm fins without profile drag (no load at
+#            zero leeway). The towed session's 0.72 s ramp blows the body-driven flow up
+#            (docs/validation.md).
 #   iacc     resources/sessions/iacc-forced-roll-25.json: the IACC towed up to Fn 0.35, then rolled
 #            at 30 deg per L/U to +25, -25 and back, heave free, on a GRID (default 30x12x16).
 #   validation/motion_released.sh wigley|iacc [NIxNJxNK]
@@ -16,16 +19,31 @@ GRID=${2:-30x12x16}
 mkdir -p out/validation/motion
 CLI=build/bin/sailtank-cli
 export OMP_NUM_THREADS=${OMP_NUM_THREADS:-1}
-session_on_grid() {  # session grid -> session file on that grid, hull path absolute
-  python3 - "$1" "$2" "$PWD" <<'PY'
+session_on_grid() {  # session grid [released] -> session file on that grid, hull path absolute
+  python3 - "$1" "$2" "$PWD" "${3:-}" <<'PY'
 import json, sys
-name, grid, root = sys.argv[1:]
+name, grid, root, released = sys.argv[1:]
 s = json.load(open(f"{root}/resources/sessions/{name}.json"))
 s.pop("view", None)
 if "file" in s["hull"]:
     s["hull"]["file"] = f"{root}/hulls/{s['hull']['file']}"
 ni, nj, nk = (int(v) for v in grid.split("x"))
 s["numerics"]["grid"] = {"ni": ni, "nj": nj, "nk": nk}
+if released:
+    L = s["hull"]["reference_length_m"]
+    s["mass"]["radii_of_gyration_m"] = [0.04 * L, 0.25 * L, 0.25 * L]
+    fin = {"span_m": 0.01, "root_chord_m": 0.01, "tip_chord_m": 0.01, "sweep_deg": 0.0, "thickness_ratio": 0.1,
+           "section": "NACA0012", "rake_deg": 0.0, "deflection_deg": 0.0,
+           "lift_curve_slope_per_rad": 6.283185307179586, "stall_angle_deg": 15.0, "cd0": 0.0}
+    s["appendages"] = {"keel": dict(fin, position_m=[0.0, 0.0, -0.25]),
+                       "rudder": dict(fin, position_m=[-0.475 * L, 0.0, -0.25]),
+                       "interaction": {"c1": 0.0, "c2": 0.0}}
+    p = s["procedure"]
+    p["type"] = "acceleration"
+    p["speed_ramp_time_s"] = 4.0
+    p["duration_s"] = 16.0
+    p["dofs"]["heave"] = {"mode": "free"}
+    p["dofs"]["pitch"] = {"mode": "free"}
 print(json.dumps(s, indent=2))
 PY
 }
@@ -34,9 +52,10 @@ wigley)
   for s in wigley-fn0316-released wigley-fn0316-coarse; do
     dir=out/validation/motion/wigley/$s
     mkdir -p "$dir"
-    session_on_grid $s 30x12x16 > "$dir/session.json"
-    steps=()
-    [ $s = wigley-fn0316-coarse ] && steps=(--steps ${SAILTANK_TOWED_STEPS:-1200})
+    released=""
+    steps=(--steps ${SAILTANK_TOWED_STEPS:-1200})
+    [ $s = wigley-fn0316-released ] && released=1 && steps=()
+    session_on_grid wigley-fn0316-coarse 30x12x16 $released > "$dir/session.json"
     $CLI run "$dir/session.json" --hull-forces cfd "${steps[@]}" --out "$dir" 2> "$dir/log.txt" || true
   done
   python3 validation/motion_released.py wigley out/validation/motion/wigley ;;

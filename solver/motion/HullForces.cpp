@@ -102,6 +102,8 @@ RigidBodyState coupledStep(HullForces& hull, const MassProperties& mass, const R
     AddedMass estimate = options.addedMassStabilisation ? hull.addedMass() : AddedMass::Zero();
     for (int i = 0; i < kDofCount; ++i)
         if (estimate(i) <= (i < 3 ? mass.mass_kg : mass.inertia_kgm2(i - 3, i - 3))) estimate(i) = 0.0;
+    const int solves = estimate.isZero() ? options.subIterations
+                                         : std::max(options.subIterations, options.stabilisedSubIterations);
     const HullLoad h0 = hull.forces(body);
     HullLoad held = h0;
     AddedMass added = estimate;
@@ -115,7 +117,7 @@ RigidBodyState coupledStep(HullForces& hull, const MassProperties& mass, const R
     const double weight = mass.mass_kg * PhysicalConstants{}.gravity;
     const double arm = std::sqrt(mass.inertia_kgm2.trace() / (3.0 * mass.mass_kg));
     std::optional<HullLoad> previous;
-    for (int k = 1; k < options.subIterations; ++k) {
+    for (int k = 1; k < solves; ++k) {
         hull.advance(body, trial, dt);
         const HullLoad h1 = hull.forces(trial);
         held.total.force = 0.5 * (h0.total.force + h1.total.force);

@@ -75,6 +75,10 @@ struct CouplingOptions {
     // The hull's addedMass() estimate M on both sides of Eqs. 12-13 in the DOFs where it exceeds
     // the body's own mass or inertia (see coupledStep).
     bool addedMassStabilisation = true;
+    // Rigid-body solves a step, at least, where the estimate is in use: the explicit step with
+    // the estimate alone is marginal there (the flow meets more added mass than the estimate, and
+    // the lag left grows the motion; docs/validation.md), two secant sub-iterations are not.
+    int stabilisedSubIterations = 3;
 };
 
 // What one coupled step did.
@@ -96,7 +100,8 @@ struct CouplingReport {
 // estimate cancels most of the lagged reaction: the error left grows by (M - M_true) / (m + M)
 // a step (sub-iterations: (M - M_true) / (2 m + M) an iteration). The sub-iterations converge to
 // a = a_trial, where the equation is m a = F: the added mass is counted once, by the flow, and the
-// fixed point does not depend on M. The flow of the returned state is accepted.
+// fixed point does not depend on M. Where the estimate is in use the step makes at least
+// stabilisedSubIterations solves. The flow of the returned state is accepted.
 RigidBodyState coupledStep(HullForces& hull, const MassProperties& mass, const RigidBodyState& body,
                            const MotionConstraints& constraints, const CoupledLoads& loads, double dt,
                            const CouplingOptions& options, CouplingReport* report = nullptr);

@@ -17,6 +17,7 @@ void validate(const YachtModel& m) {
     if (!(m.rudderLimits.maxRate_radps > 0.0)) fail("rudderLimits.maxRate_radps", "> 0");
     if (m.coupling.subIterations < 1) fail("coupling.subIterations", ">= 1");
     if (!(m.coupling.tolerance >= 0.0)) fail("coupling.tolerance", ">= 0");
+    if (m.coupling.stabilisedSubIterations < 1) fail("coupling.stabilisedSubIterations", ">= 1");
     for (const LiftingSurface* s : {&m.appendages.keel, &m.appendages.rudder}) {
         if (!(s->planform.span_m > 0.0 && s->planform.rootChord_m > 0.0 && s->planform.tipChord_m > 0.0))
             fail(s->name + ".planform", "span and chords > 0");

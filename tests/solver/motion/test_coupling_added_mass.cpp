@@ -94,6 +94,7 @@ Decay run(double estimateFactor, bool stabilise, int subIterations, double toler
     CouplingOptions options;
     options.addedMassStabilisation = stabilise;
     options.subIterations = subIterations;
+    options.stabilisedSubIterations = 1;  // the solves as asked
     options.tolerance = tolerance;
     const CoupledLoads loads = [](const RigidBodyState&, const HullLoad& h) { return h.total; };
     const double dt = heavePeriod() / stepsPerPeriod;
