@@ -5,8 +5,8 @@ wigley DIR: the released Wigley's sinkage (+ down) and trim (+ bow down) over th
             (mean and peak-to-peak), the hull's net vertical force and pitch moment there, and
             the towed run's vertical force and pitch moment at the rest attitude over its last
             100 steps (the loads the free hull sheds by sinking and trimming).
-iacc DIR:   the heel history of the forced roll: the extremes reached, the time reached, and
-            whether the run ended before the procedure did (grid failure or flow blow-up).
+iacc DIR:   how far an IACC run got (a grid failure or flow blow-up ends it early): the time
+            reached, the heel and trim extremes and the sinkage at the end.
 """
 import csv
 import json
@@ -50,9 +50,11 @@ def iacc(root):
     h = rows(f"{root}/history.csv")
     session = json.load(open(f"{root}/session.json"))
     heel = [float(r["heel_deg"]) for r in h]
+    trim = [float(r["trim_deg"]) for r in h]
     t = float(h[-1]["time_s"])
-    print(f"IACC forced roll: t = {t:.3f} s of {session['procedure']['duration_s']} s, heel from "
-          f"{min(heel):.2f} to {max(heel):.2f} deg, sinkage at the end {float(h[0]['z_m']) - float(h[-1]['z_m']):.4f} m")
+    print(f"{root}: t = {t:.3f} s of {session['procedure']['duration_s']} s, heel {min(heel):.2f} to "
+          f"{max(heel):.2f} deg, trim {min(trim):.3f} to {max(trim):.3f} deg, sinkage at the end "
+          f"{float(h[0]['z_m']) - float(h[-1]['z_m']):.4f} m")
 
 
 if __name__ == "__main__":

@@ -8,8 +8,9 @@
 #            model needs a keel and a rudder: 1 cm x 1 cm fins without profile drag (no load at
 #            zero leeway). The towed session's 0.72 s ramp blows the body-driven flow up
 #            (docs/validation.md).
-#   iacc     resources/sessions/iacc-forced-roll-25.json: the IACC towed up to Fn 0.35, then rolled
-#            at 30 deg per L/U to +25, -25 and back, heave free, on a GRID (default 30x12x16).
+#   iacc     resources/sessions/iacc-released-9kn.json (towed up to 9 kn over 20 s, heave and pitch
+#            free) and iacc-forced-roll-25.json (towed up to Fn 0.35, then rolled at 30 deg per
+#            L/U to +25, -25 and back, heave free), on a GRID (default 30x12x16).
 #   validation/motion_released.sh wigley|iacc [NIxNJxNK]
 # Output in out/validation/motion/<case>/; the numbers: validation/motion_released.py.
 set -euo pipefail
@@ -60,10 +61,12 @@ wigley)
   done
   python3 validation/motion_released.py wigley out/validation/motion/wigley ;;
 iacc)
-  dir=out/validation/motion/iacc/$GRID
-  mkdir -p "$dir"
-  session_on_grid iacc-forced-roll-25 "$GRID" > "$dir/session.json"
-  $CLI run "$dir/session.json" --hull-forces cfd --out "$dir" 2> "$dir/log.txt" || true
-  python3 validation/motion_released.py iacc "$dir" ;;
+  for s in iacc-released-9kn iacc-forced-roll-25; do
+    dir=out/validation/motion/iacc/$GRID/$s
+    mkdir -p "$dir"
+    session_on_grid $s "$GRID" > "$dir/session.json"
+    $CLI run "$dir/session.json" --hull-forces cfd --out "$dir" 2> "$dir/log.txt" || true
+    python3 validation/motion_released.py iacc "$dir"
+  done ;;
 *) echo "validation/motion_released.sh: expected wigley or iacc, got '$CASE'" >&2; exit 2 ;;
 esac
