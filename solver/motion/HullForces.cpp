@@ -96,12 +96,12 @@ RigidBodyState coupledStep(HullForces& hull, const MassProperties& mass, const R
     // before: (m + M) a = F + M a^n. A sub-iteration holds the mean of the loads at n and at the
     // trial, whose reaction to the unknown acceleration is half the trial's:
     // (m + M / 2) a = F + M / 2 a_trial, which leaves the trapezoidal fixed point m a = F as it is.
-    // Only where the estimate exceeds the body's own mass (inertia) is the explicit coupling
-    // unstable (the lagged reaction amplifies by M_true / m a step); below it the lag damps and
-    // the DOF is left explicit.
+    // Only in a free DOF whose estimate exceeds the body's own mass (inertia) is the explicit
+    // coupling unstable (the lagged reaction amplifies by M_true / m a step); below it the lag
+    // damps and the DOF is left explicit.
     AddedMass estimate = options.addedMassStabilisation ? hull.addedMass() : AddedMass::Zero();
     for (int i = 0; i < kDofCount; ++i)
-        if (estimate(i) <= (i < 3 ? mass.mass_kg : mass.inertia_kgm2(i - 3, i - 3))) estimate(i) = 0.0;
+        if (!c.isFree(i) || estimate(i) <= (i < 3 ? mass.mass_kg : mass.inertia_kgm2(i - 3, i - 3))) estimate(i) = 0.0;
     const int solves = estimate.isZero() ? options.subIterations
                                          : std::max(options.subIterations, options.stabilisedSubIterations);
     const HullLoad h0 = hull.forces(body);
