@@ -80,6 +80,9 @@ struct OOGridOptions {
     double maxEndHalfAngle_deg = 45.0;
     // Points each side of the keel for the girth arc length of a section (0: 6 nj).
     int sectionSamples = 0;
+    // AtNode is the tank's too: with Transfinite (regeneration 4 % instead of 8 % of a 45k flow
+    // step) the CFD heave-release and added-mass tests of a hull that moves vertically fail (the
+    // heave period comes out shorter than without added mass), which is not understood yet.
     VolumeSurfaceMap volumeSurfaceMap = VolumeSurfaceMap::AtNode;
     // Nodes in metres (false) or in units of L for the non-dimensional flow solver (true).
     bool nondimensional = false;
