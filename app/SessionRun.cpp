@@ -34,6 +34,10 @@ TankState restartTankState(const nlohmann::ordered_json& section, const std::fil
 
 }  // namespace
 
+std::filesystem::path restartTankStateFile(const std::filesystem::path& restartFile) {
+    return restartFile.parent_path() / (restartFile.stem().string() + "_tank.bin");
+}
+
 std::optional<HullForceSource> hullForceSourceFromName(const std::string& name) {
     if (name == "fast") return HullForceSource::Fast;
     if (name == "cfd") return HullForceSource::Cfd;
@@ -85,6 +89,14 @@ void SessionTowingTank::resume(const std::filesystem::path& restartFile, std::ve
     state_ = restartTankState(section, restartFile, tank_.model());
 }
 
+nlohmann::ordered_json SessionTowingTank::restartSection(const std::filesystem::path& restartFile) const {
+    const std::filesystem::path stateFile = restartTankStateFile(restartFile);
+    writeTankState(stateFile, state_);
+    return {{"hull_forces", hullForceSourceName(HullForceSource::Cfd)},
+            {"tank_state", stateFile.filename().string()},
+            {"step", state_.step}};
+}
+
 bool SessionTowingTank::stepOnce(const TowingRunCallbacks& callbacks) {
     TowingRunCallbacks once = callbacks;
     const long before = state_.step;
@@ -124,6 +136,18 @@ void SessionYacht::resume(const std::filesystem::path& restartFile, std::vector<
                     ? section["last_step"].get<long>()
                     : sessionLastStep(session_, dt_);
     if (cfd_) cfd_->resume(restartTankState(section, restartFile, cfd_->tank().model()), state_.body);
+}
+
+nlohmann::ordered_json SessionYacht::restartSection(const std::filesystem::path& restartFile, long lastStep) const {
+    nlohmann::ordered_json section = sailtank::restartSection(state_, dt_);
+    section["last_step"] = lastStep;
+    if (cfd_) {
+        const std::filesystem::path stateFile = restartTankStateFile(restartFile);
+        writeTankState(stateFile, cfd_->flow());
+        section["hull_forces"] = hullForceSourceName(HullForceSource::Cfd);
+        section["tank_state"] = stateFile.filename().string();
+    }
+    return section;
 }
 
 }  // namespace sailtank

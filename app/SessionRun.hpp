@@ -39,6 +39,10 @@ nlohmann::ordered_json sessionRestartSection(const std::filesystem::path& restar
                                              const std::string& required, const std::string& expectation,
                                              std::vector<std::string>& warnings);
 
+// Where the CFD flow of an interrupted run goes: STEM_tank.bin beside its restart file STEM.json
+// (restart.json: restart_tank.bin), named in the restart section relative to that file.
+std::filesystem::path restartTankStateFile(const std::filesystem::path& restartFile);
+
 // The CFD towing tank of a towing session: its model (sessionTankModel), the steady-state
 // criterion (sessionTowingCriterion), the tank and its state, the water at rest at step 0.
 class SessionTowingTank {
@@ -54,6 +58,10 @@ public:
     TankState& state() { return state_; }
     const TankState& state() const { return state_; }
     TowingRunCriterion& criterion() { return criterion_; }
+
+    // The restart section of the run as it stands between two steps, for a session saved as
+    // `restartFile` (what resume() reads back); writes the flow to restartTankStateFile.
+    nlohmann::ordered_json restartSection(const std::filesystem::path& restartFile) const;
 
     // One step of runTowingTank (so that the steady-state window lives in the state as ever);
     // false once the run is complete (steady, or the step or time limit). FlowBlowUp and grid
@@ -80,6 +88,11 @@ public:
 
     // The state, time step, last step and (CFD) flow of the interrupted run of `restartFile`.
     void resume(const std::filesystem::path& restartFile, std::vector<std::string>& warnings);
+
+    // The restart section of the run as it stands between two steps, ending at `lastStep`, for a
+    // session saved as `restartFile` (what resume() reads back); with CFD it writes the flow to
+    // restartTankStateFile.
+    nlohmann::ordered_json restartSection(const std::filesystem::path& restartFile, long lastStep) const;
 
     SailingYacht& yacht() { return *yacht_; }
     YachtState& state() { return state_; }

@@ -18,7 +18,6 @@
 
 #include "app/SessionError.hpp"
 #include "app/SessionFile.hpp"
-#include "app/SessionRestart.hpp"
 #include "app/SessionRun.hpp"
 #include "app/SessionTank.hpp"
 #include "app/SessionYacht.hpp"
@@ -26,7 +25,6 @@
 #include "app/results/ResultDirectory.hpp"
 #include "app/results/TankResults.hpp"
 #include "solver/tank/MichellWaveResistance.hpp"
-#include "solver/tank/TankStateFile.hpp"
 #include "app/cli/Commands.hpp"
 #include "app/cli/SessionArguments.hpp"
 
@@ -281,11 +279,8 @@ int runTank(const ParsedArguments& args, Streams& io, const InterruptFlag& inter
     writeJson(out / "run_info.json", info);
 
     if (result.interrupted) {
-        writeTankState(out / "restart_tank.bin", state);
         Session restart = session;
-        restart.restart = nlohmann::json{{"hull_forces", hullForceSourceName(HullForceSource::Cfd)},
-                                         {"tank_state", "restart_tank.bin"},
-                                         {"step", state.step}};
+        restart.restart = run.restartSection(out / "restart.json");
         saveSession(restart, out / "restart.json");
         io.err << "run: interrupted at step " << state.step << " (t = " << state.time
                << " L/U); resume with: sailtank-cli run " << file.string() << " --hull-forces cfd --out " << out.string()
@@ -397,13 +392,7 @@ int runRun(const ParsedArguments& args, Streams& io) {
     writeJson(out / "summary.json", summary(last, state.stepCount, wall, hullSource, interrupted));
     if (interrupted) {
         Session restart = session;
-        restart.restart = restartSection(state, dt);
-        (*restart.restart)["last_step"] = lastStep;
-        if (cfdHull) {
-            writeTankState(out / "restart_tank.bin", cfdHull->flow());
-            (*restart.restart)["hull_forces"] = hullForceSourceName(HullForceSource::Cfd);
-            (*restart.restart)["tank_state"] = "restart_tank.bin";
-        }
+        restart.restart = run.restartSection(out / "restart.json", lastStep);
         saveSession(restart, out / "restart.json");
         io.err << "run: interrupted at step " << state.stepCount << " (t = " << state.body.time_s
                << " s); resume with: sailtank-cli run " << file.string() << (cfd ? " --hull-forces cfd" : "")
