@@ -22,7 +22,9 @@
 #include <QStatusBar>
 #include <QVBoxLayout>
 
+#include <chrono>
 #include <cstdio>
+#include <future>
 #include <iterator>
 #include <string>
 #include <vector>
@@ -397,12 +399,75 @@ bool MainWindow::maybeDiscard() {
 }
 
 void MainWindow::closeEvent(QCloseEvent* event) {
-    if (!maybeDiscard()) {
+    using S = RunController::State;
+    const S state = controller_->state();
+    const bool active = state == S::Running || state == S::Paused;
+    if (active && restart_ ? !closeDuringRun() : !maybeDiscard()) {
         event->ignore();
         return;
     }
     controller_->stop();
     event->accept();
+}
+
+bool MainWindow::closeDuringRun() {
+    // Paused first: the step under way ends while the question is asked, and none follows.
+    const bool wasRunning = controller_->state() == RunController::State::Running;
+    controller_->pause();
+    const auto goBack = [this, wasRunning] {
+        if (wasRunning) controller_->resume();
+        return false;
+    };
+    QMessageBox box(QMessageBox::Question, tr("Run in progress"),
+                    tr("The run is paused. Save the session with the run's restart state, so that "
+                       "it can be resumed (sailtank-cli run --resume)?"),
+                    QMessageBox::Save | QMessageBox::Discard | QMessageBox::Cancel, this);
+    box.setObjectName("closeDuringRunDialog");
+    box.button(QMessageBox::Save)->setText(tr("Save with restart state"));
+    box.button(QMessageBox::Discard)->setText(tr("Close without saving"));
+    box.setDefaultButton(QMessageBox::Save);
+    const int answer = box.exec();
+    if (answer == QMessageBox::Discard) return true;
+    if (answer != QMessageBox::Save) return goBack();
+    if (invalidReason_) {
+        showError(tr("Cannot save"), tr("The session is not valid: %1").arg(*invalidReason_));
+        return goBack();
+    }
+    QString file = sessionFile();
+    if (file.isEmpty())
+        file = QFileDialog::getSaveFileName(this, tr("Save session"), {}, tr("Sessions (*.json)"));
+    if (file.isEmpty()) return goBack();
+    std::optional<nlohmann::ordered_json> section;
+    try {
+        section = restartFromWorker(std::filesystem::absolute(file.toStdString()));
+    } catch (const std::exception& e) {
+        showError(tr("Cannot save the run's state"), e.what());
+        return goBack();
+    }
+    if (!section) return maybeDiscard();  // the run ended with its last step: nothing to resume
+    const std::optional<nlohmann::ordered_json> previous = session_.restart;
+    session_.restart = std::move(section);
+    if (saveAs(file)) return true;
+    session_.restart = previous;
+    return goBack();
+}
+
+std::optional<nlohmann::ordered_json> MainWindow::restartFromWorker(const std::filesystem::path& file) {
+    // Taken by the paused worker, as a change between two steps: the state is never read while
+    // a step writes it.
+    auto taken = std::make_shared<std::promise<nlohmann::ordered_json>>();
+    std::future<nlohmann::ordered_json> section = taken->get_future();
+    controller_->post([restart = restart_, taken, file] {
+        try {
+            taken->set_value(restart(file));
+        } catch (...) {
+            taken->set_exception(std::current_exception());
+        }
+    });
+    // A run that ends with the step under way takes no more changes.
+    while (section.wait_for(std::chrono::milliseconds(20)) != std::future_status::ready)
+        if (controller_->state() != RunController::State::Paused) return std::nullopt;
+    return section.get();
 }
 
 void MainWindow::showError(const QString& title, const QString& message) {
@@ -585,6 +650,7 @@ void MainWindow::run() {
         return;
     }
     applyControls_ = simulation.applyControls;
+    restart_ = simulation.restart;
     clearHistory();
     progress_->setRange(0, static_cast<int>(std::max(1L, simulation.totalSteps)));
     progress_->setValue(0);

@@ -94,6 +94,11 @@ private:
     void addRecentFile(const QString& file);
     void updateRecentMenu();
     bool maybeDiscard();
+    // Closing while a run goes on or is paused: false to keep the window open.
+    bool closeDuringRun();
+    // The run's restart section for the session saved as `file`, taken by the worker between two
+    // steps; nullopt when the run ended first.
+    std::optional<nlohmann::ordered_json> restartFromWorker(const std::filesystem::path& file);
     void showError(const QString& title, const QString& message);
     void setModified(bool modified);
     void revalidate();  // the form's document through the session reader
@@ -141,6 +146,7 @@ private:
     std::optional<ViewSpec> sceneView_;  // the view section last applied to the 3-D view
     SimulationFactory factory_;
     std::function<void(const LiveControls&)> applyControls_;
+    std::function<nlohmann::ordered_json(const std::filesystem::path&)> restart_;
     bool updatingLive_ = false;
 
     SessionForm* form_ = nullptr;

@@ -32,4 +32,6 @@ sailtank_add_test(test_ui_cli_frames
   LABELS ui)
 target_compile_definitions(test_ui_cli_frames PRIVATE SAILTANK_CLI="$<TARGET_FILE:sailtank-cli>")
 add_dependencies(test_ui_cli_frames sailtank-cli sailtank-render)
-target_compile_definitions(test_ui_main_window PRIVATE SAILTANK_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_compile_definitions(test_ui_main_window PRIVATE SAILTANK_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  SAILTANK_CLI="$<TARGET_FILE:sailtank-cli>")
+add_dependencies(test_ui_main_window sailtank-cli)

@@ -1,6 +1,9 @@
 // The main window under Xvfb (QTest): open, edit, save, reopen; errors as dialogs that do not
 // block; validation as you type; unsaved changes; a run driven through the controller.
 #include <QFile>
+#include <QJsonDocument>
+#include <QJsonObject>
+#include <QProcess>
 #include <QLineEdit>
 #include <QMessageBox>
 #include <QDoubleSpinBox>
@@ -645,6 +648,110 @@ private slots:
         QVERIFY(w.findChild<QComboBox*>("hullForces")->isEnabled());
         if (auto* box = w.findChild<QMessageBox*>("errorDialog")) box->button(QMessageBox::Ok)->click();
         QTRY_VERIFY(w.findChild<QMessageBox*>("errorDialog") == nullptr);
+    }
+
+    // Closing the window during a fast-model run of the IACC course change: the run pauses at a
+    // step boundary and the answer Save writes the session with its restart section; the CLI
+    // resumes it from the step reached to the state a window run of the session has at a later step.
+    void closingDuringARunSavesTheRestartState() {
+        const QString resources = QString(SAILTANK_SOURCE_DIR) + "/resources/sessions/";
+        QVERIFY(QFile::copy(QString(SAILTANK_SOURCE_DIR) + "/hulls/iacc.hull", path("iacc.hull")) || QFile::exists(path("iacc.hull")));
+        LoadedSession loaded = loadSession((resources + "iacc-course-change-case2.json").toStdString());
+        loaded.session.procedure.duration_s = 3600.0;  // far longer than the test: closed mid-run
+        const QString file = path("close-during-run.json");
+        saveSession(loaded.session, file.toStdString());
+
+        long reached = 0;
+        {
+            MainWindow w;
+            w.setSimulationFactory(sessionSimulation);
+            w.show();
+            QVERIFY(w.openSession(file));
+            QCOMPARE(w.hullForceSource(), HullForceSource::Fast);
+            w.findChild<QPushButton*>("run")->click();
+            QTRY_VERIFY_WITH_TIMEOUT(w.history().size() >= 20, 10000);
+            // Cancel first: the window stays open and the run goes on from where it paused.
+            answerNextMessageBox(QMessageBox::Cancel);
+            QVERIFY(!w.close());
+            QVERIFY(w.isVisible());
+            QCOMPARE(w.runState(), RunController::State::Running);
+            const std::size_t cancelled = w.history().size();
+            QTRY_VERIFY(w.history().size() > cancelled + 5);
+            answerNextMessageBox(QMessageBox::Save);
+            QVERIFY(w.close());
+            QTRY_VERIFY(w.runState() == RunController::State::Stopped);
+            // Every step the worker took has reached the window: the last is the step saved.
+            QTest::qWait(100);
+            reached = w.history().back().step;
+        }
+        const LoadedSession saved = loadSession(file.toStdString());
+        QVERIFY(saved.session.restart.has_value());
+        const auto& restart = *saved.session.restart;
+        const long savedStep = restart["yacht_state"]["step_count"].get<long>();
+        const double dt = restart["time_step_s"].get<double>();
+        const double savedTime = restart["yacht_state"]["body"]["time_s"].get<double>();
+        std::printf("closed during the run: window at step %ld, restart section at step %ld (t = %.4f s, dt %.5f s, "
+                    "last_step %ld)\n",
+                    reached, savedStep, savedTime, dt, restart["last_step"].get<long>());
+        QCOMPARE(savedStep, reached);
+        QVERIFY(std::abs(savedTime - double(savedStep) * dt) < 1e-9);
+        QVERIFY(!restart.contains("tank_state"));  // the fast model: no flow to keep
+
+        // The CLI resumes the saved session and goes on to a later step, where the same session
+        // run on in a window has the same state: the restart section is the whole run state.
+        const long until = savedStep + 25;
+        QProcess cli;
+        cli.start(SAILTANK_CLI, {"run", file, "--out", path("resumed"), "--resume", file, "--steps",
+                                 QString::number(until)});
+        QVERIFY(cli.waitForFinished(60000));
+        QVERIFY2(cli.exitCode() == 0, cli.readAllStandardError().constData());
+        QFile summaryFile(path("resumed") + "/summary.json");
+        QVERIFY(summaryFile.open(QIODevice::ReadOnly));
+        const QJsonObject resumed = QJsonDocument::fromJson(summaryFile.readAll()).object();
+        // The resumed history holds only the steps after the one saved, the first at t = (n + 1) dt.
+        QFile history(path("resumed") + "/history.csv");
+        QVERIFY(history.open(QIODevice::ReadOnly));
+        std::vector<QByteArray> rows;
+        for (const QByteArray& line : history.readAll().split('\n'))
+            if (line.startsWith('"')) rows.push_back(line);
+        QVERIFY(!rows.empty());
+        const double firstTime = rows.front().split(',')[1].toDouble();
+
+        std::optional<RunSample> reference;
+        {
+            MainWindow w;
+            w.setSimulationFactory(sessionSimulation);
+            QVERIFY(w.openSession(file, true));
+            w.findChild<QPushButton*>("run")->click();
+            QTRY_VERIFY_WITH_TIMEOUT(!w.history().empty() && w.history().back().step >= until, 10000);
+            w.findChild<QPushButton*>("stop")->click();
+            QTRY_COMPARE(w.runState(), RunController::State::Stopped);
+            for (const RunSample& sample : w.history())
+                if (sample.step == until) reference = sample;
+        }
+        QVERIFY(reference.has_value());
+        auto value = [&](const char* name) {
+            for (const auto& [n, v] : reference->values)
+                if (n == name) return v;
+            return std::nan("");
+        };
+        std::printf("CLI resumed from step %ld to step %d (%zu history rows, the first at t = %.4f s), t = %.4f s: "
+                    "speed %.9f kn, heading %.9f deg, rudder %.9f deg, leeway %.9f deg; the window's run at step %ld: "
+                    "speed %.9f kn, heading %.9f deg, rudder %.9f deg, leeway %.9f deg\n",
+                    savedStep, resumed["steps"].toInt(), rows.size(), firstTime, resumed["time_s"].toDouble(),
+                    resumed["speed_kn"].toDouble(), resumed["heading_deg"].toDouble(), resumed["rudder_deg"].toDouble(),
+                    resumed["leeway_deg"].toDouble(), reference->step, value("speed [kn]"), value("heading [deg]"),
+                    value("rudder [deg]"), value("leeway [deg]"));
+        QCOMPARE(long(resumed["steps"].toInt()), until);
+        QCOMPARE(long(rows.size()), until - savedStep);
+        QVERIFY(std::abs(firstTime - double(savedStep + 1) * dt) < 1e-8);
+        QVERIFY(std::abs(resumed["time_s"].toDouble() - reference->time_s) < 1e-9);
+        const std::pair<const char*, const char*> compared[] = {{"speed_kn", "speed [kn]"},
+                                                                {"heading_deg", "heading [deg]"},
+                                                                {"rudder_deg", "rudder [deg]"},
+                                                                {"leeway_deg", "leeway [deg]"}};
+        for (const auto& [key, name] : compared)
+            QVERIFY2(std::abs(resumed[key].toDouble() - value(name)) < 1e-9, key);
     }
 
     void runWithoutASolverSaysSo() {

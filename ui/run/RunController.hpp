@@ -4,6 +4,7 @@
 // headless driver could use it too (a candidate for app/ once the coupled solver lands).
 #include <condition_variable>
 #include <deque>
+#include <filesystem>
 #include <functional>
 #include <mutex>
 #include <string>
@@ -11,6 +12,8 @@
 #include <utility>
 #include <optional>
 #include <vector>
+
+#include <nlohmann/json.hpp>
 
 #include "app/results/BoatPose.hpp"
 #include "app/results/SceneData.hpp"
@@ -98,6 +101,10 @@ struct LiveControls {
 struct SimulationRun {
     RunStepper step;
     std::function<void(const LiveControls&)> applyControls;
+    // The restart section of the run as it stands between two steps, for the session saved as
+    // `sessionFile` (a CFD flow is written beside it), as `sailtank-cli run` writes it when
+    // interrupted; called on the worker thread. Empty where the run cannot be resumed.
+    std::function<nlohmann::ordered_json(const std::filesystem::path& sessionFile)> restart;
     long totalSteps = 0;
 };
 

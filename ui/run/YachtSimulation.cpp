@@ -105,6 +105,9 @@ SimulationRun yachtSimulation(const Session& session, const std::filesystem::pat
         *live = o;
         apply(o);
     };
+    simulation.restart = [run, lastStep](const std::filesystem::path& sessionFile) {
+        return run->restartSection(sessionFile, lastStep);
+    };
     return simulation;
 }
 
@@ -138,6 +141,7 @@ SimulationRun towingTankSimulation(const Session& session, const std::filesystem
         if (rate->due() || !more) sample.scene = tankSceneData(state, scales);
         return more;
     };
+    simulation.restart = [tank](const std::filesystem::path& sessionFile) { return tank->restartSection(sessionFile); };
     return simulation;
 }
 
