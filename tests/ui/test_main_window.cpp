@@ -32,6 +32,7 @@
 #include <atomic>
 #include <cmath>
 #include <functional>
+#include <map>
 #include <memory>
 #include <thread>
 
@@ -752,6 +753,74 @@ private slots:
                                                                 {"leeway_deg", "leeway [deg]"}};
         for (const auto& [key, name] : compared)
             QVERIFY2(std::abs(resumed[key].toDouble() - value(name)) < 1e-9, key);
+    }
+
+    // The same for the CFD towing tank of the coarse Wigley session: the flow goes to the tank
+    // state file beside the saved session, and the CLI resumes the towing run from the step saved.
+    void closingDuringACfdTowSavesTheTankState() {
+        LoadedSession loaded =
+            loadSession(std::string(SAILTANK_SOURCE_DIR) + "/resources/sessions/wigley-fn0316-coarse.json");
+        const QString file = path("tow-closed.json");
+        saveSession(loaded.session, file.toStdString());
+        long reached = 0;
+        double windowCt = 0.0;
+        {
+            MainWindow w;
+            w.setSimulationFactory(sessionSimulation);
+            w.show();
+            QVERIFY(w.openSession(file));
+            w.setHullForceSource(HullForceSource::Cfd);
+            w.findChild<QPushButton*>("run")->click();
+            QTRY_VERIFY_WITH_TIMEOUT(w.history().size() >= 3, 20000);
+            answerNextMessageBox(QMessageBox::Save);
+            QVERIFY(w.close());
+            QCOMPARE(w.runState(), RunController::State::Stopped);
+            QTest::qWait(100);
+            reached = w.history().back().step;
+            for (const auto& [n, v] : w.history().back().values)
+                if (n == "1000 Ct [-]") windowCt = v / 1000.0;
+        }
+        const LoadedSession saved = loadSession(file.toStdString());
+        QVERIFY(saved.session.restart.has_value());
+        const auto& restart = *saved.session.restart;
+        QCOMPARE(restart["hull_forces"].get<std::string>(), std::string("cfd"));
+        QCOMPARE(restart["tank_state"].get<std::string>(), std::string("tow-closed_tank.bin"));
+        QVERIFY(QFile::exists(path("tow-closed_tank.bin")));
+        QCOMPARE(restart["step"].get<long>(), reached);
+
+        // Resumed, and (the session without its restart section) run through from rest: the
+        // history rows (step, Ct) of the two from the step saved on.
+        Session fresh = saved.session;
+        fresh.restart.reset();
+        saveSession(fresh, path("tow-fresh.json").toStdString());
+        auto tow = [&](const QStringList& extra, const QString& out) {
+            std::map<long, double> ct;
+            QProcess cli;
+            cli.start(SAILTANK_CLI, QStringList{"run"} + extra +
+                                        QStringList{"--hull-forces", "cfd", "--out", path(out), "--steps",
+                                                    QString::number(reached + 2)});
+            if (!cli.waitForFinished(60000) || cli.exitCode() != 0) return ct;
+            QFile history(path(out) + "/history.csv");
+            if (!history.open(QIODevice::ReadOnly)) return ct;
+            for (const QByteArray& line : history.readAll().split('\n'))
+                if (!line.isEmpty() && std::isdigit(static_cast<unsigned char>(line[0])))
+                    ct[line.split(',')[0].toLong()] = line.split(',')[8].toDouble();
+            return ct;
+        };
+        const std::map<long, double> resumed = tow({file, "--resume", file}, "tow-resumed");
+        const std::map<long, double> through = tow({path("tow-fresh.json")}, "tow-through");
+        std::printf("CFD tow closed at step %ld (Ct %.9e in the window); CLI resumed:", reached, windowCt);
+        for (const auto& [n, ct] : resumed) std::printf(" step %ld Ct %.9e", n, ct);
+        std::printf("; run through:");
+        for (const auto& [n, ct] : through)
+            if (n >= reached) std::printf(" step %ld Ct %.9e", n, ct);
+        std::printf("\n");
+        QCOMPARE(resumed.size(), std::size_t(2));
+        QCOMPARE(resumed.begin()->first, reached + 1);
+        QVERIFY(through.count(reached) && through.count(reached + 2));
+        // history.csv has eight significant digits.
+        QVERIFY(std::abs(through.at(reached) - windowCt) < 1e-7 * std::abs(windowCt));
+        for (const auto& [n, ct] : resumed) QVERIFY(std::abs(ct - through.at(n)) < 1e-7 * std::abs(ct));
     }
 
     void runWithoutASolverSaysSo() {
