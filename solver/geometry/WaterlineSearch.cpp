@@ -15,8 +15,10 @@ namespace {
 
 constexpr double kTwoPi = 2.0 * kPi;
 constexpr int kGirthSamples = 192;  // sampling round a section to bracket its crossings
-constexpr int kMaxEndIterations = 200;
-constexpr double kEndBackOff = 1e-6;  // of the hull axis' span: see endPoint()
+// The bottom line of a section (bottomLineAngle): samples along the shell, and the height band
+// above the lowest point, as a fraction of the hull axis' span, whose middle it is.
+constexpr int kBottomSamples = 96;
+constexpr double kBottomBand = 1e-4;
 
 // An angle in [0, 2 pi).
 double positiveAngle(double a) { return wrapTheta(a + kThetaDeckStart) - kThetaDeckStart; }
@@ -59,16 +61,25 @@ double WaterlineSearch::height(double xs, double theta) const {
     return heightAboveSurface(hull_.point(xs, theta));
 }
 
-HullPoint WaterlineSearch::bisect(double xsDry, double thetaDry, double xsWet,
-                                  double thetaWet) const {
+HullPoint WaterlineSearch::bisect(double xsDry, double thetaDry, double xsWet, double thetaWet) const {
+    return crossingOnPath([&](double t) {
+        HullPoint p;
+        p.xs = xsDry + t * (xsWet - xsDry);
+        p.theta = thetaDry + t * (thetaWet - thetaDry);
+        p.x = hull_.point(p.xs, p.theta);
+        return p;
+    });
+}
+
+template <class Path>
+HullPoint WaterlineSearch::crossingOnPath(const Path& path) const {
     // Fig. 8: shrink the parameter interval, keeping one end dry and one wet. The new point is
     // where the height above the surface, linear between the ends, is zero (regula falsi), with
     // the Illinois rule (an end kept twice has its height halved) so that both ends close in:
     // about 8 evaluations of h to the tolerance where halving takes 25. It falls back to halving
     // where the interpolated point is not strictly inside the interval.
-    const double xs0 = xsDry, th0 = thetaDry, dXs = xsWet - xsDry, dTh = thetaWet - thetaDry;
     double tDry = 0.0, tWet = 1.0;
-    Vec3 xDry = hull_.point(xsDry, thetaDry), xWet = hull_.point(xsWet, thetaWet);
+    Vec3 xDry = path(0.0).x, xWet = path(1.0).x;
     double gDry = heightAboveSurface(xDry), gWet = heightAboveSurface(xWet);
     const bool bracketed = gDry >= 0.0 && gWet < 0.0;
     int kept = 0;  // the end the last step kept: +1 dry, -1 wet
@@ -76,7 +87,7 @@ HullPoint WaterlineSearch::bisect(double xsDry, double thetaDry, double xsWet,
         double t = bracketed ? tDry + (tWet - tDry) * gDry / (gDry - gWet) : 0.5 * (tDry + tWet);
         if (!(t > tDry && t < tWet)) t = 0.5 * (tDry + tWet);
         if (!(t > tDry && t < tWet)) break;  // parameters at round-off
-        const Vec3 p = hull_.point(xs0 + t * dXs, th0 + t * dTh);
+        const Vec3 p = path(t).x;
         const double g = heightAboveSurface(p);
         if (g < 0.0) {
             tWet = t, gWet = g, xWet = p;
@@ -88,11 +99,8 @@ HullPoint WaterlineSearch::bisect(double xsDry, double thetaDry, double xsWet,
             kept = -1;
         }
     }
-    HullPoint r;
-    const double t = 0.5 * (tDry + tWet);
-    r.xs = xs0 + t * dXs;
-    r.theta = wrapTheta(th0 + t * dTh);
-    r.x = hull_.point(r.xs, r.theta);
+    HullPoint r = path(0.5 * (tDry + tWet));
+    if (const double wrapped = wrapTheta(r.theta); wrapped != r.theta) r.theta = wrapped, r.x = hull_.point(r.xs, r.theta);
     return r;
 }
 
@@ -179,70 +187,80 @@ std::optional<HullPoint> WaterlineSearch::sectionCrossing(double xs, bool port) 
 }
 
 WaterlineSearch::EndPoint WaterlineSearch::endPoint(double xsStart, int direction) const {
-    // Fig. 9: section waterline points L, R; their midpoint M on the hull; the waterline on the
-    // line from M towards the end (constant theta); move the section there; repeat until the
-    // end point stops moving.
     const HullSurface& hull = *hull_.hull;
     const double span = hull.xsMax() - hull.xsMin();
     // The end section itself may be degenerate (a stem line, where r jumps in theta); its waterline
     // is taken this close to it, where the angle still resolves the section to round-off.
     const double xsLast = (direction > 0 ? hull.xsMax() : hull.xsMin()) -
                           direction * std::max(options_.tolerance, 1e-8 * span);
-    // The section is moved to kEndBackOff short of the last line crossing, not onto it. At the
-    // crossing itself the wet arc is a sliver whose L and R are set by round-off: on a spoon bow,
-    // flat across at the tip, M then wandered 1e-4 m to either side from one time step to the next
-    // and the pole cells, y+ ~ 1 thin, saw that as a grid velocity. Behind the tip L and R are
-    // resolved and M moves smoothly with the attitude and the surface (on a symmetric hull and
-    // surface it is the centre line, as it should be).
-    const double backOff = kEndBackOff * span;
-    double xs = xsStart;
-    std::optional<HullPoint> lineCrossing;
-    for (int it = 0; it < kMaxEndIterations; ++it) {
-        const SectionWaterline s = sectionWaterline(xs);
-        if (s.anyWet && !s.anyDry)
-            throw std::runtime_error("waterline search: deck edge immersed " + at(xs) +
-                                     " (the whole section is under the free surface)");
-        if (!s.anyWet) {
-            // Stepped exactly onto the tip: the last line crossing is the end point.
-            if (lineCrossing) return {*lineCrossing, std::nullopt};
-            throw std::runtime_error("waterline search: section " + at(xs) + " is dry");
-        }
-        double thetaM = 0.5 * (s.portTheta + s.stbdTheta);
-        if (!wet(hull_.point(xs, thetaM))) thetaM = s.thetaWet;
-        if (!wet(hull_.point(xsLast, thetaM))) {
-            const HullPoint crossing = bisect(xsLast, thetaM, xs, thetaM);
-            if (lineCrossing && std::abs(crossing.xs - lineCrossing->xs) <= 10.0 * options_.tolerance) {
-                // L, R and the end point have met on the line
-                checkOnShell(crossing);
-                return {crossing, std::nullopt};
-            }
-            lineCrossing = crossing;
-            // Short of the crossing, but never behind the section we came from.
-            const double behind = crossing.xs - direction * backOff;
-            xs = direction * (behind - xs) > 0.0 ? behind : 0.5 * (xs + crossing.xs);
-            continue;
-        }
-        lineCrossing.reset();
-        if (std::abs(xsLast - xs) > 10.0 * options_.tolerance) {
-            xs = xsLast;
-            continue;
-        }
-        // The waterline reaches the end section: L and R meet there (a stem line, which
-        // tabulated r(theta) widens to a sliver) or stay apart across an immersed end face
-        // (a transom).
-        checkOnShell(s.port);
-        checkOnShell(s.stbd);
-        if ((s.port.x - s.stbd.x).norm() <= 1e-3 * span) return {s.port, std::nullopt};
-        HullPoint mid;
-        mid.xs = xs;
-        mid.theta = wrapTheta(thetaM);
-        mid.x = hull_.point(mid.xs, mid.theta);
-        return {mid, std::pair{s.port, s.stbd}};
+    // Fig. 9 (L and R of a section, their midpoint M, the waterline on the line from M towards the
+    // end, repeated) converges to the point where the waterlines meet, the tip of the wet arc.
+    // Where the hull's bottom rises out of the water before its end (an overhang, a spoon bow)
+    // that tip is where the bottom line, M's limit as the wet arc shrinks, crosses the surface;
+    // FP is found there by Fig. 8's bisection along the bottom line itself. Its lateral position is
+    // then the hull's: on the IACC's bow, flat across at the tip, the wet arc's midpoint moved by
+    // millimetres under a cross slope of the surface of 1e-6, and since the tank interpolates the
+    // surface near FP from the last grid, FP's lateral offset fed back on itself (it grew 14 % a
+    // step upright, and jumped between two positions heeled) until the pole cells blew up.
+    const auto bottomPoint = [&](double xs) {
+        HullPoint p;
+        p.xs = xs;
+        p.theta = bottomLineAngle(xs);
+        p.x = hull_.point(p.xs, p.theta);
+        return p;
+    };
+    const HullPoint last = bottomPoint(xsLast), start = bottomPoint(xsStart);
+    if (!wet(last.x) && wet(start.x)) {
+        const HullPoint tip = crossingOnPath([&](double t) { return bottomPoint(xsLast + t * (xsStart - xsLast)); });
+        checkOnShell(tip);
+        return {tip, std::nullopt};
     }
-    throw std::runtime_error("waterline search: the " +
-                             std::string(direction > 0 ? "fore" : "aft") +
-                             " end point did not converge in " + std::to_string(kMaxEndIterations) +
-                             " iterations");
+    // The bottom reaches the end of the hull under water: the waterlines end on the end section.
+    // There L and R meet (a stem line, which tabulated r(theta) widens to a sliver) or stay apart
+    // across an immersed end face (a transom).
+    const SectionWaterline s = sectionWaterline(xsLast);
+    if (s.anyWet && !s.anyDry)
+        throw std::runtime_error("waterline search: deck edge immersed " + at(xsLast) +
+                                 " (the whole section is under the free surface)");
+    if (!s.anyWet) throw std::runtime_error("waterline search: section " + at(xsLast) + " is dry");
+    checkOnShell(s.port);
+    checkOnShell(s.stbd);
+    if ((s.port.x - s.stbd.x).norm() <= 1e-3 * span) return {s.port, std::nullopt};
+    double thetaM = 0.5 * (s.portTheta + s.stbdTheta);
+    if (!wet(hull_.point(xsLast, thetaM))) thetaM = s.thetaWet;
+    HullPoint mid;
+    mid.xs = xsLast;
+    mid.theta = wrapTheta(thetaM);
+    mid.x = hull_.point(mid.xs, mid.theta);
+    return {mid, std::pair{s.port, s.stbd}};
+}
+
+double WaterlineSearch::bottomLineAngle(double xs) const {
+    // The lowest point of the shell, then the middle of the arc within kBottomBand of it: on a
+    // bottom flat across (z ~ c y^4) the lowest point itself is resolved only to (round-off / c)^(1/4),
+    // the band's middle to round-off, and it is the centre line of an upright symmetric hull.
+    const HullSurface& hull = *hull_.hull;
+    const double port = hull.portSheerTheta(xs), stbd = hull.starboardSheerTheta(xs);
+    const auto z = [&](double theta) { return hull_.point(xs, theta).z(); };
+    const double dTheta = (stbd - port) / kBottomSamples;
+    int lowest = 0;
+    double zLowest = z(port);
+    for (int k = 1; k <= kBottomSamples; ++k)
+        if (const double zk = z(port + k * dTheta); zk < zLowest) lowest = k, zLowest = zk;
+    const double band = zLowest + kBottomBand * (hull.xsMax() - hull.xsMin());
+    const double centre = port + lowest * dTheta;
+    // Each side: out from the lowest sample to the first above the band, then halve the bracket.
+    const auto bandEdge = [&](int dir) {
+        double inside = centre, outside = centre + dir * dTheta;
+        while (dir * (outside - (dir > 0 ? stbd : port)) < 0.0 && z(outside) <= band) inside = outside, outside += dir * dTheta;
+        if (dir * (outside - (dir > 0 ? stbd : port)) >= 0.0) return dir > 0 ? stbd : port;
+        for (int it = 0; it < 100 && std::abs(outside - inside) > 1e-14; ++it) {
+            const double mid = 0.5 * (inside + outside);
+            (z(mid) <= band ? inside : outside) = mid;
+        }
+        return 0.5 * (inside + outside);
+    };
+    return 0.5 * (bandEdge(-1) + bandEdge(+1));
 }
 
 void WaterlineSearch::checkOnShell(const HullPoint& p) const {

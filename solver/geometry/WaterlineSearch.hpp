@@ -86,6 +86,12 @@ private:
         std::optional<std::pair<HullPoint, HullPoint>> faceCrossings;  // L, R on an end face
     };
     EndPoint endPoint(double xsStart, int direction) const;
+    // The angle of section xs's bottom line: midway round the arc of its shell that lies within a
+    // small height band above its lowest point (the hull's own, in the ground frame).
+    double bottomLineAngle(double xs) const;
+    // Fig. 8 on a path of hull points p(t), t in [0, 1], p(0) dry and p(1) wet.
+    template <class Path>
+    HullPoint crossingOnPath(const Path& path) const;
     void checkOnShell(const HullPoint& p) const;
     double height(double xs, double theta) const;
     // heightAboveSurface(x) < 0, asking h only where the range leaves it open.

@@ -147,8 +147,9 @@ TEST(ShippedHulls, IaccWaterlineInWavesAtHeelAndTrim) {
     const FreeSurfaceHeight wave = [&](double x, double y) {
         return 0.01 * L * std::sin(k * x + 0.4) * std::cos(0.5 * k * y + 0.2);
     };
-    std::printf("%6s %6s %10s %10s %12s %8s\n", "heel", "trim", "FP x [m]", "AP x [m]", "|z-h| [L]",
-                "tips");
+    constexpr double tipGap = 1e-4;  // of L
+    std::printf("%6s %6s %10s %10s %12s %10s %10s %8s\n", "heel", "trim", "FP x [m]", "AP x [m]", "|z-h| [L]",
+                "wet >FP [L]", "wet <AP", "tips");
     for (const auto& [heel, trim] : {std::pair{0.0, 0.0}, {15.0, 0.0}, {25.0, 0.0}, {20.0, 3.0},
                                      {20.0, -3.0}}) {
         const PlacedHull placed{&h, Attitude::fromHeelTrimSinkage(degToRad(heel), degToRad(trim), 0)};
@@ -157,15 +158,20 @@ TEST(ShippedHulls, IaccWaterlineInWavesAtHeelAndTrim) {
         double dz = 0.0;
         for (const auto* line : {&w.port, &w.starboard})
             for (const HullPoint& p : *line) dz = std::max(dz, std::abs(p.x.z() - wave(p.x.x(), p.x.y())));
-        // FP and AP are the tips of the wetted surface: dry just beyond (unless the waterline
-        // ends on the hull's end section, as on the stem bow-down in a crest), two crossings inside.
+        // FP and AP are the tips of the wetted surface (on the hull's bottom line, see
+        // WaterlineSearch::endPoint): the sections beyond are wet for at most tipGap (what the
+        // waves' cross slope adds to the tip), unless the waterline ends on the hull's end
+        // section (the stem bow-down in a crest); two crossings inside.
         const bool foreOnEnd = w.fore.xs > h.xsMax() - 1e-6, aftOnEnd = w.aft.xs < h.xsMin() + 1e-6;
-        const bool tips = (foreOnEnd || !search.sectionCrossing(w.fore.xs + 1e-4, true)) &&
-                          (aftOnEnd || !search.sectionCrossing(w.aft.xs - 1e-4, true)) &&
+        const double step = 1e-5 * L;
+        double foreGap = 0.0, aftGap = 0.0;
+        while (!foreOnEnd && search.sectionCrossing(w.fore.xs + foreGap + step, true)) foreGap += step;
+        while (!aftOnEnd && search.sectionCrossing(w.aft.xs - aftGap - step, true)) aftGap += step;
+        const bool tips = foreGap < tipGap * L && aftGap < tipGap * L &&
                           search.sectionCrossing(w.fore.xs - 1e-2, true) &&
                           search.sectionCrossing(w.aft.xs + 1e-2, false);
-        std::printf("%6.1f %6.1f %10.4f %10.4f %12.3e %8s%s\n", heel, trim, w.fore.x.x(),
-                    w.aft.x.x(), dz / L, tips ? "ok" : "WRONG",
+        std::printf("%6.1f %6.1f %10.4f %10.4f %12.3e %10.1e %10.1e %8s%s\n", heel, trim, w.fore.x.x(),
+                    w.aft.x.x(), dz / L, foreGap / L, aftGap / L, tips ? "ok" : "WRONG",
                     foreOnEnd ? " (FP on the stem end)" : "");
         EXPECT_LT(dz, 1e-6 * L);
         EXPECT_TRUE(tips);

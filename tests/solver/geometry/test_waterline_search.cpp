@@ -130,7 +130,10 @@ TEST(WaterlineSearch, OverhangingEndsConvergeToTheTipOfTheWetArc) {
         sections.push_back(std::move(s));
     }
     const HullSurface hull = HullSurface::fromSections(sections, "canoe body");
-    std::printf("%6s %12s %12s %12s %12s\n", "heel", "FP Xs", "AP Xs", "|z-h| [m]", "tip check");
+    constexpr double tipGap = 3e-4;  // of the hull's length
+    const double length = hull.xsMax() - hull.xsMin();
+    std::printf("%6s %12s %12s %12s %12s %12s %8s\n", "heel", "FP Xs", "AP Xs", "|z-h| [m]", "wet past FP", "past AP",
+                "inside");
     for (double heel : {0.0, 20.0, 35.0}) {
         const PlacedHull placed{&hull, Attitude::fromHeelTrimSinkage(degToRad(heel), 0.0, 0.0)};
         const WaterlineSearch search(placed, wavy);
@@ -139,13 +142,18 @@ TEST(WaterlineSearch, OverhangingEndsConvergeToTheTipOfTheWetArc) {
         for (const HullPoint* p : {&w.fore, &w.aft})
             dz = std::max(dz, std::abs(p->x.z() - wavy(p->x.x(), p->x.y())));
         for (const auto& p : w.port) dz = std::max(dz, std::abs(p.x.z() - wavy(p.x.x(), p.x.y())));
-        // Just beyond FP and AP the section is dry; just inside it has its two crossings.
-        const bool tips = !search.sectionCrossing(w.fore.xs + 1e-5, true) &&
-                          !search.sectionCrossing(w.aft.xs - 1e-5, true) &&
-                          search.sectionCrossing(w.fore.xs - 1e-3, true) &&
-                          search.sectionCrossing(w.aft.xs + 1e-3, false);
-        std::printf("%6.1f %12.6f %12.6f %12.3e %12s\n", heel, w.fore.xs, w.aft.xs, dz,
-                    tips ? "ok" : "WRONG");
+        // FP and AP lie on the bottom line (the hull's own, see WaterlineSearch::endPoint); the
+        // wet arc's true tip differs from it by what the surface's cross slope adds (up to 0.13
+        // here): the sections beyond are wet for at most tipGap of the hull length.
+        const double step = 1e-5 * length;
+        double foreGap = 0.0, aftGap = 0.0;
+        while (search.sectionCrossing(w.fore.xs + foreGap + step, true)) foreGap += step;
+        while (search.sectionCrossing(w.aft.xs - aftGap - step, true)) aftGap += step;
+        const bool tips = search.sectionCrossing(w.fore.xs - 1e-3, true) && search.sectionCrossing(w.aft.xs + 1e-3, false);
+        std::printf("%6.1f %12.6f %12.6f %12.3e %12.2e %12.2e %8s\n", heel, w.fore.xs, w.aft.xs, dz,
+                    foreGap / length, aftGap / length, tips ? "ok" : "WRONG");
+        EXPECT_LT(foreGap, tipGap * length);
+        EXPECT_LT(aftGap, tipGap * length);
         EXPECT_LT(dz, 1e-6);
         EXPECT_TRUE(tips);
         EXPECT_LT(w.fore.xs, hull.xsMax() - 0.05);
@@ -153,6 +161,66 @@ TEST(WaterlineSearch, OverhangingEndsConvergeToTheTipOfTheWetArc) {
         // Port and starboard meet at FP: the crossings next to it close in on it.
         EXPECT_LT((w.port[1].x - w.starboard[1].x).norm(), 0.02);
     }
+}
+
+// A spoon bow flat across at its tip (superellipse sections, z ~ y^4 under the keel, as the IACC
+// hull's): the tip of the wet arc is ill-conditioned across it, a cross slope of the surface moves
+// the wet arc's middle next to the tip by far more than it moves the surface. FP is on the hull's
+// bottom line instead: on the centre plane whatever the slope, and continuous in heel.
+TEST(WaterlineSearch, FlatBottomedBowKeepsItsEndPointOffTheSurfaceCrossSlope) {
+    std::vector<SectionPoints> sections;
+    for (int i = 0; i <= 60; ++i) {
+        const double x = -0.65 + 1.3 * i / 60.0, q = x / 0.65;
+        const double zs = 0.12 + 0.02 * q * q, zk = -0.07 + 0.12 * q * q;
+        const double b = 0.12 * std::sqrt(1.0 - std::pow(x / 0.68, 2));
+        SectionPoints s;
+        for (int k = 0; k <= 48; ++k) {
+            const double u = kPi * k / 48.0, c = std::cos(u), sn = std::sin(u);
+            // superellipse of exponent 4: flat across the bottom and the sides
+            s.points.emplace_back(x, b * std::copysign(std::sqrt(std::abs(c)), c), zs - (zs - zk) * std::sqrt(sn));
+        }
+        sections.push_back(std::move(s));
+    }
+    const HullSurface hull = HullSurface::fromSections(sections, "spoon bow");
+    const PlacedHull upright{&hull, Attitude::fromHeelTrimSinkage(0.0, 0.0, 0.0)};
+    std::printf("%12s %14s %22s\n", "cross slope", "FP y [m]", "wet arc middle y [m]");
+    double worstFp = 0.0, worstArc = 0.0;
+    for (double slope : {-2e-6, -1e-6, 1e-6, 2e-6}) {
+        const WaterlineSearch search(upright, [slope](double, double y) { return slope * y; });
+        const Waterlines w = search.search();
+        // The wet arc's middle on the section 1e-5 L behind FP, where Fig. 9's M would put it.
+        const auto port = search.sectionCrossing(w.fore.xs - 1.3e-5, true);
+        const auto stbd = search.sectionCrossing(w.fore.xs - 1.3e-5, false);
+        ASSERT_TRUE(port && stbd);
+        const double arcMiddle = hull.point(w.fore.xs - 1.3e-5, 0.5 * (port->theta + stbd->theta)).y();
+        std::printf("%12.1e %14.3e %22.3e\n", slope, w.fore.x.y(), arcMiddle);
+        worstFp = std::max(worstFp, std::abs(w.fore.x.y()) / std::abs(slope));
+        worstArc = std::max(worstArc, std::abs(arcMiddle) / std::abs(slope));
+    }
+    std::printf("lateral offset per unit cross slope: FP %.3e m, wet arc middle %.3e m\n", worstFp, worstArc);
+    EXPECT_LT(worstFp, 1e-3);              // round-off: FP does not see the slope
+    EXPECT_GT(worstArc, 100.0 * worstFp);  // what the wet arc's middle would have done
+    // Continuous and monotone in heel: FP's lateral position along sweeps of small heel angles
+    // at two step sizes; the largest step of FP shrinks with the heel step (no jumps).
+    auto sweep = [&](double stepDeg, int n, double& largest) {
+        double previous = 0.0;
+        bool monotone = true;
+        largest = 0.0;
+        for (int k = 0; k <= n; ++k) {
+            const PlacedHull heeled{&hull, Attitude::fromHeelTrimSinkage(degToRad(stepDeg * k), 0.0, 0.0)};
+            const double y = WaterlineSearch(heeled, flat).search().fore.x.y();
+            if (k > 0) largest = std::max(largest, std::abs(y - previous)), monotone = monotone && y <= previous;
+            previous = y;
+        }
+        return monotone;
+    };
+    double coarse = 0.0, fine = 0.0;
+    const bool coarseMonotone = sweep(0.05, 10, coarse), fineMonotone = sweep(0.005, 10, fine);
+    std::printf("heel steps 0.05 / 0.005 deg from upright: largest FP step %.3e / %.3e m (ratio %.3f), monotone %d %d\n",
+                coarse, fine, fine / coarse, coarseMonotone, fineMonotone);
+    EXPECT_TRUE(coarseMonotone && fineMonotone);
+    EXPECT_GT(coarse, 0.0);
+    EXPECT_LT(fine, 0.5 * coarse);
 }
 
 // A box barge: its waterlines run into both flat end faces (immersed transoms) and stay apart.
