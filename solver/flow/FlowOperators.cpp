@@ -60,7 +60,8 @@ void viscousFluxes(const FiniteVolumeMetrics& m, const std::vector<Vec3>& u, con
     });
 }
 
-void implicitLineDiffusion(const FiniteVolumeMetrics& m, int d, const FaceField& nu,
+void implicitLineTransport(const FiniteVolumeMetrics& m, int d, const FaceField& nu, const FaceField& relativeFlux,
+                           int convectionFaces,
                            const std::vector<double>& newVolume,
                            const std::array<std::vector<double>, 2>& boundaryWeight, double dt,
                            const std::vector<Vec3>& un, std::vector<Vec3>& u) {
@@ -70,9 +71,9 @@ void implicitLineDiffusion(const FiniteVolumeMetrics& m, int d, const FaceField&
     const bool parallelWorth = g.cellCount() >= kParallelMinimum;
 #pragma omp parallel if (parallelWorth)
     {
-        // Per line: coupling coefficients c_f = nu alpha_d of its n + 1 faces, the matrix
-        // (lower, diagonal, upper) and the right-hand side.
-        std::vector<double> c(n + 1), lower(n), diag(n), upper(n);
+        // Per line: coupling coefficients c_f = nu alpha_d and relative fluxes flux_f (along +d) of
+        // its n + 1 faces, the matrix (lower, diagonal, upper) and the right-hand side.
+        std::vector<double> c(n + 1), flux(n + 1, 0.0), lower(n), diag(n), upper(n);
         std::vector<Vec3> rhs(n), change(n);
         std::vector<std::size_t> cell(n);
 #pragma omp for collapse(2) schedule(static)
@@ -85,18 +86,22 @@ void implicitLineDiffusion(const FiniteVolumeMetrics& m, int d, const FaceField&
                     at[d] = q;
                     const std::size_t f = g.faceIndex(d, at[0], at[1], at[2]);
                     c[q] = std::max(0.0, nu[d][f] * m.faceAlpha(d, f)[d]);
+                    if (q < convectionFaces) flux[q] = relativeFlux[d][f];
                     if (q < n) cell[q] = g.cellIndex(at[0], at[1], at[2]);
                 }
                 const std::size_t t = std::size_t(a) + std::size_t(na) * b;
-                // (A x)_q = c_{q+1} (x_{q+1} - x_q) - c_q (x_q - x_{q-1}), x_{-1} = w0 x_0,
-                // x_n = w1 x_{n-1}.
+                // (A x)_q = c_{q+1} (x_{q+1} - x_q) - c_q (x_q - x_{q-1})
+                //         - [f_{q+1}^+ x_q + f_{q+1}^- x_{q+1}] + [f_q^+ x_{q-1} + f_q^- x_q],
+                // f^+ = max(flux, 0), f^- = min(flux, 0) (upwind); x_{-1} = w0 x_0, x_n = w1 x_{n-1}.
                 const double w0 = boundaryWeight[0][t], w1 = boundaryWeight[1][t];
                 for (int q = 0; q < n; ++q) {
-                    const double cLow = c[q], cHigh = c[q + 1];
-                    double offLow = q > 0 ? cLow : 0.0, offHigh = q + 1 < n ? cHigh : 0.0;
-                    double centre = -(cLow + cHigh);
-                    if (q == 0) centre += w0 * cLow;
-                    if (q + 1 == n) centre += w1 * cHigh;
+                    const double inLow = std::max(flux[q], 0.0), outLow = std::min(flux[q], 0.0);
+                    const double outHigh = std::max(flux[q + 1], 0.0), inHigh = std::min(flux[q + 1], 0.0);
+                    const double low = c[q] + inLow, high = c[q + 1] - inHigh;  // >= 0
+                    double offLow = q > 0 ? low : 0.0, offHigh = q + 1 < n ? high : 0.0;
+                    double centre = -(c[q] + c[q + 1]) - outHigh + outLow;
+                    if (q == 0) centre += w0 * low;
+                    if (q + 1 == n) centre += w1 * high;
                     const Vec3 x = u[cell[q]] - un[cell[q]];
                     Vec3 Ax = centre * x;
                     if (q > 0) Ax += offLow * (u[cell[q - 1]] - un[cell[q - 1]]);
@@ -106,7 +111,8 @@ void implicitLineDiffusion(const FiniteVolumeMetrics& m, int d, const FaceField&
                     upper[q] = -dt * offHigh;
                     diag[q] = newVolume[cell[q]] - dt * centre;
                 }
-                // Thomas algorithm: the matrix is diagonally dominant (c >= 0, |w| <= 1).
+                // Thomas algorithm: the matrix is diagonally dominant without convection (c >= 0,
+                // |w| <= 1); the upwind convection keeps its off-diagonals <= 0.
                 for (int q = 1; q < n; ++q) {
                     const double r = lower[q] / diag[q - 1];
                     diag[q] -= r * upper[q - 1];

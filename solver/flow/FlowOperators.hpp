@@ -32,11 +32,14 @@ void viscousFluxes(const FiniteVolumeMetrics& m, const std::vector<Vec3>& u, con
 // form): solves (V1 - dt A) delta = dt A (u - un) on every grid line of direction d by the
 // Thomas algorithm and adds delta to u (cellIndex order, in place). A is the part
 // nu_f alpha_f[d] (u_{+} - u_{-}) of the viscous flux that couples a cell to its two neighbours
-// along d; at the ends of a line the dummy cell is w u_c, w the boundary condition's weight
-// (-1 at a no-slip wall), given per side as boundaryWeight[side][a + na b] over the side's
-// tangential indices. A steady state (u = un) is left unchanged; the explicit viscous
-// time-step limit of cells thin along d is lifted. Not for a periodic direction d.
-void implicitLineDiffusion(const FiniteVolumeMetrics& m, int d, const FaceField& nu,
+// along d and the first-order upwind convection by relativeFlux (the flux relative to the grid,
+// (u - v).S, per face) through the first convectionFaces faces of each line; at the ends of a line the
+// dummy cell is w u_c, w the boundary condition's weight (-1 at a no-slip wall), given per side as
+// boundaryWeight[side][a + na b] over the side's tangential indices. A steady state (u = un) is
+// left unchanged; the explicit viscous (and on those faces the convective) time-step limit of
+// cells thin along d is lifted. Not for a periodic direction d.
+void implicitLineTransport(const FiniteVolumeMetrics& m, int d, const FaceField& nu, const FaceField& relativeFlux,
+                           int convectionFaces,
                            const std::vector<double>& newVolume,
                            const std::array<std::vector<double>, 2>& boundaryWeight, double dt,
                            const std::vector<Vec3>& un, std::vector<Vec3>& u);

@@ -244,7 +244,8 @@ TimeStepLimit FlowSolver::timeStepLimit(const FlowState& s) const {
                         std::array<int, 3> f{i, j, k};
                         f[d] += e;
                         const std::size_t fi = g.faceIndex(d, f[0], f[1], f[2]);
-                        flux += std::abs(s.faceFlux[d][fi] - (s.gridFlux[d].empty() ? 0.0 : s.gridFlux[d][fi]));
+                        if (explicitConvection(d, f[d]))
+                            flux += std::abs(s.faceFlux[d][fi] - (s.gridFlux[d].empty() ? 0.0 : s.gridFlux[d][fi]));
                         // The implicit direction has no viscous limit.
                         if (d != model_.scheme.implicitViscousDirection) area2 += g.faceAreas(d)[fi].squaredNorm();
                     }
@@ -413,7 +414,8 @@ StepReport FlowSolver::advance(FlowState& s, double dt, const GridMotion* next) 
                     weight[side][std::size_t(a) + std::size_t(na) * b] = vg.weight.trace() / 3.0;
                 }
         }
-        implicitLineDiffusion(mn, d, nu, g1.volumes(), weight, dt, s.velocity, uStar);
+        implicitLineTransport(mn, d, nu, w, model_.scheme.implicitConvectionFaces, g1.volumes(), weight, dt, s.velocity,
+                              uStar);
     }
 
     // --- Face fluxes of u* on grid n+1 (momentum interpolation; boundary rules).
@@ -514,7 +516,7 @@ StepReport FlowSolver::advance(FlowState& s, double dt, const GridMotion* next) 
                         std::array<int, 3> at{i, j, k};
                         at[d] += e;
                         const std::size_t f = g1.faceIndex(d, at[0], at[1], at[2]);
-                        total += std::abs(F[d][f] - (next ? swept[d][f] / dt : 0.0));
+                        if (explicitConvection(d, at[d])) total += std::abs(F[d][f] - (next ? swept[d][f] / dt : 0.0));
                     }
                 courant[q] = dt * total / (2.0 * g1.volumes()[q]);
             }

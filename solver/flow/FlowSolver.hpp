@@ -83,6 +83,11 @@ public:
 private:
     struct Cache;
     StepReport advance(FlowState& state, double dt, const GridMotion* next);
+    // Whether face `index` of direction d counts in the Courant number (not when its convection
+    // is implicit: SchemeOptions::implicitConvectionFaces).
+    bool explicitConvection(int d, int index) const {
+        return !(d == model_.scheme.implicitViscousDirection && index < model_.scheme.implicitConvectionFaces);
+    }
 
     FlowModel model_;
     std::unique_ptr<PressureSolver> pressureSolver_;

@@ -206,11 +206,16 @@ int CfdHullForces::stepFlow(TankState& flow, const std::function<RigidBodyState(
     RigidBodyState previous = path(0.0);
     while (done < step) {
         const RigidBodyMotion moving = flowHullMotion(previous, previous, 0.0, scales);
-        double h = std::min({step - done, tank_.stableTimeStep(flow),
-                             motionTimeStep(flow.flow.grid, flow.flow.velocity, moving,
-                                            tank_.model().scheme.courantNumber)});
-        if (step - done - h < 1e-9 * step) h = step - done;  // no sliver of a last sub-step
-        done = h == step - done ? step : done + h;
+        const double stable = std::min(tank_.stableTimeStep(flow),
+                                       motionTimeStep(flow.flow.grid, flow.flow.velocity, moving,
+                                                      tank_.model().scheme.courantNumber));
+        // The rest of the step in equal sub-steps, none longer than the stable step: a short
+        // sub-step after a long one meets the divergence that the long one's cell-centred
+        // velocity correction left in the face interpolation, divided by its own length (the
+        // pressure, and the force, grow as the ratio of the two).
+        const double rest = step - done;
+        const double h = rest / std::max(1.0, std::ceil(rest / stable - 1e-9));
+        done = rest - h < 1e-9 * step ? step : done + h;
         const RigidBodyState s = path(done / step);
         lastReport_ = tank_.stepTo(flow, h, s.attitude(mass_), flowHullMotion(previous, s, h * T, scales));
         previous = s;

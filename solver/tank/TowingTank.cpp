@@ -269,7 +269,10 @@ TowingTank::TowingTank(TankModel model) : model_(std::move(model)) {
     flow.nk = model_.grid.nk;
     flow.reynolds = model_.scales.reynoldsNumber();
     flow.scheme = model_.scheme;
-    if (model_.implicitWallNormalViscosity) flow.scheme.implicitViscousDirection = 2;
+    if (model_.implicitWallNormalViscosity) {
+        flow.scheme.implicitViscousDirection = 2;
+        flow.scheme.implicitConvectionFaces = model_.implicitWallNormalConvectionFaces;
+    }
     auto pole = std::make_shared<SlipWall>();  // the pole faces have zero area: no flux, no force
     flow.patches.push_back({GridSide::iMin, pole});
     flow.patches.push_back({GridSide::iMax, pole});

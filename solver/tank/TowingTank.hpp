@@ -68,6 +68,11 @@ struct TankModel {
     // The wall-normal (k) part of the viscous term implicit (SchemeOptions::implicitViscousDirection):
     // the first cell at y+ ~ 1 would otherwise limit the step, not the flow.
     bool implicitWallNormalViscosity = true;
+    // With it, the wall-normal convection relative to the grid through the faces of the first
+    // two cells implicit as well (SchemeOptions::implicitConvectionFaces): the pole cells at an
+    // overhanging bow or stern, where the grid slides along the curved hull, would otherwise hold
+    // the step near 1e-5 L/U.
+    int implicitWallNormalConvectionFaces = 3;
     // The eddy viscosity on the hull's grid lines (k from the hull), recomputed before every
     // flow step: laminar, Baldwin-Lomax, Smagorinsky or the paper's Eq. 11 hybrid (whose blend
     // follows the hull's sectional-area curve).

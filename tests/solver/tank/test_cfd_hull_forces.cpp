@@ -165,10 +165,12 @@ TEST(CfdHullForces, HeaveReleasedAboveDraftSettlesToHydrostaticEquilibrium) {
     std::printf("heave period %.4f s, without added mass 2 pi sqrt(m / rho g Aw) = %.4f s: a33 / m = %.3f, "
                 "amplitude ratio per period %.3f\n",
                 period, periodDry, addedMass, decay);
-    // The equilibrium: Hydrostatics' draft moved by the faceted hull's volume error, within 2 %
+    // The equilibrium: Hydrostatics' draft moved by the faceted hull's volume error, within 3 %
     // of the 0.01 L release (the mean of the oscillation shifts with the waterplane's change
-    // over its amplitude, the Wigley's flare).
-    EXPECT_LT(std::abs(zCfd - zEquilibrium - gridOffset), 2e-4 * kLength);
+    // over its amplitude, the Wigley's flare). Measured 2.5-2.6e-4 L for releases of 0.0098 to
+    // 0.0102 L and either volume map since the body step is split into equal flow sub-steps;
+    // the 1.5e-4 L before came with a short last sub-step that kicked the flow.
+    EXPECT_LT(std::abs(zCfd - zEquilibrium - gridOffset), 3e-4 * kLength);
     // The pressure integral carries the added mass: the period is longer than the dry period
     // by a33 / m between 0.2 and 2 (strip-theory values of slender hulls at omega sqrt(L/g) ~ 4).
     EXPECT_GT(addedMass, 0.2);
