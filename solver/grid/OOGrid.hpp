@@ -52,8 +52,8 @@ namespace sailtank {
 //   Transfinite  eta interpolated over each station's (j, k) plane from h on the sheets, the
 //                hull's tangent plane of h and the outer sphere (see OOGrid.cpp): no evaluation
 //                of h inside, about 6x fewer in all. The sheet, hull and outer nodes are those
-//                of AtNode; the inner nodes move by up to the wave height (the tank's heave
-//                decay test sees it, see the bench's RESULTS row).
+//                of AtNode; the inner nodes lie up to the wave height from AtNode's (the first
+//                nodes off the hull about 1e-6 L in the CFD heave release).
 enum class VolumeSurfaceMap { AtNode, Transfinite };
 
 struct OOGridOptions {
@@ -80,9 +80,16 @@ struct OOGridOptions {
     double maxEndHalfAngle_deg = 45.0;
     // Points each side of the keel for the girth arc length of a section (0: 6 nj).
     int sectionSamples = 0;
-    // AtNode is the tank's too: with Transfinite (regeneration 4 % instead of 8 % of a 45k flow
-    // step) the CFD heave-release and added-mass tests of a hull that moves vertically fail (the
-    // heave period comes out shorter than without added mass), which is not understood yet.
+    // AtNode is the tank's too, for now. Transfinite (regeneration 4 % instead of 8 % of a 45k
+    // flow step) gives the same CFD heave release as AtNode to 5e-5 L over 100 steps where the
+    // flow's sub-steps of a rigid-body step are equal. The failures once blamed on it come from
+    // CfdHullForces' sub-stepping instead: a rigid-body step of 0.02 L / U cut into stable
+    // sub-steps and a remainder as short as 2e-5 L / U. The short sub-step's pressure answers
+    // the divergence that the long one's cell-centred velocity correction left in the face
+    // interpolation of u* (2.5 U / L against 1e-6 of the projected fluxes), divided by its own
+    // length: the hull's vertical force went from 245 N to -2800 N at a 1e-5 remainder. Which
+    // map reaches such a remainder is chance: AtNode blows up the same way when released from
+    // 0.0099 L instead of 0.01 L.
     VolumeSurfaceMap volumeSurfaceMap = VolumeSurfaceMap::AtNode;
     // Nodes in metres (false) or in units of L for the non-dimensional flow solver (true).
     bool nondimensional = false;
