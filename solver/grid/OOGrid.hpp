@@ -81,7 +81,7 @@ struct OOGridOptions {
     // Points each side of the keel for the girth arc length of a section (0: 6 nj).
     int sectionSamples = 0;
     // AtNode is the tank's too, for now. Transfinite (regeneration 4 % instead of 8 % of a 45k
-    // flow step) gives the same CFD heave release as AtNode to 5e-5 L over 100 steps where the
+    // flow step) gives the same CFD heave release as AtNode to 1e-4 L over 100 steps where the
     // flow's sub-steps of a rigid-body step are equal. The failures once blamed on it come from
     // CfdHullForces' sub-stepping instead: a rigid-body step of 0.02 L / U cut into stable
     // sub-steps and a remainder as short as 2e-5 L / U. The short sub-step's pressure answers
