@@ -46,13 +46,14 @@ struct SchemeOptions {
     int implicitViscousDirection = -1;
     // With implicitViscousDirection >= 0: the convection by the flux relative to the grid through
     // the first implicitConvectionFaces faces of each line of that direction from its low end (the
-    // wall) implicit too (first-order upwind, backward Euler, in the same delta form, so a steady
-    // state is that of the explicit third-order scheme), and those faces out of the Courant limit.
+    // wall) first-order upwind and implicit (backward Euler, in the same delta form), and those
+    // faces out of the Courant limit.
     // Where the grid slides along a curved wall (the pole cells at FP and AP), its faces, chords of
     // the hull, are not carried rigidly with it: the wall face's swept volume differs from the
     // body's, and in a y+ ~ 1 cell the flux relative to the grid through the wall face and the one
-    // above it alone set Courant numbers of 2 to 5. Only there: implicit everywhere, the
-    // first-order operator damps a heaving hull's flow (an amplitude ratio of 22 per period).
+    // above it alone set Courant numbers of 2 to 5. Only there, where the wall-normal flow is the
+    // grid's artefact: implicit everywhere, the first-order operator damps a heaving hull's flow
+    // (an amplitude ratio of 22 per period).
     int implicitConvectionFaces = 0;
     PressureSolverKind pressureSolver = PressureSolverKind::HypreBoomerAMG;
     double pressureTolerance = 1e-8;  // relative residual of the pressure equation

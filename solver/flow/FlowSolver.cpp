@@ -372,6 +372,18 @@ StepReport FlowSolver::advance(FlowState& s, double dt, const GridMotion* next) 
     faceSized(faceU, Vec3::Zero().eval());
     faceSized(faceQ, Vec3::Zero().eval());
     upwindFaceValues(mn, u, w, model_.scheme.upwindDissipation, faceU);
+    if (const int d = model_.scheme.implicitViscousDirection; d >= 0 && model_.scheme.implicitConvectionFaces > 0) {
+        // The implicit faces' explicit part first-order upwind too, the operator the implicit
+        // part inverts: backward Euler upwind there, stable at any Courant number (the third-
+        // order face values against a first-order implicit part are not, beyond a few).
+        forEachFace(mn, [&](int dir, int i, int j, int k, bool) {
+            const int at[3] = {i, j, k};
+            if (dir != d || at[d] >= model_.scheme.implicitConvectionFaces) return;
+            const std::size_t f = gn.faceIndex(d, i, j, k);
+            const auto fc = mn.faceCells(d, i, j, k);
+            faceU[d][f] = w[d][f] >= 0.0 ? u[fc.left] : u[fc.right];
+        });
+    }
     viscousFluxes(mn, u, nu, turbulent ? &nuT : nullptr, faceQ);
     for (int d = 0; d < 3; ++d) {
         const std::size_t nf = faceQ[d].size();

@@ -80,17 +80,15 @@ struct OOGridOptions {
     double maxEndHalfAngle_deg = 45.0;
     // Points each side of the keel for the girth arc length of a section (0: 6 nj).
     int sectionSamples = 0;
-    // AtNode is the tank's too, for now. Transfinite (regeneration 4 % instead of 8 % of a 45k
-    // flow step) gives the same CFD heave release as AtNode to 1e-4 L over 100 steps where the
-    // flow's sub-steps of a rigid-body step are equal. The failures once blamed on it come from
-    // CfdHullForces' sub-stepping instead: a rigid-body step of 0.02 L / U cut into stable
-    // sub-steps and a remainder as short as 2e-5 L / U. The short sub-step's pressure answers
-    // the divergence that the long one's cell-centred velocity correction left in the face
-    // interpolation of u* (2.5 U / L against 1e-6 of the projected fluxes), divided by its own
-    // length: the hull's vertical force went from 245 N to -2800 N at a 1e-5 remainder. Which
-    // map reaches such a remainder is chance: AtNode blows up the same way when released from
-    // 0.0099 L instead of 0.01 L.
-    VolumeSurfaceMap volumeSurfaceMap = VolumeSurfaceMap::AtNode;
+    // Transfinite by default: regeneration 4 % instead of 8 % of a 45k flow step (the bench),
+    // and the same CFD heave release as AtNode to 1e-4 L over 100 steps now that CfdHullForces
+    // cuts a rigid-body step into equal flow sub-steps. The failures once blamed on it came from
+    // the sub-stepping instead: a rigid-body step of 0.02 L / U cut into stable sub-steps and a
+    // remainder as short as 2e-5 L / U. The short sub-step's pressure answers the divergence
+    // that the long one's cell-centred velocity correction left in the face interpolation of u*
+    // (2.5 U / L against 1e-6 of the projected fluxes), divided by its own length: the hull's
+    // vertical force went from 245 N to -2800 N at a 1e-5 remainder, with either map.
+    VolumeSurfaceMap volumeSurfaceMap = VolumeSurfaceMap::Transfinite;
     // Nodes in metres (false) or in units of L for the non-dimensional flow solver (true).
     bool nondimensional = false;
     WaterlineOptions waterline;

@@ -37,8 +37,11 @@ inline Attitude attitude(double heel_deg, double trim_deg, double sinkageOverL, 
                                          sinkageOverL * length, degToRad(leeway_deg));
 }
 
+// The volume nodes at h (VolumeSurfaceMap::AtNode): the map the transfinite one is checked
+// against (test_oo_grid's transfinite()); the default, transfinite, is what the tank tests use.
 inline OOGridOptions options(double length, int ni, int nj, int nk) {
     OOGridOptions o;
+    o.volumeSurfaceMap = VolumeSurfaceMap::AtNode;
     o.referenceLength_m = length;
     o.ni = ni;
     o.nj = nj;

@@ -16,7 +16,7 @@ namespace {
 using tanktest::kLength;
 
 TEST(CfdStart, HullStartedAtSpeedMeetsTheTowedFlow) {
-    constexpr double kRamp = 1.0, kHold = 0.5;  // L / U
+    constexpr double kRamp = 1.0, kHold = 1.5;  // L / U
     TankModel model = tanktest::coarseWigleyTank(tanktest::wigley(), 0.316, 1.0, 24, 10, 6);
     model.startupTime = kRamp;
     model.grid.waterline.endStationSpacing = 0.02;  // towing: the stem cells no thinner than the tank's
