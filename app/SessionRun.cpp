@@ -34,6 +34,19 @@ TankState restartTankState(const nlohmann::ordered_json& section, const std::fil
 
 }  // namespace
 
+std::optional<long> restartStep(const nlohmann::ordered_json& section) {
+    if (section.contains("step") && section["step"].is_number_integer()) return section["step"].get<long>();
+    const nlohmann::ordered_json::json_pointer boat("/yacht_state/step_count");
+    if (section.contains(boat) && section[boat].is_number_integer()) return section[boat].get<long>();
+    return std::nullopt;
+}
+
+long restartLastStep(const nlohmann::ordered_json& section, const Session& session,
+                     const std::filesystem::path& restartFile) {
+    if (section.contains("last_step") && section["last_step"].is_number_integer()) return section["last_step"].get<long>();
+    return sessionLastStep(session, restartTimeStep(section, restartFile));
+}
+
 std::filesystem::path restartTankStateFile(const std::filesystem::path& restartFile) {
     return restartFile.parent_path() / (restartFile.stem().string() + "_tank.bin");
 }
@@ -132,9 +145,7 @@ void SessionYacht::resume(const std::filesystem::path& restartFile, std::vector<
         restartFile, session_, file_, "", "a restart section (written by an interrupted run)", warnings);
     state_ = yachtStateFromRestart(section, restartFile);
     dt_ = restartTimeStep(section, restartFile);
-    lastStep_ = section.contains("last_step") && section["last_step"].is_number_integer()
-                    ? section["last_step"].get<long>()
-                    : sessionLastStep(session_, dt_);
+    lastStep_ = restartLastStep(section, session_, restartFile);
     if (cfd_) cfd_->resume(restartTankState(section, restartFile, cfd_->tank().model()), state_.body);
 }
 

@@ -39,6 +39,15 @@ nlohmann::ordered_json sessionRestartSection(const std::filesystem::path& restar
                                              const std::string& required, const std::string& expectation,
                                              std::vector<std::string>& warnings);
 
+// The step the interrupted run of a restart section had reached (the towing tank's step, the
+// boat's step count); nullopt where the section has neither.
+std::optional<long> restartStep(const nlohmann::ordered_json& section);
+
+// The step an interrupted run of the coupled boat ends at: its restart section's last_step, else
+// the session's at the section's time step (sessionLastStep). SessionError naming `restartFile`.
+long restartLastStep(const nlohmann::ordered_json& section, const Session& session,
+                     const std::filesystem::path& restartFile);
+
 // Where the CFD flow of an interrupted run goes: STEM_tank.bin beside its restart file STEM.json
 // (restart.json: restart_tank.bin), named in the restart section relative to that file.
 std::filesystem::path restartTankStateFile(const std::filesystem::path& restartFile);

@@ -158,6 +158,9 @@ void MainWindow::buildMenus() {
         const QString dir = QFileDialog::getExistingDirectory(this, tr("Open result directory"));
         if (!dir.isEmpty()) openResults(dir);
     });
+    QAction* resume = file->addAction(tr("Res&ume Run..."), this, &MainWindow::resumeDialog);
+    resume->setObjectName("resumeRun");
+    resume->setToolTip(tr("Open a session saved with the restart state of an interrupted run and continue it"));
     saveAction_ = file->addAction(tr("&Save"), QKeySequence::Save, this, [this] { save(); });
     file->addAction(tr("Save &As..."), QKeySequence::SaveAs, this, &MainWindow::saveAsDialog);
     file->addSeparator();
@@ -238,6 +241,13 @@ QWidget* MainWindow::buildRunPanel() {
     connect(stopButton_, &QPushButton::clicked, this, [this] { controller_->requestStop(); });
     connect(stepButton_, &QPushButton::clicked, this, [this] { controller_->step(); });
     layout->addLayout(buttons);
+    // Offered while the session holds the restart state of an interrupted run.
+    continueButton_ = new QPushButton;
+    continueButton_->setObjectName("continueRun");
+    continueButton_->setToolTip(tr("Continue the interrupted run from the step its restart state was saved at, "
+                                   "as sailtank-cli run --resume does"));
+    connect(continueButton_, &QPushButton::clicked, this, [this] { continueRun(); });
+    layout->addWidget(continueButton_);
     auto* source = new QHBoxLayout;
     source->addWidget(new QLabel(tr("hull forces")));
     hullForces_ = new QComboBox;
@@ -272,7 +282,7 @@ QWidget* MainWindow::buildLivePanel() {
     form->addRow(tr("true wind speed"), windSpeed_);
     form->addRow(tr("true wind angle"), windAngle_);
     for (QDoubleSpinBox* b : {gp_, gd_, targetHeading_, windSpeed_, windAngle_})
-        connect(b, &QDoubleSpinBox::valueChanged, this, &MainWindow::liveControlChanged);
+        connect(b, &QDoubleSpinBox::valueChanged, this, [this, b] { liveControlChanged(b); });
     return box;
 }
 
@@ -299,11 +309,14 @@ bool MainWindow::openSession(const QString& file, bool force) {
         loadDocumentIntoUi();
         setModified(false);
         addRecentFile(sessionFile());
-        statusBar()->showMessage(
-            loaded.warnings.empty()
-                ? tr("opened %1").arg(file)
-                : QString::fromStdString(loaded.warnings.front()),
-            8000);
+        QString message = loaded.warnings.empty() ? tr("opened %1").arg(file)
+                                                  : QString::fromStdString(loaded.warnings.front());
+        if (const auto step = restartStep())
+            message = tr("%1 holds the restart state of a run interrupted at step %2: Continue resumes it, "
+                         "Run starts again from rest")
+                          .arg(file)
+                          .arg(*step);
+        statusBar()->showMessage(message, 15000);
         return true;
     } catch (const std::exception& e) {
         showError(tr("Cannot open session"), e.what());
@@ -364,6 +377,12 @@ void MainWindow::openDialog() {
     if (!f.isEmpty()) openSession(f);
 }
 
+void MainWindow::resumeDialog() {
+    const QString f = QFileDialog::getOpenFileName(this, tr("Resume run"), {},
+                                                   tr("Sessions with a restart state (*.json);;All files (*)"));
+    if (!f.isEmpty() && openSession(f)) continueRun();
+}
+
 void MainWindow::saveAsDialog() {
     const QString f = QFileDialog::getSaveFileName(this, tr("Save session"), sessionFile(),
                                                    tr("Sessions (*.json)"));
@@ -402,11 +421,18 @@ void MainWindow::closeEvent(QCloseEvent* event) {
     using S = RunController::State;
     const S state = controller_->state();
     const bool active = state == S::Running || state == S::Paused;
-    if (active && restart_ ? !closeDuringRun() : !maybeDiscard()) {
+    // A run still being built has taken no step, so there is no state to save; it is let go
+    // rather than waited for (it ends once the construction under way returns, and the
+    // destructor joins it), so that the window closes at once.
+    const bool preparing = active && controller_->preparing();
+    if (active && restart_ && !preparing ? !closeDuringRun() : !maybeDiscard()) {
         event->ignore();
         return;
     }
-    controller_->stop();
+    if (preparing)
+        controller_->requestStop();
+    else
+        controller_->stop();
     event->accept();
 }
 
@@ -506,6 +532,8 @@ void MainWindow::revalidate() {
         form_->showError({}, *invalidReason_);
     }
     saveAction_->setEnabled(!invalidReason_.has_value());
+    const RunController::State state = controller_->state();
+    updateContinueButton(state == RunController::State::Running || state == RunController::State::Paused);
 }
 
 HullForceSource MainWindow::hullForceSource() const {
@@ -595,45 +623,62 @@ void MainWindow::updateLiveControls() {
     updatingLive_ = false;
 }
 
-void MainWindow::liveControlChanged() {
-    if (updatingLive_) return;
-    // Only the fields the session has: a disabled control stands for an absent section.
-    auto write = [this](QDoubleSpinBox* box, const char* pointer) {
-        if (box->isEnabled()) form_->setValue(pointer, box->value());
-    };
-    write(gp_, kGpPointer);
-    write(gd_, kGdPointer);
-    write(targetHeading_, kTargetHeadingPointer);
-    write(windAngle_, kWindAnglePointer);
-    const nlohmann::ordered_json::json_pointer kn(kWindSpeedKnotsPointer);
-    write(windSpeed_, form_->document().contains(kn) ? kWindSpeedKnotsPointer : kWindSpeedMpsPointer);
+void MainWindow::liveControlChanged(QDoubleSpinBox* box) {
+    if (updatingLive_ || !box->isEnabled()) return;  // a disabled control stands for an absent section
+    // Only the field of the control changed: the others stay as the session has them (a spin
+    // box shows a rounded value).
+    const nlohmann::ordered_json::json_pointer knots(kWindSpeedKnotsPointer);
+    const char* pointer = box == gp_              ? kGpPointer
+                          : box == gd_            ? kGdPointer
+                          : box == targetHeading_ ? kTargetHeadingPointer
+                          : box == windAngle_     ? kWindAnglePointer
+                          : form_->document().contains(knots) ? kWindSpeedKnotsPointer
+                                                             : kWindSpeedMpsPointer;
+    form_->setValue(pointer, box->value());
     revalidate();
     setModified(true);
-    if (applyControls_ && !invalidReason_) {
-        const LiveControls controls = liveControls();
-        auto apply = applyControls_;
-        controller_->post([apply, controls] { apply(controls); });
-    }
-}
-
-LiveControls MainWindow::liveControls() const {
-    LiveControls c;
-    if (session_.autopilot) {
-        c.gp = session_.autopilot->gp;
-        c.gd = session_.autopilot->gd;
-        c.target_heading_deg = session_.autopilot->target_heading_deg;
-    }
-    if (session_.wind) {
-        c.true_wind_speed_mps = session_.wind->true_wind_speed.metresPerSecond(
-            session_.hull.reference_length_m, PhysicalConstants{}.gravity);
-        c.true_wind_angle_deg = session_.wind->true_wind_angle_deg;
-    }
-    return c;
+    if (!applyControls_ || invalidReason_) return;
+    // The run takes the change from its next step, in the session's units.
+    LiveControlChange change;
+    if (box == gp_ && session_.autopilot) change.gp = session_.autopilot->gp;
+    if (box == gd_ && session_.autopilot) change.gd = session_.autopilot->gd;
+    if (box == targetHeading_ && session_.autopilot) change.target_heading_deg = session_.autopilot->target_heading_deg;
+    if (box == windSpeed_ && session_.wind)
+        change.true_wind_speed_mps = session_.wind->true_wind_speed.metresPerSecond(session_.hull.reference_length_m,
+                                                                                     PhysicalConstants{}.gravity);
+    if (box == windAngle_ && session_.wind) change.true_wind_angle_deg = session_.wind->true_wind_angle_deg;
+    controller_->post([apply = applyControls_, change] { apply(change); });
 }
 
 // ---- running ---------------------------------------------------------------------------------
 
-void MainWindow::run() {
+void MainWindow::run() { startRun(std::nullopt); }
+
+std::optional<long> MainWindow::restartStep() const {
+    return session_.restart ? sailtank::restartStep(*session_.restart) : std::nullopt;
+}
+
+bool MainWindow::continueRun() {
+    if (!session_.restart || file_.empty()) {
+        showError(tr("Cannot continue"), tr("The session holds no restart state of an interrupted run."));
+        return false;
+    }
+    if (modified_) {
+        // The restart state belongs to the session as saved: resumed with other fields it
+        // would no longer be the run that was interrupted.
+        showError(tr("Cannot continue"),
+                  tr("The session has unsaved changes; the restart state belongs to %1 as it was saved. "
+                     "Save the changes or open the file again.")
+                      .arg(sessionFile()));
+        return false;
+    }
+    setHullForceSource(sessionHullForceSource(session_));  // the hull forces of the run it continues
+    startRun(file_);
+    const RunController::State state = controller_->state();
+    return state == RunController::State::Running || state == RunController::State::Paused;
+}
+
+void MainWindow::startRun(const std::optional<std::filesystem::path>& restartFile) {
     if (invalidReason_) {
         showError(tr("Cannot run"), tr("The session is not valid: %1").arg(*invalidReason_));
         return;
@@ -644,20 +689,22 @@ void MainWindow::run() {
     }
     SimulationRun simulation;
     try {
-        simulation = factory_(session_, file_, hullForceSource());
+        simulation = factory_(session_, file_, hullForceSource(), restartFile);
     } catch (const std::exception& e) {
         showError(tr("Cannot run"), e.what());
         return;
     }
     applyControls_ = simulation.applyControls;
     restart_ = simulation.restart;
+    preparation_ = QString::fromStdString(simulation.preparation);
+    preparing_ = false;
     clearHistory();
-    progress_->setRange(0, static_cast<int>(std::max(1L, simulation.totalSteps)));
+    totalSteps_ = std::max(1L, simulation.totalSteps);
+    progress_->setRange(0, static_cast<int>(totalSteps_));
     progress_->setValue(0);
-    // The live controls hold from the first step: applied here, before the worker exists (a
-    // change posted after start could come after the first steps).
-    if (applyControls_) applyControls_(liveControls());
-    controller_->start(std::move(simulation.step), simulation.totalSteps);
+    // The live controls are not applied here: untouched, they leave the run as the session has
+    // it (as `sailtank-cli run` runs it); a change reaches it from the next step.
+    controller_->start(std::move(simulation.step), simulation.totalSteps, false, std::move(simulation.prepare));
 }
 
 void MainWindow::takeRunReports() {
@@ -667,6 +714,7 @@ void MainWindow::takeRunReports() {
     for (RunReport& report : reports_->take()) {
         if (report.sample) onSample(std::move(*report.sample));
         if (report.state) onRunState(*report.state, QString::fromStdString(report.message));
+        if (report.preparing) onPreparing(*report.preparing);
     }
     if (history_.size() == before) return;
     const QSignalBlocker block(historySlider_);
@@ -771,10 +819,21 @@ void MainWindow::onSample(RunSample sample) {
 
 void MainWindow::onRunState(RunController::State state, const QString& message) {
     updateRunButtons(state);
-    runStatus_->setText(message.isEmpty() ? QString(runStateName(state))
-                                          : QString("%1: %2").arg(runStateName(state), message));
+    showRunStatus(message.isEmpty() ? QString(runStateName(state))
+                                    : QString("%1: %2").arg(runStateName(state), message));
     if (state == RunController::State::Failed) showError(tr("Run failed"), message);
     emit runStateChanged(static_cast<int>(state));
+}
+
+void MainWindow::onPreparing(bool preparing) {
+    preparing_ = preparing;
+    // Busy while the run is built, no step count yet; then the steps.
+    progress_->setRange(0, preparing ? 0 : static_cast<int>(totalSteps_));
+    showRunStatus(QString(runStateName(controller_->state())));
+}
+
+void MainWindow::showRunStatus(const QString& status) {
+    runStatus_->setText(preparing_ ? tr("%1, %2…").arg(status, preparation_) : status);
 }
 
 void MainWindow::updateRunButtons(RunController::State state) {
@@ -786,6 +845,14 @@ void MainWindow::updateRunButtons(RunController::State state) {
     stepButton_->setEnabled(state == S::Paused);
     stopButton_->setEnabled(active);
     hullForces_->setEnabled(!active);
+    updateContinueButton(active);
+}
+
+void MainWindow::updateContinueButton(bool active) {
+    const std::optional<long> step = restartStep();
+    continueButton_->setVisible(step.has_value());
+    continueButton_->setEnabled(step.has_value() && !active);
+    if (step) continueButton_->setText(tr("Continue from step %1").arg(*step));
 }
 
 }  // namespace sailtank

@@ -32,9 +32,12 @@ class TankView;
 class TimeHistoryPlot;
 
 // Makes a run from a session and its file (hull files are found relative to it) with the hull
-// forces chosen in the window; throws (the message is shown) when it cannot.
+// forces chosen in the window, from rest or (a restart file) continuing the interrupted run the
+// file holds; throws (the message is shown) when it cannot. Cheap: the run is built by its
+// `prepare`, on the worker thread.
 using SimulationFactory = std::function<SimulationRun(
-    const Session&, const std::filesystem::path& sessionFile, HullForceSource hullForces)>;
+    const Session&, const std::filesystem::path& sessionFile, HullForceSource hullForces,
+    const std::optional<std::filesystem::path>& restartFile)>;
 
 class MainWindow : public QMainWindow {
     Q_OBJECT
@@ -53,6 +56,13 @@ public:
     bool openResults(const QString& dir, std::optional<int> step = std::nullopt);
     bool save();
     bool saveAs(const QString& file);
+    // Continues the interrupted run whose restart state the open session holds (saved by closing
+    // the window during a run, or the restart.json of `sailtank-cli run`), as `sailtank-cli run
+    // --resume` does: the history and plots go on from the step it had reached. Refused (with a
+    // dialog) for a session with no restart state or with unsaved changes.
+    bool continueRun();
+    // The step the open session's restart state continues from; nullopt when it has none.
+    std::optional<long> restartStep() const;
 
     bool isModified() const { return modified_; }
     bool isValid() const { return !invalidReason_.has_value(); }
@@ -90,6 +100,7 @@ private:
     QWidget* buildHistoryBar();
     void newSession();
     void openDialog();
+    void resumeDialog();
     void saveAsDialog();
     void addRecentFile(const QString& file);
     void updateRecentMenu();
@@ -113,13 +124,17 @@ private:
     void clearHistory();
     void applyViewSpec();
     void updateLiveControls();
-    void liveControlChanged();
-    LiveControls liveControls() const;
+    // A live control the user changed: its session field, and the run from the next step on.
+    void liveControlChanged(QDoubleSpinBox* box);
     void updateRunButtons(RunController::State state);
+    void updateContinueButton(bool active);
 
     void run();
+    void startRun(const std::optional<std::filesystem::path>& restartFile);
     void onSample(RunSample sample);
     void onRunState(RunController::State state, const QString& message);
+    void onPreparing(bool preparing);
+    void showRunStatus(const QString& status);
 
     Session session_;
     std::filesystem::path file_;
@@ -145,9 +160,12 @@ private:
     std::optional<long> shownFlow_;  // the step of the flow scene in the view, if one is
     std::optional<ViewSpec> sceneView_;  // the view section last applied to the 3-D view
     SimulationFactory factory_;
-    std::function<void(const LiveControls&)> applyControls_;
+    std::function<void(const LiveControlChange&)> applyControls_;
     std::function<nlohmann::ordered_json(const std::filesystem::path&)> restart_;
     bool updatingLive_ = false;
+    QString preparation_;      // what the run builds before its first step
+    bool preparing_ = false;   // the run's worker is building it
+    long totalSteps_ = 1;      // of the run, for the progress bar
 
     SessionForm* form_ = nullptr;
     TankView* view_ = nullptr;
@@ -160,6 +178,7 @@ private:
     QPushButton* resumeButton_ = nullptr;
     QPushButton* stopButton_ = nullptr;
     QPushButton* stepButton_ = nullptr;
+    QPushButton* continueButton_ = nullptr;
     QProgressBar* progress_ = nullptr;
     QLabel* runStatus_ = nullptr;
     QDoubleSpinBox* gp_ = nullptr;

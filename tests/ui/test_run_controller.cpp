@@ -182,6 +182,83 @@ TEST(RunController, APauseAfterTheEndLeavesTheRunFinished) {
     EXPECT_EQ(r.states, (std::vector<State>{State::Running, State::Finished}));
 }
 
+// A run's preparation: on the worker thread (not the caller's), reported as it begins and ends,
+// before the first step; the caller goes on meanwhile.
+TEST(RunController, ThePreparationRunsOnTheWorkerBeforeTheFirstStep) {
+    Recorder r;
+    std::vector<bool> preparing;
+    RunController::Callbacks callbacks = r.callbacks();
+    callbacks.preparing = [&](bool p) {
+        std::lock_guard lock(r.mutex);
+        preparing.push_back(p);
+        // Ordered with the samples: none before the preparation has ended.
+        EXPECT_TRUE(r.samples.empty());
+    };
+    RunController c(callbacks);
+    std::atomic<bool> gate{false};
+    std::thread::id preparedOn;
+    c.start(decay(10), 10, false, [&] {
+        preparedOn = std::this_thread::get_id();
+        while (!gate) std::this_thread::sleep_for(1ms);
+    });
+    // start() returned while the preparation waits at the gate.
+    while (!c.preparing()) std::this_thread::sleep_for(1ms);
+    EXPECT_EQ(c.state(), State::Running);
+    EXPECT_EQ(r.sampleCount(), 0u);
+    gate = true;
+    ASSERT_TRUE(r.waitFor(State::Finished));
+    EXPECT_FALSE(c.preparing());
+    EXPECT_NE(preparedOn, std::this_thread::get_id());
+    EXPECT_NE(preparedOn, std::thread::id());
+    EXPECT_EQ(preparing, (std::vector<bool>{true, false}));
+    EXPECT_EQ(r.sampleCount(), 10u);
+}
+
+// Pause, Step and Stop during the preparation take effect when it has ended: paused, one step
+// per request; stopped, no step at all.
+TEST(RunController, PauseStepAndStopDuringThePreparation) {
+    Recorder r;
+    RunController c(r.callbacks());
+    std::atomic<bool> gate{false};
+    const auto held = [&] {
+        while (!gate) std::this_thread::sleep_for(1ms);
+    };
+    c.start(decay(1000), 1000, false, held);
+    while (!c.preparing()) std::this_thread::sleep_for(1ms);
+    c.pause();
+    c.step();
+    gate = true;
+    ASSERT_TRUE(r.waitForSamples(1));
+    std::this_thread::sleep_for(30ms);
+    EXPECT_EQ(r.sampleCount(), 1u);  // the one step asked for, then paused
+    EXPECT_EQ(c.state(), State::Paused);
+    c.stop();
+
+    Recorder s;
+    RunController d(s.callbacks());
+    gate = false;
+    d.start(decay(1000), 1000, false, held);
+    while (!d.preparing()) std::this_thread::sleep_for(1ms);
+    d.requestStop();  // returns at once, the preparation still under way
+    EXPECT_TRUE(d.preparing());
+    gate = true;
+    ASSERT_TRUE(s.waitFor(State::Stopped));
+    EXPECT_EQ(s.sampleCount(), 0u);
+    std::printf("stopped during the preparation: %zu steps taken\n", s.sampleCount());
+}
+
+TEST(RunController, AFailingPreparationFailsTheRunWithItsMessage) {
+    Recorder r;
+    RunController c(r.callbacks());
+    bool stepped = false;
+    c.start([&](RunSample&) { return stepped = true; }, 0, false,
+            [] { throw std::runtime_error("hull.hull: /hull/file: expected a readable hull file"); });
+    ASSERT_TRUE(r.waitFor(State::Failed));
+    EXPECT_EQ(r.message, "hull.hull: /hull/file: expected a readable hull file");
+    EXPECT_FALSE(stepped);
+    EXPECT_FALSE(c.preparing());
+}
+
 // The GUI's hand-over: one wake-up per batch however many steps the worker makes before the
 // receiver takes them, all reports in order, and a wake-up again for the next batch.
 TEST(RunReportQueue, WakesOncePerBatchAndKeepsTheOrder) {

@@ -8,6 +8,7 @@
 #include <cstdio>
 #include <thread>
 
+#include "app/SessionError.hpp"
 #include "app/SessionFile.hpp"
 #include "app/SessionYacht.hpp"
 #include "solver/core/Scales.hpp"
@@ -35,12 +36,13 @@ double value(const RunSample& s, const std::string& name) {
 TEST(YachtSimulation, MatchesTheCoupledBoatStepForStep) {
     const Session session = loadSession(kSession).session;
     SimulationRun run = yachtSimulation(session, kSession);
+    run.prepare();
     std::vector<std::string> warnings;
     SailingYacht yacht(sessionYachtModel(session, kSession), sessionFastHullModel(session, kSession, warnings));
     YachtState state = initialYachtState(session);
     const double dt = sessionTimeStep(session);
     EXPECT_EQ(run.totalSteps, sessionLastStep(session, dt));
-    double worst = 0.0;
+    double worst = 0.0, gains = 0.0;
     for (int n = 1; n <= 50; ++n) {
         RunSample sample;
         ASSERT_TRUE(run.step(sample));
@@ -49,9 +51,39 @@ TEST(YachtSimulation, MatchesTheCoupledBoatStepForStep) {
         EXPECT_DOUBLE_EQ(sample.time_s, row.time_s);
         worst = std::max({worst, std::abs(value(sample, "heading [deg]") - radToDeg(row.euler_rad.z())),
                           std::abs(value(sample, "speed [kn]") - mpsToKnots(row.speed_mps))});
+        // The controls in effect are recorded: the session's autopilot (engaged at t = 0) and wind.
+        ASSERT_TRUE(sample.controls.has_value());
+        gains = std::max({gains, std::abs(sample.controls->gp - session.autopilot->gp),
+                          std::abs(sample.controls->gd - session.autopilot->gd),
+                          std::abs(sample.controls->target_heading_deg - session.autopilot->target_heading_deg)});
+        EXPECT_EQ(sample.controls->true_wind_speed_mps, row.trueWindSpeed_mps);
+        EXPECT_EQ(sample.controls->true_wind_angle_deg, radToDeg(row.trueWindAngle_rad));
     }
-    std::printf("largest difference from the coupled boat over 50 steps: %.3e\n", worst);
+    std::printf("largest difference from the coupled boat over 50 steps: %.3e; recorded autopilot against the "
+                "session's: %.3e\n",
+                worst, gains);
     EXPECT_EQ(worst, 0.0);
+    EXPECT_LT(gains, 1e-12);
+}
+
+// Making a run builds nothing: a session whose hull file is missing makes a run (on the GUI
+// thread, at once), and its preparation (on the worker) fails naming the file and field.
+TEST(YachtSimulation, TheRunIsBuiltByItsPreparation) {
+    Session session = loadSession(kSession).session;
+    session.hull.shape = HullFileRef{"no-such-hull.hull", kSession.parent_path() / "no-such-hull.hull"};
+    for (const HullForceSource source : {HullForceSource::Fast, HullForceSource::Cfd}) {
+        SimulationRun run = sessionSimulation(session, kSession, source);
+        EXPECT_FALSE(run.preparation.empty());
+        ASSERT_TRUE(run.prepare);
+        try {
+            run.prepare();
+            ADD_FAILURE() << "the preparation built a missing hull";
+        } catch (const SessionError& e) {
+            std::printf("%s preparation: %s\n", hullForceSourceName(source), e.what());
+            EXPECT_NE(std::string(e.what()).find("no-such-hull.hull"), std::string::npos);
+            EXPECT_EQ(e.location(), "/hull/file");
+        }
+    }
 }
 
 TEST(YachtSimulation, LiveTargetHeadingTurnsTheBoat) {
@@ -59,13 +91,9 @@ TEST(YachtSimulation, LiveTargetHeadingTurnsTheBoat) {
     ASSERT_TRUE(session.autopilot.has_value());
     ASSERT_TRUE(session.wind.has_value());
     SimulationRun run = yachtSimulation(session, kSession);
-    LiveControls controls;
-    controls.gp = session.autopilot->gp;
-    controls.gd = session.autopilot->gd;
+    run.prepare();
+    LiveControlChange controls;
     controls.target_heading_deg = 2.0;  // a new order relative to the initial heading, to port
-    controls.true_wind_speed_mps = session.wind->true_wind_speed.metresPerSecond(
-        session.hull.reference_length_m, PhysicalConstants{}.gravity);
-    controls.true_wind_angle_deg = session.wind->true_wind_angle_deg;
     run.applyControls(controls);
     RunSample sample;
     const double dt = sessionTimeStep(session);
@@ -85,16 +113,13 @@ TEST(YachtSimulation, LiveTargetHeadingTurnsTheBoat) {
 TEST(YachtSimulation, OnTheWorkerThreadALiveChangeLandsBetweenTwoSteps) {
     using namespace std::chrono_literals;
     const Session session = loadSession(kSession).session;
-    LiveControls changed;
-    changed.gp = session.autopilot->gp;
-    changed.gd = session.autopilot->gd;
+    LiveControlChange changed;
     changed.target_heading_deg = 2.0;
-    changed.true_wind_speed_mps = session.wind->true_wind_speed.metresPerSecond(
-        session.hull.reference_length_m, PhysicalConstants{}.gravity);
-    changed.true_wind_angle_deg = session.wind->true_wind_angle_deg;
     constexpr int kBefore = 20, kAfter = 20;
 
     SimulationRun direct = yachtSimulation(session, kSession), unchanged = yachtSimulation(session, kSession);
+    direct.prepare();
+    unchanged.prepare();
     std::vector<RunSample> expected(kBefore + kAfter), withoutChange(kBefore + kAfter);
     for (std::size_t n = 0; n < expected.size(); ++n) {
         if (n == kBefore) direct.applyControls(changed);
@@ -114,7 +139,7 @@ TEST(YachtSimulation, OnTheWorkerThreadALiveChangeLandsBetweenTwoSteps) {
         return got.size() == n;
     };
     RunController controller(queue.callbacks());
-    controller.start(threaded.step, threaded.totalSteps, /*paused=*/true);
+    controller.start(threaded.step, threaded.totalSteps, /*paused=*/true, threaded.prepare);
     for (int n = 0; n < kBefore; ++n) controller.step();
     ASSERT_TRUE(collect(kBefore));
     auto apply = threaded.applyControls;
@@ -157,6 +182,7 @@ TEST(TowingTankSimulation, MatchesTheTowingRunStepForStep) {
     SimulationRun run = sessionSimulation(session, file, HullForceSource::Cfd);
     EXPECT_EQ(run.totalSteps, kSteps);
     EXPECT_FALSE(run.applyControls);
+    run.prepare();
 
     SessionTowingTank whole(session, file);
     std::vector<double> ct;

@@ -20,9 +20,10 @@ const char* runStateName(RunController::State state) {
     return "?";
 }
 
-void RunController::start(RunStepper stepper, long totalSteps, bool paused) {
+void RunController::start(RunStepper stepper, long totalSteps, bool paused, RunPreparation prepare) {
     stop();
     stepper_ = std::move(stepper);
+    prepare_ = std::move(prepare);
     totalSteps_ = totalSteps;
     {
         std::lock_guard lock(mutex_);
@@ -75,6 +76,35 @@ RunController::State RunController::state() const {
     return state_;
 }
 
+bool RunController::preparing() const {
+    std::lock_guard lock(mutex_);
+    return preparing_;
+}
+
+void RunController::setPreparing(bool preparing) {
+    std::lock_guard lock(mutex_);
+    preparing_ = preparing;
+    if (callbacks_.preparing) callbacks_.preparing(preparing);
+}
+
+bool RunController::prepare() {
+    if (!prepare_) return true;
+    {
+        std::lock_guard lock(mutex_);
+        if (stopRequested_) return true;  // stopped before it began: nothing to build
+    }
+    setPreparing(true);
+    try {
+        prepare_();
+    } catch (const std::exception& e) {
+        setPreparing(false);
+        setState(State::Failed, e.what());
+        return false;
+    }
+    setPreparing(false);
+    return true;
+}
+
 void RunController::setState(State s, const std::string& message) {
     std::lock_guard lock(mutex_);
     state_ = s;
@@ -98,6 +128,7 @@ void RunController::report(State s, const std::string& message) {
 }
 
 void RunController::work() {
+    if (!prepare()) return;
     for (;;) {
         std::deque<std::function<void()>> changes;
         {

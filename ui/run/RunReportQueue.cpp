@@ -7,10 +7,11 @@ namespace sailtank {
 RunReportQueue::RunReportQueue(std::function<void()> wake) : wake_(std::move(wake)) {}
 
 RunController::Callbacks RunReportQueue::callbacks() {
-    return {[this](const RunSample& sample) { push({sample, std::nullopt, {}}); },
+    return {[this](const RunSample& sample) { push({sample, std::nullopt, {}, std::nullopt}); },
             [this](RunController::State state, const std::string& message) {
-                push({std::nullopt, state, message});
-            }};
+                push({std::nullopt, state, message, std::nullopt});
+            },
+            [this](bool preparing) { push({std::nullopt, std::nullopt, {}, preparing}); }};
 }
 
 void RunReportQueue::push(RunReport report) {

@@ -19,6 +19,7 @@ struct RunReport {
     std::optional<RunSample> sample;               // after a step
     std::optional<RunController::State> state;     // a change of state
     std::string message;                           // with State::Failed
+    std::optional<bool> preparing;                 // the preparation began (true) or ended
 };
 
 class RunReportQueue {
