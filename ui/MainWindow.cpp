@@ -550,6 +550,8 @@ void MainWindow::loadDocumentIntoUi() {
     updateLiveControls();
     updateScene();
     applyViewSpec();
+    const RunController::State state = controller_->state();
+    updateContinueButton(state == RunController::State::Running || state == RunController::State::Paused);
 }
 
 void MainWindow::applyViewSpec() {

@@ -20,6 +20,18 @@ add_test(NAME ui.MainWindow
 set_tests_properties(ui.MainWindow PROPERTIES LABELS ui TIMEOUT 120
   ENVIRONMENT "QT_QPA_PLATFORM=xcb")
 
+# Runs in the main window: built on the worker, continued from a saved restart state, as the CLI.
+add_executable(test_ui_window_runs test_window_runs.cpp)
+set_target_properties(test_ui_window_runs PROPERTIES AUTOMOC ON)
+target_link_libraries(test_ui_window_runs PRIVATE sailtank_ui Qt6::Test)
+target_compile_definitions(test_ui_window_runs PRIVATE SAILTANK_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  SAILTANK_CLI="$<TARGET_FILE:sailtank-cli>")
+add_dependencies(test_ui_window_runs sailtank-cli)
+add_test(NAME ui.WindowRuns
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/run_under_xvfb.sh $<TARGET_FILE:test_ui_window_runs>)
+set_tests_properties(ui.WindowRuns PROPERTIES LABELS ui TIMEOUT 120
+  ENVIRONMENT "QT_QPA_PLATFORM=xcb")
+
 sailtank_add_test(test_ui_yacht_simulation
   SOURCES test_yacht_simulation.cpp
   LIBS sailtank_ui

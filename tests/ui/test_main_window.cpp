@@ -293,7 +293,9 @@ private slots:
         auto gate = std::make_shared<std::atomic<bool>>(false);
         const std::unique_ptr<void, std::function<void(void*)>> openGate(
             gate.get(), [gate](void*) { *gate = true; });
-        w.setSimulationFactory([gainSeen, gate](const Session& s, const std::filesystem::path&, HullForceSource) {
+        auto othersChanged = std::make_shared<std::atomic<int>>(0);
+        w.setSimulationFactory([gainSeen, gate, othersChanged](const Session& s, const std::filesystem::path&,
+                                                               HullForceSource, const std::optional<std::filesystem::path>&) {
             SimulationRun run;
             auto k = std::make_shared<long>(0);
             const double heel0 = s.hull.attitude.heel_deg;
@@ -309,15 +311,20 @@ private slots:
                                  {"Gp [-]", gainSeen->load()}};
                 return *k < 400;
             };
-            run.applyControls = [gainSeen](const LiveControls& c) { *gainSeen = c.gp; };
+            run.applyControls = [gainSeen, othersChanged](const LiveControlChange& c) {
+                if (c.gp) *gainSeen = *c.gp;
+                *othersChanged += c.gd.has_value() + c.target_heading_deg.has_value() +
+                                  c.true_wind_speed_mps.has_value() + c.true_wind_angle_deg.has_value();
+            };
             run.totalSteps = 400;
             return run;
         });
         QSignalSpy states(&w, &MainWindow::runStateChanged);
         w.findChild<QPushButton*>("run")->click();
         QTRY_COMPARE(w.plot()->sampleCount(), 24);
-        QCOMPARE(gainSeen->load(), 3.75);  // the live controls reached the worker at start
-        QCOMPARE(w.history().front().values[1].second, 3.75);  // before its first step
+        // Untouched, the live controls leave the run as the session has it: nothing was applied.
+        QCOMPARE(gainSeen->load(), 0.0);
+        QCOMPARE(w.history().front().values[1].second, 0.0);
         w.findChild<QPushButton*>("pause")->click();
         *gate = true;
         QTRY_COMPARE(w.runState(), RunController::State::Paused);
@@ -330,6 +337,7 @@ private slots:
         w.findChild<QPushButton*>("step")->click();
         QTRY_COMPARE(w.plot()->sampleCount(), paused + 1);
         QCOMPARE(gainSeen->load(), 5.0);
+        QCOMPARE(othersChanged->load(), 0);  // only the control changed reached the run
         w.findChild<QPushButton*>("resume")->click();
         QTRY_COMPARE_WITH_TIMEOUT(w.runState(), RunController::State::Finished, 20000);
         QTRY_COMPARE(w.plot()->sampleCount(), 400);
@@ -373,7 +381,8 @@ private slots:
             gate.get(), [gate](void*) { *gate = true; });
         // Heel 15 + 10 sin(t) deg, 0.05 s a step; step 100 waits for the gate.
         auto heelAt = [](long step) { return 15.0 + 10.0 * std::sin(0.05 * step); };
-        w.setSimulationFactory([gate, heelAt](const Session&, const std::filesystem::path&, HullForceSource) {
+        w.setSimulationFactory([gate, heelAt](const Session&, const std::filesystem::path&, HullForceSource,
+                                              const std::optional<std::filesystem::path>&) {
             SimulationRun run;
             auto k = std::make_shared<long>(0);
             run.step = [k, gate, heelAt](RunSample& sample) {
