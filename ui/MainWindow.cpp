@@ -446,7 +446,7 @@ bool MainWindow::closeDuringRun() {
     };
     QMessageBox box(QMessageBox::Question, tr("Run in progress"),
                     tr("The run is paused. Save the session with the run's restart state, so that "
-                       "it can be resumed (sailtank-cli run --resume)?"),
+                       "it can be continued (Continue in the window, or sailtank-cli run --resume)?"),
                     QMessageBox::Save | QMessageBox::Discard | QMessageBox::Cancel, this);
     box.setObjectName("closeDuringRunDialog");
     box.button(QMessageBox::Save)->setText(tr("Save with restart state"));

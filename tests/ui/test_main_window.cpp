@@ -38,6 +38,7 @@
 
 #include "AnalyticScene.hpp"
 #include "TestSessions.hpp"
+#include "WindowDriving.hpp"
 #include "app/results/ResultDirectory.hpp"
 #include "ui/scene/SessionScene.hpp"
 #include "app/SessionFile.hpp"
@@ -48,6 +49,7 @@
 #include "ui/widgets/TimeHistoryPlot.hpp"
 
 using namespace sailtank;
+using namespace sailtank::windowdriving;
 
 class MainWindowTest : public QObject {
     Q_OBJECT
@@ -63,14 +65,6 @@ private:
     static void retype(QLineEdit* edit, const QString& text) {
         edit->selectAll();
         QTest::keyClicks(edit, text);
-    }
-    // Closes the dialog Qt shows next (a blocking QMessageBox) with `button`.
-    static void answerNextMessageBox(QMessageBox::StandardButton button) {
-        QTimer::singleShot(100, [button] {
-            for (QWidget* w : QApplication::topLevelWidgets())
-                if (auto* box = qobject_cast<QMessageBox*>(w); box && box->isVisible())
-                    box->button(button)->click();
-        });
     }
 
 private slots:
@@ -780,11 +774,8 @@ private slots:
             QVERIFY(w.openSession(file));
             w.setHullForceSource(HullForceSource::Cfd);
             w.findChild<QPushButton*>("run")->click();
-            QTRY_VERIFY_WITH_TIMEOUT(w.history().size() >= 3, 20000);
-            answerNextMessageBox(QMessageBox::Save);
-            QVERIFY(w.close());
-            QCOMPARE(w.runState(), RunController::State::Stopped);
-            QTest::qWait(100);
+            closeSavingDuringTheRun(w, 3);
+            if (QTest::currentTestFailed()) return;
             reached = w.history().back().step;
             for (const auto& [n, v] : w.history().back().values)
                 if (n == "1000 Ct [-]") windowCt = v / 1000.0;

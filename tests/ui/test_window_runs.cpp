@@ -33,8 +33,10 @@
 #include "solver/core/Scales.hpp"
 #include "ui/MainWindow.hpp"
 #include "ui/run/YachtSimulation.hpp"
+#include "WindowDriving.hpp"
 
 using namespace sailtank;
+using namespace sailtank::windowdriving;
 
 namespace {
 
@@ -100,15 +102,6 @@ class WindowRunsTest : public QObject {
 private:
     QTemporaryDir dir_;
     QString path(const QString& name) const { return dir_.filePath(name); }
-    // Closes the dialog Qt shows next (a blocking QMessageBox) with `button`.
-    static void answerNextMessageBox(QMessageBox::StandardButton button) {
-        QTimer::singleShot(100, [button] {
-            for (QWidget* w : QApplication::topLevelWidgets())
-                if (auto* box = qobject_cast<QMessageBox*>(w); box && box->isVisible() &&
-                                                              box->objectName() != "errorDialog")
-                    box->button(button)->click();
-        });
-    }
     // The coarse Wigley towing session in the test's folder (its restart state goes beside it).
     QString coarseTow(const QString& name) const {
         saveSession(loadSession(kSessions + "wigley-fn0316-coarse.json").session, path(name).toStdString());
@@ -235,6 +228,7 @@ private slots:
 
         // Stopped during the build: the window goes on; the run ends with no step.
         *gate = false;
+        QTRY_VERIFY(w->findChild<QPushButton*>("run")->isEnabled());  // once the window has the stop
         w->findChild<QPushButton*>("run")->click();
         QTRY_VERIFY(busy(*w));
         w->findChild<QPushButton*>("stop")->click();  // returns while the build waits at the gate
@@ -251,6 +245,7 @@ private slots:
         // Closed during the build: at once, with no question (nothing to save), and destroyed
         // once the build has ended.
         *gate = false;
+        QTRY_VERIFY(w->findChild<QPushButton*>("run")->isEnabled());  // once the window has the stop
         w->findChild<QPushButton*>("run")->click();
         QTRY_VERIFY(busy(*w));
         QVERIFY(w->close());
@@ -463,13 +458,25 @@ private slots:
         QVERIFY(effect > 1e-6);
     }
 
-    // Closing during a fast-model run of the course change and saving, then in a new window
-    // Continue: the history goes on from the step saved, and the two windows' histories together
-    // are the run through (stepped directly from rest), bit for bit.
+    // Closing during a run and saving, then in a new window Continue: the history goes on from
+    // the step saved, and the two windows' histories together are the run through (stepped
+    // directly from rest), bit for bit. The fast-model course change, and the CFD towing tank of
+    // the coarse Wigley session (its flow saved beside the session; continued with the restart
+    // state's hull forces whatever the run panel says).
+    void aSavedRunContinuesAsTheRunThrough_data() {
+        QTest::addColumn<bool>("cfd");
+        QTest::addColumn<int>("before");  // steps before the window is closed, at least
+        QTest::addColumn<int>("more");    // steps after the one saved
+        QTest::newRow("fast-model course change") << false << 15 << 20;
+        QTest::newRow("CFD towing tank") << true << 3 << 3;
+    }
     void aSavedRunContinuesAsTheRunThrough() {
-        const QString file = courseChange("continued.json", 3600.0);
+        QFETCH(bool, cfd);
+        QFETCH(int, before);
+        QFETCH(int, more);
+        const HullForceSource source = cfd ? HullForceSource::Cfd : HullForceSource::Fast;
+        const QString file = cfd ? coarseTow("tow-continued.json") : courseChange("continued.json", 3600.0);
         const Session fresh = loadSession(file.toStdString()).session;
-        constexpr long kMore = 20;
         std::vector<RunSample> first, second;
         long saved = 0;
         {
@@ -478,93 +485,45 @@ private slots:
             w.show();
             QVERIFY(w.openSession(file));
             QVERIFY(!w.findChild<QPushButton*>("continueRun")->isVisible());  // nothing to continue
+            w.setHullForceSource(source);
             w.findChild<QPushButton*>("run")->click();
-            QTRY_VERIFY_WITH_TIMEOUT(w.history().size() >= 15, 30000);
-            answerNextMessageBox(QMessageBox::Save);
-            QVERIFY(w.close());
-            QTRY_COMPARE(w.runState(), RunController::State::Stopped);
-            QTest::qWait(100);
+            closeSavingDuringTheRun(w, std::size_t(before));
+            if (QTest::currentTestFailed()) return;
             first = w.history();
             saved = first.back().step;
         }
+        QCOMPARE(QFile::exists(path("tow-continued_tank.bin")), cfd);
         {
             MainWindow w;
             w.setSimulationFactory(sessionSimulation);
             w.show();
             QVERIFY(w.openSession(file));
+            QCOMPARE(w.hullForceSource(), source);  // the restart state's
             QCOMPARE(w.restartStep(), std::optional<long>(saved));
             auto* resume = w.findChild<QPushButton*>("continueRun");
             QVERIFY(resume->isVisible() && resume->isEnabled());
             QCOMPARE(resume->text(), QString("Continue from step %1").arg(saved));
+            w.setHullForceSource(cfd ? HullForceSource::Fast : HullForceSource::Cfd);
             resume->click();
-            QTRY_VERIFY_WITH_TIMEOUT(!w.history().empty() && w.history().back().step >= saved + kMore, 30000);
+            QCOMPARE(w.hullForceSource(), source);
+            QTRY_VERIFY_WITH_TIMEOUT(!w.history().empty() && w.history().back().step >= saved + more, 30000);
             w.findChild<QPushButton*>("stop")->click();
             QTRY_COMPARE(w.runState(), RunController::State::Stopped);
-            QVERIFY(!resume->isVisible() || resume->isEnabled());
-            second = upTo(w.history(), saved + kMore);
-        }
-        const std::vector<RunSample> through = steppedDirectly(yachtSimulation(fresh, file.toStdString()), saved + kMore);
-        std::vector<RunSample> joined = first;
-        joined.insert(joined.end(), second.begin(), second.end());
-        const double difference = largestDifference(joined, through);
-        std::printf("fast model: closed and saved at step %ld, continued in a new window from step %ld (t = %.4f s) "
-                    "to step %ld; largest difference of the two windows' histories from the run through: %.3e; "
-                    "heading at step %ld %.12f deg (run through %.12f)\n",
-                    saved, second.front().step, second.front().time_s, second.back().step, difference,
-                    second.back().step, value(second.back(), "heading [deg]"), value(through.back(), "heading [deg]"));
-        QCOMPARE(second.front().step, saved + 1);
-        QCOMPARE(difference, 0.0);
-    }
-
-    // The same for the CFD towing tank of the coarse Wigley session: the flow saved beside the
-    // session, the tank continued in a new window (its hull forces the restart state's).
-    void aSavedCfdTowContinuesAsTheRunThrough() {
-        const QString file = coarseTow("tow-continued.json");
-        const Session fresh = loadSession(file.toStdString()).session;
-        constexpr long kMore = 3;
-        std::vector<RunSample> first, second;
-        long saved = 0;
-        {
-            MainWindow w;
-            w.setSimulationFactory(sessionSimulation);
-            w.show();
-            QVERIFY(w.openSession(file));
-            w.setHullForceSource(HullForceSource::Cfd);
-            w.findChild<QPushButton*>("run")->click();
-            QTRY_VERIFY_WITH_TIMEOUT(w.history().size() >= 3, 30000);
-            answerNextMessageBox(QMessageBox::Save);
-            QVERIFY(w.close());
-            QTRY_COMPARE(w.runState(), RunController::State::Stopped);
-            QTest::qWait(100);
-            first = w.history();
-            saved = first.back().step;
-        }
-        QVERIFY(QFile::exists(path("tow-continued_tank.bin")));
-        {
-            MainWindow w;
-            w.setSimulationFactory(sessionSimulation);
-            w.show();
-            QVERIFY(w.openSession(file));
-            QCOMPARE(w.hullForceSource(), HullForceSource::Cfd);
-            QCOMPARE(w.restartStep(), std::optional<long>(saved));
-            w.setHullForceSource(HullForceSource::Fast);  // Continue takes the restart state's
-            w.findChild<QPushButton*>("continueRun")->click();
-            QCOMPARE(w.hullForceSource(), HullForceSource::Cfd);
-            QTRY_VERIFY_WITH_TIMEOUT(!w.history().empty() && w.history().back().step >= saved + kMore, 30000);
-            w.findChild<QPushButton*>("stop")->click();
-            QTRY_COMPARE(w.runState(), RunController::State::Stopped);
-            second = upTo(w.history(), saved + kMore);
+            QTRY_VERIFY(resume->isVisible() && resume->isEnabled());  // offered again once stopped
+            second = upTo(w.history(), saved + more);
         }
         const std::vector<RunSample> through =
-            steppedDirectly(towingTankSimulation(fresh, file.toStdString()), saved + kMore);
+            steppedDirectly(sessionSimulation(fresh, file.toStdString(), source), saved + more);
         std::vector<RunSample> joined = first;
         joined.insert(joined.end(), second.begin(), second.end());
         const double difference = largestDifference(joined, through);
-        std::printf("CFD tank: closed and saved at step %ld, continued in a new window from step %ld to %ld; "
-                    "1000 Ct at step %ld %.12f (run through %.12f); largest difference of the joined history from "
-                    "the run through: %.3e\n",
-                    saved, second.front().step, second.back().step, second.back().step,
-                    value(second.back(), "1000 Ct [-]"), value(through.back(), "1000 Ct [-]"), difference);
+        const std::string quantity = cfd ? "1000 Ct [-]" : "heading [deg]";
+        std::printf("%s: closed and saved at step %ld, continued in a new window from step %ld (t = %.4f s) to "
+                    "step %ld; largest difference of the two windows' histories from the run through: %.3e; %s at "
+                    "step %ld %.12f (run through %.12f)\n",
+                    hullForceSourceName(source), saved, second.front().step, second.front().time_s, second.back().step,
+                    difference, quantity.c_str(), second.back().step, value(second.back(), quantity),
+                    value(through.back(), quantity));
         QCOMPARE(second.front().step, saved + 1);
         QCOMPARE(difference, 0.0);
     }
@@ -578,9 +537,8 @@ private slots:
             w.setSimulationFactory(sessionSimulation);
             QVERIFY(w.openSession(file));
             w.findChild<QPushButton*>("run")->click();
-            QTRY_VERIFY_WITH_TIMEOUT(w.history().size() >= 2, 30000);
-            answerNextMessageBox(QMessageBox::Save);
-            QVERIFY(w.close());
+            closeSavingDuringTheRun(w, 2);
+            if (QTest::currentTestFailed()) return;
         }
         MainWindow w;
         w.setSimulationFactory(sessionSimulation);
