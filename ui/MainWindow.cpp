@@ -45,6 +45,11 @@ namespace sailtank {
 namespace {
 
 constexpr int kMaxRecentFiles = 8;
+
+// A run under way: going, or paused between two steps.
+bool isActive(RunController::State state) {
+    return state == RunController::State::Running || state == RunController::State::Paused;
+}
 constexpr std::size_t kMaxFlowScenes = 200;
 constexpr const char* kRecentFilesKey = "recentFiles";
 
@@ -418,9 +423,7 @@ bool MainWindow::maybeDiscard() {
 }
 
 void MainWindow::closeEvent(QCloseEvent* event) {
-    using S = RunController::State;
-    const S state = controller_->state();
-    const bool active = state == S::Running || state == S::Paused;
+    const bool active = isActive(controller_->state());
     // A run still being built has taken no step, so there is no state to save; it is let go
     // rather than waited for (it ends once the construction under way returns, and the
     // destructor joins it), so that the window closes at once.
@@ -532,8 +535,7 @@ void MainWindow::revalidate() {
         form_->showError({}, *invalidReason_);
     }
     saveAction_->setEnabled(!invalidReason_.has_value());
-    const RunController::State state = controller_->state();
-    updateContinueButton(state == RunController::State::Running || state == RunController::State::Paused);
+    updateContinueButton(isActive(controller_->state()));
 }
 
 HullForceSource MainWindow::hullForceSource() const {
@@ -550,8 +552,7 @@ void MainWindow::loadDocumentIntoUi() {
     updateLiveControls();
     updateScene();
     applyViewSpec();
-    const RunController::State state = controller_->state();
-    updateContinueButton(state == RunController::State::Running || state == RunController::State::Paused);
+    updateContinueButton(isActive(controller_->state()));
 }
 
 void MainWindow::applyViewSpec() {
@@ -676,8 +677,7 @@ bool MainWindow::continueRun() {
     }
     setHullForceSource(sessionHullForceSource(session_));  // the hull forces of the run it continues
     startRun(file_);
-    const RunController::State state = controller_->state();
-    return state == RunController::State::Running || state == RunController::State::Paused;
+    return isActive(controller_->state());
 }
 
 void MainWindow::startRun(const std::optional<std::filesystem::path>& restartFile) {
@@ -840,7 +840,7 @@ void MainWindow::showRunStatus(const QString& status) {
 
 void MainWindow::updateRunButtons(RunController::State state) {
     using S = RunController::State;
-    const bool active = state == S::Running || state == S::Paused;
+    const bool active = isActive(state);
     runButton_->setEnabled(!active);
     pauseButton_->setEnabled(state == S::Running);
     resumeButton_->setEnabled(state == S::Paused);

@@ -1,6 +1,6 @@
 #!/bin/sh
 # ThreadSanitizer run of the GUI tests that exercise the worker thread (docs/testing.md):
-# the run controller, the desktop's yacht run and the main window under Xvfb. Not part of the
+# the run controller, the desktop's yacht run and the main window's tests under Xvfb. Not part of the
 # ctest suite: the instrumented build and run take several minutes on two cores.
 #   tests/ui/tsan.sh [BUILD_DIR]      (default: build-tsan next to the sources)
 # A report stops the run (halt_on_error=1) with exit status 66; 0 means all three ran clean.
@@ -13,7 +13,7 @@ cmake -S "$src" -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
   -DCMAKE_C_FLAGS="-fsanitize=thread" -DCMAKE_CXX_FLAGS="-fsanitize=thread" \
   -DCMAKE_EXE_LINKER_FLAGS="-fsanitize=thread" -DSAILTANK_BUILD_BENCH=OFF >/dev/null
 cmake --build "$build" -j"$jobs" \
-  --target test_ui_run test_ui_yacht_simulation test_ui_main_window
+  --target test_ui_run test_ui_yacht_simulation test_ui_main_window test_ui_window_runs
 
 # libgomp is not instrumented: its thread hand-offs are invisible to TSan and every OpenMP loop
 # of the solver would be reported. One OpenMP thread leaves the worker thread and the GUI thread,
@@ -32,4 +32,6 @@ echo "== test_ui_yacht_simulation"
 "$build/tests/ui/test_ui_yacht_simulation" --gtest_filter='YachtSimulation.OnTheWorkerThread*'
 echo "== test_ui_main_window (Xvfb)"
 "$src/tests/ui/run_under_xvfb.sh" "$build/tests/ui/test_ui_main_window"
+echo "== test_ui_window_runs (Xvfb)"
+"$src/tests/ui/run_under_xvfb.sh" "$build/tests/ui/test_ui_window_runs"
 echo "tsan: all clean"
