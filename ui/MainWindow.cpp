@@ -696,6 +696,9 @@ void MainWindow::startRun(const std::optional<std::filesystem::path>& restartFil
         showError(tr("Cannot run"), e.what());
         return;
     }
+    // The previous run's last reports first (its worker joined), so that none is taken for this run's.
+    controller_->stop();
+    takeRunReports();
     applyControls_ = simulation.applyControls;
     restart_ = simulation.restart;
     preparation_ = QString::fromStdString(simulation.preparation);
@@ -821,6 +824,11 @@ void MainWindow::onSample(RunSample sample) {
 
 void MainWindow::onRunState(RunController::State state, const QString& message) {
     updateRunButtons(state);
+    if (!isActive(state)) {
+        // The run has ended: what it built is not kept for it.
+        applyControls_ = nullptr;
+        restart_ = nullptr;
+    }
     showRunStatus(message.isEmpty() ? QString(runStateName(state))
                                     : QString("%1: %2").arg(runStateName(state), message));
     if (state == RunController::State::Failed) showError(tr("Run failed"), message);

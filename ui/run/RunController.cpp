@@ -128,6 +128,13 @@ void RunController::report(State s, const std::string& message) {
 }
 
 void RunController::work() {
+    stepUntilTheEnd();
+    // What the run built goes with it (on this thread, which built it), not at the next start.
+    stepper_ = nullptr;
+    prepare_ = nullptr;
+}
+
+void RunController::stepUntilTheEnd() {
     if (!prepare()) return;
     for (;;) {
         std::deque<std::function<void()>> changes;

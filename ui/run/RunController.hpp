@@ -99,6 +99,7 @@ public:
 
 private:
     void work();
+    void stepUntilTheEnd();
     void setState(State s, const std::string& message = {});
     bool changeState(State from, State to);  // false (and no change) unless in `from`
     void report(State s, const std::string& message);  // with mutex_ held
