@@ -247,6 +247,21 @@ TEST(RunController, PauseStepAndStopDuringThePreparation) {
     std::printf("stopped during the preparation: %zu steps taken\n", s.sampleCount());
 }
 
+// What the run built (held by its stepper and preparation) is released when the run ends, not
+// kept until the next start.
+TEST(RunController, WhatARunBuiltIsReleasedWhenItEnds) {
+    Recorder r;
+    RunController c(r.callbacks());
+    auto built = std::make_shared<int>(0);
+    const std::weak_ptr<int> watch = built;
+    c.start([built](RunSample& s) { return ++*built < 3 && (s.step = *built); }, 3, false, [built] { *built = 0; });
+    built.reset();
+    ASSERT_TRUE(r.waitFor(State::Finished));
+    c.stop();  // joined: the worker has let go
+    std::printf("after the run: %ld owner(s) of what it built\n", watch.use_count());
+    EXPECT_TRUE(watch.expired());
+}
+
 TEST(RunController, AFailingPreparationFailsTheRunWithItsMessage) {
     Recorder r;
     RunController c(r.callbacks());
