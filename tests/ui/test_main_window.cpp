@@ -626,8 +626,8 @@ private slots:
     }
 
     // A CFD run that blows up (the coarse Wigley at Courant number 8): the error dialog says
-    // where, the run ends failed, the view keeps the flow of the last good step and the window
-    // can run again.
+    // where, the run ends failed, the view keeps the last flow it was sent, of a good step (the
+    // first step's, then at most one each kFlowSceneInterval), and the window can run again.
     void cfdBlowUpIsShownAndTheLastGoodFlowKept() {
         LoadedSession loaded =
             loadSession(std::string(SAILTANK_SOURCE_DIR) + "/resources/sessions/wigley-fn0316-coarse.json");
@@ -643,11 +643,13 @@ private slots:
         QTRY_COMPARE_WITH_TIMEOUT(w.runState(), RunController::State::Failed, 20000);
         QTRY_COMPARE(errors.count(), 1);
         const QString message = errors.first().first().toString();
-        std::printf("blow-up after %zu good steps: %s\n", w.history().size(), qPrintable(message));
+        std::printf("blow-up after %zu good steps: %s; the view shows the flow of step %ld\n", w.history().size(),
+                    qPrintable(message), w.shownFlowStep().value_or(-1));
         QVERIFY(message.contains("blew up"));
         QVERIFY(message.contains("cell"));
         QVERIFY(!w.history().empty());
-        QVERIFY(w.shownFlowStep() == w.history().back().step);  // the last good flow (step 1) in view
+        QVERIFY(w.shownFlowStep().has_value());
+        QVERIFY(*w.shownFlowStep() >= 1 && *w.shownFlowStep() <= w.history().back().step);
         QVERIFY(w.findChild<QPushButton*>("run")->isEnabled());
         QVERIFY(w.findChild<QComboBox*>("hullForces")->isEnabled());
         if (auto* box = w.findChild<QMessageBox*>("errorDialog")) box->button(QMessageBox::Ok)->click();
