@@ -38,6 +38,7 @@
 
 #include "AnalyticScene.hpp"
 #include "TestSessions.hpp"
+#include "WindowDriving.hpp"
 #include "app/results/ResultDirectory.hpp"
 #include "ui/scene/SessionScene.hpp"
 #include "app/SessionFile.hpp"
@@ -48,6 +49,7 @@
 #include "ui/widgets/TimeHistoryPlot.hpp"
 
 using namespace sailtank;
+using namespace sailtank::windowdriving;
 
 class MainWindowTest : public QObject {
     Q_OBJECT
@@ -63,14 +65,6 @@ private:
     static void retype(QLineEdit* edit, const QString& text) {
         edit->selectAll();
         QTest::keyClicks(edit, text);
-    }
-    // Closes the dialog Qt shows next (a blocking QMessageBox) with `button`.
-    static void answerNextMessageBox(QMessageBox::StandardButton button) {
-        QTimer::singleShot(100, [button] {
-            for (QWidget* w : QApplication::topLevelWidgets())
-                if (auto* box = qobject_cast<QMessageBox*>(w); box && box->isVisible())
-                    box->button(button)->click();
-        });
     }
 
 private slots:
@@ -293,7 +287,9 @@ private slots:
         auto gate = std::make_shared<std::atomic<bool>>(false);
         const std::unique_ptr<void, std::function<void(void*)>> openGate(
             gate.get(), [gate](void*) { *gate = true; });
-        w.setSimulationFactory([gainSeen, gate](const Session& s, const std::filesystem::path&, HullForceSource) {
+        auto othersChanged = std::make_shared<std::atomic<int>>(0);
+        w.setSimulationFactory([gainSeen, gate, othersChanged](const Session& s, const std::filesystem::path&,
+                                                               HullForceSource, const std::optional<std::filesystem::path>&) {
             SimulationRun run;
             auto k = std::make_shared<long>(0);
             const double heel0 = s.hull.attitude.heel_deg;
@@ -309,15 +305,20 @@ private slots:
                                  {"Gp [-]", gainSeen->load()}};
                 return *k < 400;
             };
-            run.applyControls = [gainSeen](const LiveControls& c) { *gainSeen = c.gp; };
+            run.applyControls = [gainSeen, othersChanged](const LiveControlChange& c) {
+                if (c.gp) *gainSeen = *c.gp;
+                *othersChanged += c.gd.has_value() + c.target_heading_deg.has_value() +
+                                  c.true_wind_speed_mps.has_value() + c.true_wind_angle_deg.has_value();
+            };
             run.totalSteps = 400;
             return run;
         });
         QSignalSpy states(&w, &MainWindow::runStateChanged);
         w.findChild<QPushButton*>("run")->click();
         QTRY_COMPARE(w.plot()->sampleCount(), 24);
-        QCOMPARE(gainSeen->load(), 3.75);  // the live controls reached the worker at start
-        QCOMPARE(w.history().front().values[1].second, 3.75);  // before its first step
+        // Untouched, the live controls leave the run as the session has it: nothing was applied.
+        QCOMPARE(gainSeen->load(), 0.0);
+        QCOMPARE(w.history().front().values[1].second, 0.0);
         w.findChild<QPushButton*>("pause")->click();
         *gate = true;
         QTRY_COMPARE(w.runState(), RunController::State::Paused);
@@ -330,6 +331,7 @@ private slots:
         w.findChild<QPushButton*>("step")->click();
         QTRY_COMPARE(w.plot()->sampleCount(), paused + 1);
         QCOMPARE(gainSeen->load(), 5.0);
+        QCOMPARE(othersChanged->load(), 0);  // only the control changed reached the run
         w.findChild<QPushButton*>("resume")->click();
         QTRY_COMPARE_WITH_TIMEOUT(w.runState(), RunController::State::Finished, 20000);
         QTRY_COMPARE(w.plot()->sampleCount(), 400);
@@ -373,7 +375,8 @@ private slots:
             gate.get(), [gate](void*) { *gate = true; });
         // Heel 15 + 10 sin(t) deg, 0.05 s a step; step 100 waits for the gate.
         auto heelAt = [](long step) { return 15.0 + 10.0 * std::sin(0.05 * step); };
-        w.setSimulationFactory([gate, heelAt](const Session&, const std::filesystem::path&, HullForceSource) {
+        w.setSimulationFactory([gate, heelAt](const Session&, const std::filesystem::path&, HullForceSource,
+                                              const std::optional<std::filesystem::path>&) {
             SimulationRun run;
             auto k = std::make_shared<long>(0);
             run.step = [k, gate, heelAt](RunSample& sample) {
@@ -623,8 +626,8 @@ private slots:
     }
 
     // A CFD run that blows up (the coarse Wigley at Courant number 8): the error dialog says
-    // where, the run ends failed, the view keeps the flow of the last good step and the window
-    // can run again.
+    // where, the run ends failed, the view keeps the last flow it was sent, of a good step (the
+    // first step's, then at most one each kFlowSceneInterval), and the window can run again.
     void cfdBlowUpIsShownAndTheLastGoodFlowKept() {
         LoadedSession loaded =
             loadSession(std::string(SAILTANK_SOURCE_DIR) + "/resources/sessions/wigley-fn0316-coarse.json");
@@ -640,11 +643,13 @@ private slots:
         QTRY_COMPARE_WITH_TIMEOUT(w.runState(), RunController::State::Failed, 20000);
         QTRY_COMPARE(errors.count(), 1);
         const QString message = errors.first().first().toString();
-        std::printf("blow-up after %zu good steps: %s\n", w.history().size(), qPrintable(message));
+        std::printf("blow-up after %zu good steps: %s; the view shows the flow of step %ld\n", w.history().size(),
+                    qPrintable(message), w.shownFlowStep().value_or(-1));
         QVERIFY(message.contains("blew up"));
         QVERIFY(message.contains("cell"));
         QVERIFY(!w.history().empty());
-        QVERIFY(w.shownFlowStep() == w.history().back().step);  // the last good flow (step 1) in view
+        QVERIFY(w.shownFlowStep().has_value());
+        QVERIFY(*w.shownFlowStep() >= 1 && *w.shownFlowStep() <= w.history().back().step);
         QVERIFY(w.findChild<QPushButton*>("run")->isEnabled());
         QVERIFY(w.findChild<QComboBox*>("hullForces")->isEnabled());
         if (auto* box = w.findChild<QMessageBox*>("errorDialog")) box->button(QMessageBox::Ok)->click();
@@ -771,11 +776,8 @@ private slots:
             QVERIFY(w.openSession(file));
             w.setHullForceSource(HullForceSource::Cfd);
             w.findChild<QPushButton*>("run")->click();
-            QTRY_VERIFY_WITH_TIMEOUT(w.history().size() >= 3, 20000);
-            answerNextMessageBox(QMessageBox::Save);
-            QVERIFY(w.close());
-            QCOMPARE(w.runState(), RunController::State::Stopped);
-            QTest::qWait(100);
+            closeSavingDuringTheRun(w, 3);
+            if (QTest::currentTestFailed()) return;
             reached = w.history().back().step;
             for (const auto& [n, v] : w.history().back().values)
                 if (n == "1000 Ct [-]") windowCt = v / 1000.0;
