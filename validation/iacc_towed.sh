@@ -12,13 +12,15 @@ cp build/bin/sailtank-cli out/validation/sailtank-cli-iacc
 GRID=${1:-30x12x16}
 MAX_STEPS=${SAILTANK_MAX_STEPS:-3000}
 DURATION_LU=${SAILTANK_DURATION_LU:-0}  # > 0: stop at t U / L even if Ct is not steady yet
+WINDOW=${SAILTANK_WINDOW_STEPS:-400}     # steps over which Ct must stay within 0.5 %
 run_case() {
   local case=$1
   local dir=out/validation/iacc/$GRID/$case
   mkdir -p "$dir"
-  python3 - "$case" "$GRID" "$MAX_STEPS" "$PWD" "$DURATION_LU" > "$dir/session.json" <<'PY'
+  python3 - "$case" "$GRID" "$MAX_STEPS" "$PWD" "$DURATION_LU" "$WINDOW" > "$dir/session.json" <<'PY'
 import json, math, sys
 case, grid, steps, root, duration = sys.argv[1], sys.argv[2], int(sys.argv[3]), sys.argv[4], float(sys.argv[5])
+window = int(sys.argv[6])
 s = json.load(open(f"{root}/resources/sessions/{case}.json"))
 s.pop("view", None)
 s["hull"]["file"] = f"{root}/hulls/iacc.hull"
@@ -32,7 +34,7 @@ p["speed_ramp_time_s"] = L / U  # one L/U
 ni, nj, nk = (int(v) for v in grid.split("x"))
 s["numerics"]["grid"] = {"ni": ni, "nj": nj, "nk": nk}
 s["numerics"]["max_steps"] = steps
-s["numerics"]["steady_state"] = {"force_tolerance": 0.005, "window_steps": 400}
+s["numerics"]["steady_state"] = {"force_tolerance": 0.005, "window_steps": window}
 if duration > 0:
     p["duration_s"] = duration * L / U
 print(json.dumps(s, indent=2))

@@ -44,13 +44,14 @@ TEST(CfdStart, HullStartedAtSpeedMeetsTheTowedFlow) {
                 f.ct, f.force_n.z(), f.moment_nm.y(), started.flow().step);
     std::printf("resistance of the started flow's load %.4f N (towed %.4f N); body acceleration in it %.3e m/s^2\n",
                 h.frictionalResistance_n + h.residuaryResistance_n, -last.forces.force_n.x(), h.bodyAcceleration.head<3>().norm());
-    // The same hull, grid, speed and start, the flow steps chosen apart (365 against 353: the
-    // body's sub-steps also bounded by the hull's motion) half an L / U after the ramp, while the
-    // start's waves still slosh (Ct of the towed run changes by tens of % over 0.5 L / U): the
-    // resistance within 20 % (measured 15 %), the vertical force within 3 % (2.2 %). The rigid
-    // body's smooth rate ramp instead of the tank's start gave 43 % and 5.6 %.
-    EXPECT_NEAR(f.ct, last.forces.ct, 0.20 * last.forces.ct);
-    EXPECT_NEAR(f.force_n.z(), last.forces.force_n.z(), 0.03 * std::abs(last.forces.force_n.z()));
+    // The same hull, grid, speed and start, the flow steps chosen apart (746 against 585: the
+    // body's sub-steps also bounded by the hull's motion) 1.5 L / U after the ramp, when the
+    // start's waves have mostly passed: the resistance within 10 % (measured 6 %), the vertical
+    // force within 1 % (0.3 %). Half an L / U after the ramp, with the waves still sloshing, they
+    // were 15-20 % and 2 % apart; the rigid body's smooth rate ramp instead of the tank's start
+    // gave 43 % and 5.6 % there.
+    EXPECT_NEAR(f.ct, last.forces.ct, 0.10 * last.forces.ct);
+    EXPECT_NEAR(f.force_n.z(), last.forces.force_n.z(), 0.01 * std::abs(last.forces.force_n.z()));
     // At speed at t = 0: the wall no longer accelerates.
     EXPECT_LT(h.bodyAcceleration.head<3>().norm(), 1e-6);
 }
