@@ -41,6 +41,26 @@ Errors measure(const Waterlines& w, const PlacedHull& placed, const FreeSurfaceH
     return e;
 }
 
+// A canoe body 1.3 m long whose keel profile rises out of the water before the hull ends (both
+// ends overhang): sections from the port sheer round the keel to the starboard sheer, superellipses
+// |y / b|^p + |(zs - z) / (zs - zk)|^p = 1 (p = 2 a half ellipse, p = 4 flat across the bottom).
+HullSurface overhangingCanoe(double p) {
+    std::vector<SectionPoints> sections;
+    for (int i = 0; i <= 60; ++i) {
+        const double x = -0.65 + 1.3 * i / 60.0, q = x / 0.65;
+        const double zs = 0.12 + 0.02 * q * q, zk = -0.07 + 0.12 * q * q;
+        const double b = 0.12 * std::sqrt(1.0 - std::pow(x / 0.68, 2));
+        SectionPoints s;
+        for (int k = 0; k <= 48; ++k) {
+            const double u = kPi * k / 48.0, c = std::cos(u), sn = std::sin(u);
+            s.points.emplace_back(x, b * std::copysign(std::pow(std::abs(c), 2.0 / p), c),
+                                  zs - (zs - zk) * std::pow(sn, 2.0 / p));
+        }
+        sections.push_back(std::move(s));
+    }
+    return HullSurface::fromSections(sections, p == 2.0 ? "canoe body" : "spoon bow");
+}
+
 }  // namespace
 
 TEST(WaterlineSearch, WigleyHeeledInWavesLiesOnBothSurfaces) {
@@ -117,19 +137,7 @@ TEST(WaterlineSearch, TabulatedWigleyInWaves) {
 // A canoe body with overhangs: the keel profile rises out of the water before the hull ends, so
 // FP and AP lie inside [xsMin, xsMax] where the section's wet arc shrinks to a point.
 TEST(WaterlineSearch, OverhangingEndsConvergeToTheTipOfTheWetArc) {
-    std::vector<SectionPoints> sections;
-    for (int i = 0; i <= 60; ++i) {
-        const double x = -0.65 + 1.3 * i / 60.0, q = x / 0.65;
-        const double zs = 0.12 + 0.02 * q * q, zk = -0.07 + 0.12 * q * q;
-        const double b = 0.12 * std::sqrt(1.0 - std::pow(x / 0.68, 2));
-        SectionPoints s;
-        for (int k = 0; k <= 48; ++k) {
-            const double u = kPi * k / 48.0;  // port sheer, keel, starboard sheer: a half ellipse
-            s.points.emplace_back(x, b * std::cos(u), zs - (zs - zk) * std::sin(u));
-        }
-        sections.push_back(std::move(s));
-    }
-    const HullSurface hull = HullSurface::fromSections(sections, "canoe body");
+    const HullSurface hull = overhangingCanoe(2.0);
     constexpr double tipGap = 3e-4;  // of the hull's length
     const double length = hull.xsMax() - hull.xsMin();
     std::printf("%6s %12s %12s %12s %12s %12s %8s\n", "heel", "FP Xs", "AP Xs", "|z-h| [m]", "wet past FP", "past AP",
@@ -168,20 +176,7 @@ TEST(WaterlineSearch, OverhangingEndsConvergeToTheTipOfTheWetArc) {
 // the wet arc's middle next to the tip by far more than it moves the surface. FP is on the hull's
 // bottom line instead: on the centre plane whatever the slope, and continuous in heel.
 TEST(WaterlineSearch, FlatBottomedBowKeepsItsEndPointOffTheSurfaceCrossSlope) {
-    std::vector<SectionPoints> sections;
-    for (int i = 0; i <= 60; ++i) {
-        const double x = -0.65 + 1.3 * i / 60.0, q = x / 0.65;
-        const double zs = 0.12 + 0.02 * q * q, zk = -0.07 + 0.12 * q * q;
-        const double b = 0.12 * std::sqrt(1.0 - std::pow(x / 0.68, 2));
-        SectionPoints s;
-        for (int k = 0; k <= 48; ++k) {
-            const double u = kPi * k / 48.0, c = std::cos(u), sn = std::sin(u);
-            // superellipse of exponent 4: flat across the bottom and the sides
-            s.points.emplace_back(x, b * std::copysign(std::sqrt(std::abs(c)), c), zs - (zs - zk) * std::sqrt(sn));
-        }
-        sections.push_back(std::move(s));
-    }
-    const HullSurface hull = HullSurface::fromSections(sections, "spoon bow");
+    const HullSurface hull = overhangingCanoe(4.0);
     const PlacedHull upright{&hull, Attitude::fromHeelTrimSinkage(0.0, 0.0, 0.0)};
     std::printf("%12s %14s %22s\n", "cross slope", "FP y [m]", "wet arc middle y [m]");
     double worstFp = 0.0, worstArc = 0.0;
