@@ -376,13 +376,17 @@ StepReport FlowSolver::advance(FlowState& s, double dt, const GridMotion* next) 
         // The implicit faces' explicit part first-order upwind too, the operator the implicit
         // part inverts: backward Euler upwind there, stable at any Courant number (the third-
         // order face values against a first-order implicit part are not, beyond a few).
-        forEachFace(mn, [&](int dir, int i, int j, int k, bool) {
-            const int at[3] = {i, j, k};
-            if (dir != d || at[d] >= model_.scheme.implicitConvectionFaces) return;
-            const std::size_t f = gn.faceIndex(d, i, j, k);
-            const auto fc = mn.faceCells(d, i, j, k);
-            faceU[d][f] = w[d][f] >= 0.0 ? u[fc.left] : u[fc.right];
-        });
+        const int e1 = (d + 1) % 3, e2 = (d + 2) % 3;
+        const int faces = std::min(model_.scheme.implicitConvectionFaces, mn.n(d) + 1);
+        for (int b = 0; b < mn.n(e2); ++b)
+            for (int a = 0; a < mn.n(e1); ++a)
+                for (int q = 0; q < faces; ++q) {
+                    std::array<int, 3> at{};
+                    at[d] = q, at[e1] = a, at[e2] = b;
+                    const std::size_t f = gn.faceIndex(d, at[0], at[1], at[2]);
+                    const auto fc = mn.faceCells(d, at[0], at[1], at[2]);
+                    faceU[d][f] = w[d][f] >= 0.0 ? u[fc.left] : u[fc.right];
+                }
     }
     viscousFluxes(mn, u, nu, turbulent ? &nuT : nullptr, faceQ);
     for (int d = 0; d < 3; ++d) {
