@@ -261,6 +261,7 @@ int runTank(const ParsedArguments& args, Streams& io, const InterruptFlag& inter
     info["time_L_over_U"] = state.time;
     info["stop_reason"] = result.stopReason;
     info["time_step_limit"] = last.timeStepLimit;
+    info["implicit_wall_normal_convection_faces"] = tank.implicitWallNormalConvectionFaces();
     info["wetted_area_rest_m2"] = forces.restWettedArea * scales.length_m * scales.length_m;
     info["cf_ittc1957"] = friction.cfSimulation();
     info["cf_over_ittc1957"] = forces.cf / friction.cfSimulation();

@@ -143,6 +143,15 @@ std::string attitudeText(const Attitude& a) {
 
 }  // namespace
 
+std::vector<double> wallNormalNodeDistances(const OOGridOptions& options, double lineLength) {
+    if (!(lineLength > options.firstCellHeight))
+        throw std::invalid_argument("wallNormalNodeDistances: lineLength must exceed firstCellHeight");
+    std::vector<double> s;
+    oneSidedStretchNodes(options.nk, oneSidedStretchingFor(options.nk, options.firstCellHeight / lineLength), s);
+    for (double& d : s) d *= lineLength;
+    return s;
+}
+
 OOGridGenerator::OOGridGenerator(const HullSurface& hull, OOGridOptions options)
     : hull_(&hull), options_(options) {
     const auto& o = options_;

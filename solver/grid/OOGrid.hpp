@@ -102,6 +102,12 @@ void splitCellCount(int cells, OOGridOptions& options);
 // u_tau = U sqrt(Cf / 2), y = y+ nu / u_tau, so y / L = y+ / (Re sqrt(Cf / 2)).
 double firstCellHeightForYPlus(double yPlus, double reynolds);
 
+// Distances from the hull / L of the nodes k = 0 ... nk along a wall-normal grid line of length
+// lineLength / L, in the one-sided tanh stretching of generation step 4 (first cell
+// options.firstCellHeight): the nominal wall distance of each k-face, which the grid's nodes
+// follow near the hull where the line leaves it along the normal.
+std::vector<double> wallNormalNodeDistances(const OOGridOptions& options, double lineLength);
+
 // A block of faces of one direction d, face indices [begin, end) per axis as in
 // StructuredGrid::faceIndex(d, i, j, k).
 struct FaceBlock {

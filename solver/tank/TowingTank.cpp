@@ -249,6 +249,13 @@ std::pair<Eigen::Vector2d, double> outerRim(const StructuredGrid& g) {
 
 }  // namespace
 
+int TowingTank::implicitWallNormalConvectionFaces() const {
+    if (!model_.implicitWallNormalViscosity) return 0;
+    const double inner = model_.implicitConvectionYPlus * firstCellHeightForYPlus(1.0, model_.scales.reynoldsNumber());
+    const std::vector<double> y = wallNormalNodeDistances(model_.grid, model_.grid.outerRadius);
+    return int(std::find_if(y.begin(), y.end(), [inner](double d) { return d >= inner; }) - y.begin());
+}
+
 TowingTank::TowingTank(TankModel model) : model_(std::move(model)) {
     require(model_.scales.length_m > 0.0, "scales.length_m must be > 0 (the hull's length L)");
     require(model_.scales.speed_mps > 0.0, "scales.speed_mps must be > 0 (the reference speed U)");
@@ -259,6 +266,7 @@ TowingTank::TowingTank(TankModel model) : model_(std::move(model)) {
             "freeSurface.dampingStart must be in (0, 1) (fraction of the outer radius)");
     require(model_.freeSurface.dampingStrength >= 0.0, "freeSurface.dampingStrength must be >= 0");
     require(model_.freeSurface.wallLayer >= 0.0, "freeSurface.wallLayer must be >= 0 (in L)");
+    require(model_.implicitConvectionYPlus >= 0.0, "implicitConvectionYPlus must be >= 0 (wall units)");
     model_.grid.referenceLength_m = model_.scales.length_m;
     model_.grid.nondimensional = true;
     generator_ = std::make_unique<OOGridGenerator>(model_.hull, model_.grid);
@@ -271,7 +279,7 @@ TowingTank::TowingTank(TankModel model) : model_(std::move(model)) {
     flow.scheme = model_.scheme;
     if (model_.implicitWallNormalViscosity) {
         flow.scheme.implicitViscousDirection = 2;
-        flow.scheme.implicitConvectionFaces = model_.implicitWallNormalConvectionFaces;
+        flow.scheme.implicitConvectionFaces = implicitWallNormalConvectionFaces();
     }
     auto pole = std::make_shared<SlipWall>();  // the pole faces have zero area: no flux, no force
     flow.patches.push_back({GridSide::iMin, pole});

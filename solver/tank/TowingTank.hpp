@@ -68,11 +68,16 @@ struct TankModel {
     // The wall-normal (k) part of the viscous term implicit (SchemeOptions::implicitViscousDirection):
     // the first cell at y+ ~ 1 would otherwise limit the step, not the flow.
     bool implicitWallNormalViscosity = true;
-    // With it, the wall-normal convection relative to the grid through the faces of the first
-    // two cells implicit as well (SchemeOptions::implicitConvectionFaces): the pole cells at an
+    // With it, the wall-normal convection relative to the grid implicit and first-order upwind
+    // through the k-faces inside the inner layer of the boundary layer, nominal wall distance
+    // y+ < implicitConvectionYPlus (ITTC-1957 friction velocity, wallNormalNodeDistances on a
+    // line of the outer radius; SchemeOptions::implicitConvectionFaces): the pole cells at an
     // overhanging bow or stern, where the grid slides along the curved hull, would otherwise hold
-    // the step near 1e-5 L/U.
-    int implicitWallNormalConvectionFaces = 3;
+    // the step near 1e-5 L/U. A criterion in wall units rather than a count of faces: there the
+    // eddy viscosity (kappa u_tau y, 40 nu at y+ 100) dwarfs first-order upwinding's numerical
+    // diffusion |w| dn / 2 (below nu for the wall-normal w ~ 1e-3 U of a steady boundary layer),
+    // while on a coarse grid whose first cells reach into the outer flow no face qualifies.
+    double implicitConvectionYPlus = 100.0;
     // The eddy viscosity on the hull's grid lines (k from the hull), recomputed before every
     // flow step: laminar, Baldwin-Lomax, Smagorinsky or the paper's Eq. 11 hybrid (whose blend
     // follows the hull's sectional-area curve).
@@ -143,6 +148,9 @@ public:
 
     const TankModel& model() const { return model_; }
     double froudeNumber() const { return model_.scales.froudeNumber(); }
+    // The k-faces from the hull whose wall-normal convection is implicit: those at nominal
+    // y+ < model().implicitConvectionYPlus (0 without implicitWallNormalViscosity).
+    int implicitWallNormalConvectionFaces() const;
 
     // The tank at t = 0: flat surface, water at rest.
     TankState initialState() const;

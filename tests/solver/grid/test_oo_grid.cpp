@@ -624,6 +624,42 @@ TEST(OOGrid, FirstCellHeightAndWallNormal) {
     }
 }
 
+TEST(OOGrid, NominalWallDistancesAreTheNodesDistancesFromTheHull) {
+    // wallNormalNodeDistances on a line of the outer radius, which the towing tank turns into
+    // y+ for its implicit wall-normal convection, against the generated grid: on the mid-body,
+    // where the lines leave along the normal, every node within 0.02 L of the hull. The lines'
+    // lengths differ from R by up to the hull's half-beam and the outer sphere's offset, which
+    // changes their stretching by a few per cent (the y+ criterion needs no more); each line's
+    // own length leaves the departure's curvature.
+    const HullSurface hull = wigley();
+    const double L = kWigleyLength;
+    OOGridOptions opt = options(L, 40, 17, 20);
+    opt.firstCellHeight = 2e-5;
+    opt.nondimensional = true;
+    const std::vector<double> nominal = wallNormalNodeDistances(opt, opt.outerRadius);
+    ASSERT_EQ(nominal.size(), std::size_t(opt.nk + 1));
+    EXPECT_DOUBLE_EQ(nominal[1], opt.firstCellHeight);
+    EXPECT_DOUBLE_EQ(nominal[opt.nk], opt.outerRadius);
+    const StructuredGrid& g = OOGridGenerator(hull, opt).generate(attitude(0, 0, 0, 0, L), flatSurface()).grid;
+    double worst = 0.0, worstOwn = 0.0;
+    int compared = 0;
+    for (int j = opt.waterlineBlendCells; j <= g.nj() - opt.waterlineBlendCells; ++j)
+        for (int i = g.ni() / 4; i <= 3 * g.ni() / 4; ++i) {
+            const std::vector<double> own = wallNormalNodeDistances(opt, (g.node(i, j, g.nk()) - g.node(i, j, 0)).norm());
+            for (int k = 1; k <= g.nk() && nominal[k] < 0.02; ++k, ++compared) {
+                const double d = (g.node(i, j, k) - g.node(i, j, 0)).norm();
+                worst = std::max(worst, std::abs(d / nominal[k] - 1.0));
+                worstOwn = std::max(worstOwn, std::abs(d / own[k] - 1.0));
+            }
+        }
+    std::printf("nominal wall distances 0 .. 0.02 L (%d nodes): worst relative difference %.3e (%.3e on "
+                "each line's own length)\n", compared, worst, worstOwn);
+    EXPECT_GT(compared, 5 * (g.ni() / 2) * (g.nj() - 2 * opt.waterlineBlendCells));
+    EXPECT_LT(worst, 0.1);
+    EXPECT_LT(worstOwn, 0.04);
+    EXPECT_THROW(wallNormalNodeDistances(opt, 1e-6), std::invalid_argument);
+}
+
 TEST(OOGrid, AttitudesWithoutProperWettedSurfaceThrow) {
     const HullSurface hull = wigley();
     const double L = kWigleyLength;
