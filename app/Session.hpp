@@ -238,8 +238,10 @@ struct TimeStepSpec {
 };
 
 struct SteadyStateCriterion {
-    double force_tolerance = 1.0e-3;  // relative change of the resistance over the window
+    // Relative change of the resistance, averaged over a window, from one window to the next.
+    double force_tolerance = 1.0e-3;
     int window_steps = 200;
+    std::optional<double> window_s;  // a window of this time [s] instead of window_steps
     bool operator==(const SteadyStateCriterion&) const = default;
 };
 

@@ -742,8 +742,10 @@ NumericsSpec readNumerics(ObjectReader& o) {
     if (auto s = o.optionalObject("steady_state")) {
         n.steady_state.force_tolerance =
             s->number("force_tolerance", n.steady_state.force_tolerance, positive("-", 1.0));
-        n.steady_state.window_steps =
-            s->integer("window_steps", n.steady_state.window_steps, 1, 1000000);
+        if (s->oneOf({"window_steps", "window_s"}, false) == "window_s")
+            n.steady_state.window_s = s->number("window_s", positive("s"));
+        else
+            n.steady_state.window_steps = s->integer("window_steps", n.steady_state.window_steps, 1, 1000000);
         s->finish();
     }
     n.max_steps = o.integer("max_steps", n.max_steps, 1, 1000000000);
@@ -762,8 +764,11 @@ Json writeNumerics(const NumericsSpec& n) {
     j[n.time_step.kind == TimeStepSpec::Kind::Cfl ? "cfl" : "time_step_s"] = n.time_step.value;
     j["reynolds_number"] = n.reynolds_number;
     j["turbulence_model"] = nameOf(n.turbulence_model, turbulenceNames());
-    j["steady_state"] = {{"force_tolerance", n.steady_state.force_tolerance},
-                         {"window_steps", n.steady_state.window_steps}};
+    j["steady_state"] = {{"force_tolerance", n.steady_state.force_tolerance}};
+    if (n.steady_state.window_s)
+        j["steady_state"]["window_s"] = *n.steady_state.window_s;
+    else
+        j["steady_state"]["window_steps"] = n.steady_state.window_steps;
     j["max_steps"] = n.max_steps;
     return j;
 }

@@ -12,7 +12,7 @@ cp build/bin/sailtank-cli out/validation/sailtank-cli-iacc
 GRID=${1:-30x12x16}
 MAX_STEPS=${SAILTANK_MAX_STEPS:-3000}
 DURATION_LU=${SAILTANK_DURATION_LU:-0}  # > 0: stop at t U / L even if Ct is not steady yet
-WINDOW=${SAILTANK_WINDOW_STEPS:-400}     # steps over which Ct must stay within 0.5 %
+WINDOW=${SAILTANK_WINDOW_STEPS:-0}       # > 0: the steady window in steps instead of one L/U
 run_case() {
   local case=$1
   local dir=out/validation/iacc/$GRID/$case
@@ -34,7 +34,9 @@ p["speed_ramp_time_s"] = L / U  # one L/U
 ni, nj, nk = (int(v) for v in grid.split("x"))
 s["numerics"]["grid"] = {"ni": ni, "nj": nj, "nk": nk}
 s["numerics"]["max_steps"] = steps
-s["numerics"]["steady_state"] = {"force_tolerance": 0.005, "window_steps": window}
+# Steady: Ct averaged over one L/U (or `window` steps) within 0.5 % of the L/U before.
+s["numerics"]["steady_state"] = {"force_tolerance": 0.005}
+s["numerics"]["steady_state"].update({"window_steps": window} if window > 0 else {"window_s": L / U})
 if duration > 0:
     p["duration_s"] = duration * L / U
 print(json.dumps(s, indent=2))

@@ -33,7 +33,7 @@ s["procedure"]["froude_number"] = fn
 s["procedure"]["speed_ramp_time_s"] = L / (fn * math.sqrt(9.80665 * L))  # one L/U
 s["numerics"]["grid"] = {"ni": ni, "nj": nj, "nk": nk}
 s["numerics"]["max_steps"] = steps
-s["numerics"]["steady_state"] = {"force_tolerance": 0.005, "window_steps": 400}
+s["numerics"]["steady_state"] = {"force_tolerance": 0.005, "window_s": L / (fn * math.sqrt(9.80665 * L))}  # mean Ct within 0.5 % from one L/U to the next
 if duration > 0:
     s["procedure"]["duration_s"] = duration * L / (fn * math.sqrt(9.80665 * L))
 print(json.dumps(s, indent=2))

@@ -20,10 +20,46 @@ std::vector<WaveProfilePoint> waveProfile(const TankState& s, double referenceLe
     return out;
 }
 
+SteadyWindow updateSteadyWindow(std::vector<std::array<double, 2>>& window, double time, double ct,
+                                const TowingRunCriterion& c) {
+    window.push_back({time, ct});
+    // [start, split] and [split, time]: by steps, or by time with the entry at or before the
+    // start kept as the first interval's left end.
+    double start = 0.0, split = 0.0;
+    SteadyWindow w;
+    if (c.windowSteps > 0) {
+        const std::size_t n = std::size_t(2 * c.windowSteps + 1);
+        if (window.size() > n) window.erase(window.begin(), window.end() - long(n));
+        w.full = window.size() == n;
+        start = window.front()[0];
+        split = window[window.size() - 1 - std::min(window.size() - 1, std::size_t(c.windowSteps))][0];
+    } else {
+        start = time - 2.0 * c.window;
+        split = time - c.window;
+        std::size_t first = 0;
+        while (first + 1 < window.size() && window[first + 1][0] <= start) ++first;
+        window.erase(window.begin(), window.begin() + long(first));
+        w.full = window.front()[0] <= start;
+        start = std::max(start, window.front()[0]);
+        split = std::max(split, start);
+    }
+    // The integral of Ct over [a, b], Ct_n held on (t_n-1, t_n].
+    auto average = [&](double a, double b) {
+        double sum = 0.0;
+        for (std::size_t n = 1; n < window.size(); ++n) {
+            const double lo = std::max(a, window[n - 1][0]), hi = std::min(b, window[n][0]);
+            if (hi > lo) sum += window[n][1] * (hi - lo);
+        }
+        return b > a ? sum / (b - a) : window.back()[1];
+    };
+    w.meanPrevious = average(start, split);
+    w.meanLast = average(split, time);
+    return w;
+}
+
 TowingRunResult runTowingTank(TowingTank& tank, TankState& state, const TowingRunCriterion& c,
                               const TowingRunCallbacks& cb) {
     TowingRunResult result;
-    auto& window = state.resistanceWindow;  // (time, Ct)
     TankStepReport report;
     bool stepped = false;
     while (state.step < c.maxSteps && state.time < c.maxTime) {
@@ -36,23 +72,11 @@ TowingRunResult runTowingTank(TowingTank& tank, TankState& state, const TowingRu
         ++result.steps;
         if (cb.history) cb.history({state.step, state.time, report});
         if (cb.snapshot && cb.snapshotInterval > 0 && state.step % cb.snapshotInterval == 0) cb.snapshot(state);
-        window.push_back({state.time, report.forces.ct});
-        bool windowFull = false;
-        if (c.windowSteps > 0) {
-            while (long(window.size()) > c.windowSteps + 1) window.erase(window.begin());
-            windowFull = long(window.size()) == c.windowSteps + 1;
-        } else {
-            while (window.size() > 2 && window[1][0] <= state.time - c.window) window.erase(window.begin());
-            windowFull = window.front()[0] <= state.time - c.window;
-        }
-        if (state.time >= c.minimumTime && windowFull) {
-            double lo = window.front()[1], hi = lo;
-            for (const auto& e : window) lo = std::min(lo, e[1]), hi = std::max(hi, e[1]);
-            if (hi - lo < c.ctTolerance * std::abs(report.forces.ct)) {
-                result.steady = true;
-                result.stopReason = "Ct steady within the tolerance over the window";
-                break;
-            }
+        result.window = updateSteadyWindow(state.resistanceWindow, state.time, report.forces.ct, c);
+        if (state.time >= c.minimumTime && result.window.full && result.window.relativeChange() < c.ctTolerance) {
+            result.steady = true;
+            result.stopReason = "mean Ct steady within the tolerance from one window to the next";
+            break;
         }
     }
     if (!result.steady)

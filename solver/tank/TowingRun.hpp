@@ -1,6 +1,8 @@
 #pragma once
 // A towing run: TowingTank steps until a steady resistance or a step limit, with the history rows
 // and the wave profile along the hull handed to the caller (the CLI writes them to files).
+#include <array>
+#include <cmath>
 #include <functional>
 #include <string>
 #include <vector>
@@ -27,14 +29,28 @@ std::vector<WaveProfilePoint> waveProfile(const TankState& state, double referen
 struct TowingRunCriterion {
     long maxSteps = 1000;
     double maxTime = 1e300;  // stop at this time (L / U) too
-    // Steady when Ct changes by less than ctTolerance (relative) over `window` (in L / U), after
-    // at least minimumTime (the start-up transient).
+    // Steady when the time average of Ct over the last `window` (in L / U) differs from its
+    // average over the window before by less than ctTolerance (relative), after at least
+    // minimumTime (the start-up transient): averages, because the step-to-step noise of the
+    // pressure at a moving end point of the waterline and the slow oscillations of the wave
+    // pattern would keep the extremes apart long after the mean has settled.
     double ctTolerance = 0.005;
     double window = 1.0;
     long windowSteps = 0;  // > 0: the window is this many steps instead of `window`
     double minimumTime = 2.0;
     double timeStep = 0.0;  // <= 0: TowingTank's stable step
 };
+
+// The steady-state test on the (t U / L, Ct) history of the last two windows (each Ct held over
+// the step that ends at its t): time averages of the last window and of the one before.
+struct SteadyWindow {
+    bool full = false;  // two whole windows are in the history
+    double meanLast = 0.0, meanPrevious = 0.0;
+    double relativeChange() const { return std::abs(meanLast - meanPrevious) / std::abs(meanLast); }
+};
+// Appends (time, ct) to `window`, drops what lies before the last two windows, and averages.
+SteadyWindow updateSteadyWindow(std::vector<std::array<double, 2>>& window, double time, double ct,
+                                const TowingRunCriterion& criterion);
 
 struct TowingRunCallbacks {
     std::function<void(const TankHistoryRow&)> history;      // every step
@@ -47,7 +63,8 @@ struct TowingRunResult {
     long steps = 0;          // steps taken by this call
     bool steady = false;
     bool interrupted = false;  // stopRequested said so
-    double ct = 0.0, cf = 0.0, cp = 0.0;
+    double ct = 0.0, cf = 0.0, cp = 0.0;  // at the last step
+    SteadyWindow window;                  // Ct averaged over the last two windows
     std::string stopReason;
 };
 

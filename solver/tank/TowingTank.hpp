@@ -105,7 +105,7 @@ struct TankState {
     FlowState flow;  // grid, velocity, P, fluxes at `time`
     double time = 0.0;  // t U / L
     long step = 0;
-    // (t U / L, Ct) over the steady-state window of a towing run (TowingRun).
+    // (t U / L, Ct) over the last two steady-state windows of a towing run (updateSteadyWindow).
     std::vector<std::array<double, 2>> resistanceWindow;
 };
 

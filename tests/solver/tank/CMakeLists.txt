@@ -6,3 +6,4 @@ sailtank_add_test(test_towing_tank SOURCES test_towing_tank.cpp LIBS sailtank_so
 sailtank_add_test(test_cfd_hull_forces SOURCES test_cfd_hull_forces.cpp LIBS sailtank_solver LABELS tank)
 sailtank_add_test(test_cfd_added_mass SOURCES test_cfd_added_mass.cpp LIBS sailtank_solver LABELS tank)
 sailtank_add_test(test_cfd_start SOURCES test_cfd_start.cpp LIBS sailtank_solver LABELS tank)
+sailtank_add_test(test_steady_window SOURCES test_steady_window.cpp LIBS sailtank_solver LABELS tank)
