@@ -77,9 +77,10 @@ bool insideQuad(const FreeSurfaceSheet& s, int a, int b, double x, double y, dou
 // buckets there), and inside the waterplane interpolated across the beam between the waterlines.
 class SheetHeightField {
 public:
+    // overhangs: FP and AP lie on an overhang's bottom line (see waterlineAt).
     SheetHeightField(const FreeSurfaceSheet& starboard, const FreeSurfaceSheet& port, Eigen::Vector2d centre,
-                     double radius)
-        : sheets_{&starboard, &port}, centre_(centre), radius_(radius) {
+                     double radius, std::array<bool, 2> overhangs)
+        : sheets_{&starboard, &port}, centre_(centre), radius_(radius), overhangs_(overhangs) {
         flat_ = std::all_of(starboard.h.begin(), starboard.h.end(), [](double v) { return v == 0.0; }) &&
                 std::all_of(port.h.begin(), port.h.end(), [](double v) { return v == 0.0; });
         if (flat_) return;
@@ -186,12 +187,21 @@ private:
     }
 
     // The point of waterline w at xi (eta, h), linear along its segments; the poles beyond the ends.
-    // Where the waterline doubles back the segment across xi nearest to eta wins.
+    // Where the waterline doubles back the segment across xi nearest to eta wins. On the end
+    // segment of an overhang h keeps the pole's height over the half next to FP or AP and ramps
+    // to the station's over the other half: where the waterlines converge onto the bottom line
+    // their heights are the bottom's own, so a ramp reaching the pole runs parallel to the bottom
+    // line and leaves the end point's crossing undetermined (on the heeled IACC's counter, 0.23
+    // against 0.22: AP jumped 4e-4 L fore and aft on alternate steps and held dt at 5e-5 L / U).
+    // At a stem the waterlines meet on the end section, and the ramp stays linear.
     std::pair<double, double> waterlineAt(const Waterline& w, double xi, double eta) const {
         const int nb = int(w.xi.size()) - 1;
         auto at = [&](int b) {
             const double t = w.xi[b] == w.xi[b + 1] ? 0.0 : std::clamp((xi - w.xi[b]) / (w.xi[b + 1] - w.xi[b]), 0.0, 1.0);
-            return std::pair{(1 - t) * w.eta[b] + t * w.eta[b + 1], (1 - t) * w.h[b] + t * w.h[b + 1]};
+            const double th = b == 0 && overhangs_[0]        ? std::max(0.0, 2.0 * t - 1.0)
+                              : b == nb - 1 && overhangs_[1] ? std::min(1.0, 2.0 * t)
+                                                             : t;
+            return std::pair{(1 - t) * w.eta[b] + t * w.eta[b + 1], (1 - th) * w.h[b] + th * w.h[b + 1]};
         };
         if (xi >= w.xi.front()) return {w.eta.front(), w.h.front()};
         if (xi <= w.xi.back()) return {w.eta.back(), w.h.back()};
@@ -237,6 +247,7 @@ private:
     std::vector<int> fineOf_;  // per coarse bucket: its refinement in fine_, or -1
     std::vector<Buckets> fine_;
     std::array<Waterline, 2> waterlines_;  // starboard, port
+    std::array<bool, 2> overhangs_;        // FP, AP on an overhang's bottom line
     Eigen::Vector2d apPole_ = Eigen::Vector2d::Zero(), axis_ = Eigen::Vector2d::UnitX();
 };
 
@@ -406,9 +417,18 @@ TankState TowingTank::initialState(const Attitude& attitude, const RigidBodyMoti
 }
 
 FreeSurfaceHeight TowingTank::surfaceHeight(const TankState& state) const {
-    const auto [centre, radius] = outerRim(state.flow.grid);
-    auto field = std::make_shared<SheetHeightField>(state.starboard, state.port, centre, radius);
+    const StructuredGrid& g = state.flow.grid;
+    const auto [centre, radius] = outerRim(g);
     const double L = model_.scales.length_m;
+    // An end point on an overhang's bottom line lies inside the hull's length; at a stem or a
+    // transom it is on the end section (WaterlineSearch::endPoint).
+    const HullSurface& hull = model_.hull;
+    const auto insideLength = [&](const Vec3& pole, double xsEnd) {
+        return std::abs(state.attitude.toHull(L * pole).x() - xsEnd) > 1e-6 * (hull.xsMax() - hull.xsMin());
+    };
+    const std::array<bool, 2> overhangs{insideLength(g.node(0, 0, 0), hull.xsMax()),
+                                        insideLength(g.node(g.ni(), 0, 0), hull.xsMin())};
+    auto field = std::make_shared<SheetHeightField>(state.starboard, state.port, centre, radius, overhangs);
     return [field, L](double x, double y) { return L * (*field)(x / L, y / L); };
 }
 

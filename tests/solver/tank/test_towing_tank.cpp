@@ -9,6 +9,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "solver/geometry/HullFile.hpp"
 #include "solver/geometry/Hydrostatics.hpp"
 #include "solver/tank/TowingTank.hpp"
 #include "CoarseWigleyTank.hpp"
@@ -114,6 +115,59 @@ TEST(TowingTank, BadModelNamesTheField) {
     model = coarseWigleyTank(wigley(), 0.316, 1.0);
     model.freeSurface.dampingStart = 1.5;
     EXPECT_THROW(TowingTank{model}, std::invalid_argument);
+}
+
+// The surface the grid generator and the waterline search read inside the waterplane between the
+// last station and AP, on a sheet whose heights rise linearly with x: at an overhang (the IACC's
+// counter, AP on the bottom line) the pole's own height over the half of the segment next to AP,
+// at a stem (the Wigley's) the linear ramp between the waterline nodes. Returns the worst
+// difference from each expectation over points at fractions f of the way from AP to the station.
+struct EndSegmentHeights {
+    double flatHalf = 0.0, rampHalf = 0.0, linear = 0.0;
+};
+EndSegmentHeights endSegmentHeights(const TankModel& model) {
+    const TowingTank tank(model);
+    TankState state = tank.initialState();
+    const double L = model.scales.length_m, slope = 0.02;
+    for (FreeSurfaceSheet* sheet : {&state.starboard, &state.port})
+        for (std::size_t n = 0; n < sheet->h.size(); ++n) sheet->h[n] = slope * sheet->x[n];
+    const FreeSurfaceSheet& st = state.starboard;
+    const FreeSurfaceSheet& po = state.port;
+    const int nb = st.nb;
+    const Eigen::Vector2d ap(st.x[st.index(0, nb)], st.y[st.index(0, nb)]);
+    const Eigen::Vector2d last = 0.5 * (Eigen::Vector2d(st.x[st.index(0, nb - 1)], st.y[st.index(0, nb - 1)]) +
+                                        Eigen::Vector2d(po.x[po.index(0, nb - 1)], po.y[po.index(0, nb - 1)]));
+    const double hAp = st.h[st.index(0, nb)];
+    const double hLast = 0.5 * (st.h[st.index(0, nb - 1)] + po.h[po.index(0, nb - 1)]);
+    const FreeSurfaceHeight h = tank.surfaceHeight(state);
+    EndSegmentHeights worst;
+    for (double f : {0.1, 0.2, 0.3, 0.4, 0.6, 0.7, 0.8, 0.9}) {
+        const Eigen::Vector2d p = ap + f * (last - ap);
+        const double got = h(L * p.x(), L * p.y()) / L;
+        const double ramp = f <= 0.5 ? hAp : hAp + (2.0 * f - 1.0) * (hLast - hAp);
+        (f <= 0.5 ? worst.flatHalf : worst.rampHalf) =
+            std::max(f <= 0.5 ? worst.flatHalf : worst.rampHalf, std::abs(got - ramp) / std::abs(hLast - hAp));
+        worst.linear = std::max(worst.linear, std::abs(got - (hAp + f * (hLast - hAp))) / std::abs(hLast - hAp));
+    }
+    std::printf("AP h %.6e, last station %.6e: relative to the step, worst off flat-then-ramp %.2e / %.2e, "
+                "off linear %.2e\n", hAp, hLast, worst.flatHalf, worst.rampHalf, worst.linear);
+    return worst;
+}
+
+TEST(TowingTank, WaterplaneHeightIsFlatNextToAnOverhangsEndPoint) {
+    // Where the waterlines converge onto an overhang's bottom line their heights are the bottom's,
+    // so a ramp from the last station to AP ran parallel to it and left AP undetermined.
+    TankModel iacc = coarseWigleyTank(loadHullFile(std::string(SAILTANK_SOURCE_DIR) + "/hulls/iacc.hull"), 0.35, 1.0,
+                                      24, 10, 8);
+    iacc.scales.length_m = 17.8;
+    iacc.scales.speed_mps = 0.35 * std::sqrt(iacc.scales.constants.gravity * 17.8);
+    iacc.attitude = Attitude::fromHeelTrimSinkage(0.0, 0.0, 0.0318);
+    const EndSegmentHeights overhang = endSegmentHeights(iacc);
+    EXPECT_LT(overhang.flatHalf, 1e-9);
+    EXPECT_LT(overhang.rampHalf, 1e-9);
+    EXPECT_GT(overhang.linear, 0.1);
+    const EndSegmentHeights stem = endSegmentHeights(coarseWigleyTank(wigley(), 0.316, 1.0, 24, 10, 8));
+    EXPECT_LT(stem.linear, 1e-9);
 }
 
 }  // namespace
