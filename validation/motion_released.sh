@@ -12,6 +12,9 @@
 #            free) and iacc-forced-roll-25.json (towed up to Fn 0.35, then rolled at 30 deg per
 #            L/U to +25, -25 and back, heave free), on a GRID (default 30x12x16).
 #   validation/motion_released.sh wigley|iacc [NIxNJxNK]
+# For iacc, SAILTANK_RAMP_LU=R shortens the sessions' 20 s speed ramp to R L/U (the towed runs
+# of validation/iacc_towed.sh use 1): the roll history then starts 0.5 L/U after the ramp, and
+# the released run lasts SAILTANK_DURATION_LU (default 8) L/U. SAILTANK_SESSIONS picks one of them.
 # Output in out/validation/motion/<case>/; the numbers: validation/motion_released.py.
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -21,10 +24,24 @@ mkdir -p out/validation/motion
 CLI=build/bin/sailtank-cli
 export OMP_NUM_THREADS=${OMP_NUM_THREADS:-1}
 session_on_grid() {  # session grid [released] -> session file on that grid, hull path absolute
-  python3 - "$1" "$2" "$PWD" "${3:-}" <<'PY'
-import json, sys
-name, grid, root, released = sys.argv[1:]
+  python3 - "$1" "$2" "$PWD" "${3:-}" "${SAILTANK_RAMP_LU:-0}" "${SAILTANK_DURATION_LU:-8}" <<'PY'
+import json, math, sys
+name, grid, root, released, ramp_lu, duration_lu = sys.argv[1:]
+ramp_lu, duration_lu = float(ramp_lu), float(duration_lu)
 s = json.load(open(f"{root}/resources/sessions/{name}.json"))
+if ramp_lu > 0:
+    p = s["procedure"]
+    L = s["hull"]["reference_length_m"]
+    lu = L / (p["froude_number"] * math.sqrt(9.80665 * L))  # seconds per L/U
+    shift = (ramp_lu + 0.5) * lu - p["speed_ramp_time_s"]
+    p["speed_ramp_time_s"] = ramp_lu * lu
+    roll = p["dofs"].get("roll", {})
+    if roll.get("mode") == "forced":
+        h = roll["forced"]
+        h["time_s"] = [0.0] + [round(t + shift, 4) for t in h["time_s"][1:]]
+        p["duration_s"] = round(h["time_s"][-1] + 0.5 * lu, 4)
+    else:
+        p["duration_s"] = round(duration_lu * lu, 4)
 s.pop("view", None)
 if "file" in s["hull"]:
     s["hull"]["file"] = f"{root}/hulls/{s['hull']['file']}"
@@ -61,7 +78,7 @@ wigley)
   done
   python3 validation/motion_released.py wigley out/validation/motion/wigley ;;
 iacc)
-  for s in iacc-released-9kn iacc-forced-roll-25; do
+  for s in ${SAILTANK_SESSIONS:-iacc-released-9kn iacc-forced-roll-25}; do
     dir=out/validation/motion/iacc/$GRID/$s
     mkdir -p "$dir"
     session_on_grid $s "$GRID" > "$dir/session.json"
