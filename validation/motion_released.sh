@@ -15,13 +15,14 @@
 # For iacc, SAILTANK_RAMP_LU=R shortens the sessions' 20 s speed ramp to R L/U (the towed runs
 # of validation/iacc_towed.sh use 1): the roll history then starts 0.5 L/U after the ramp, and
 # the released run lasts SAILTANK_DURATION_LU (default 8) L/U. SAILTANK_SESSIONS picks one of them.
-# Output in out/validation/motion/<case>/; the numbers: validation/motion_released.py.
+# Output in out/validation/motion/<case>/; the numbers: validation/motion_released.py. SAILTANK_CLI:
+# another sailtank-cli binary (a copy, so that a rebuild does not change a long run).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 CASE=${1:?wigley or iacc}
 GRID=${2:-30x12x16}
 mkdir -p out/validation/motion
-CLI=build/bin/sailtank-cli
+CLI=${SAILTANK_CLI:-build/bin/sailtank-cli}
 export OMP_NUM_THREADS=${OMP_NUM_THREADS:-1}
 session_on_grid() {  # session grid [released] -> session file on that grid, hull path absolute
   python3 - "$1" "$2" "$PWD" "${3:-}" "${SAILTANK_RAMP_LU:-0}" "${SAILTANK_DURATION_LU:-8}" <<'PY'
