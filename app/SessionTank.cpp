@@ -73,11 +73,14 @@ TowingRunCriterion sessionTowingCriterion(const Session& s, const TankModel& m) 
     TowingRunCriterion c;
     c.maxSteps = s.numerics.max_steps;
     c.ctTolerance = s.numerics.steady_state.force_tolerance;
-    if (s.numerics.steady_state.window_s)
-        c.window = *s.numerics.steady_state.window_s / m.scales.timeScale_s();
-    else
-        c.windowSteps = s.numerics.steady_state.window_steps;
+    // All three windows after the start-up when they are given in time.
     c.minimumTime = m.startupTime + 1.0;
+    if (s.numerics.steady_state.window_s) {
+        c.window = *s.numerics.steady_state.window_s / m.scales.timeScale_s();
+        c.minimumTime = m.startupTime + 3.0 * c.window;
+    } else {
+        c.windowSteps = s.numerics.steady_state.window_steps;
+    }
     if (s.numerics.time_step.kind == TimeStepSpec::Kind::Fixed) c.timeStep = s.numerics.time_step.value / m.scales.timeScale_s();
     if (s.procedure.duration_s) c.maxTime = *s.procedure.duration_s / m.scales.timeScale_s();
     return c;

@@ -260,10 +260,9 @@ int runTank(const ParsedArguments& args, Streams& io, const InterruptFlag& inter
     info["reynolds_number"] = scales.reynoldsNumber();
     info["time_L_over_U"] = state.time;
     info["stop_reason"] = result.stopReason;
-    // The steady-state test: Ct averaged over the last window and the one before (in L / U or
-    // in steps, numerics.steady_state), and their relative difference.
-    info["ct_mean_last_window"] = result.window.meanLast;
-    info["ct_mean_previous_window"] = result.window.meanPrevious;
+    // The steady-state test: Ct averaged over each of the last three windows (in L / U or in
+    // steps, numerics.steady_state), oldest first, and the larger change between them.
+    info["ct_window_means"] = result.window.means;
     info["ct_window_change"] = result.window.full ? nlohmann::ordered_json(result.window.relativeChange())
                                                   : nlohmann::ordered_json(nullptr);
     info["time_step_limit"] = last.timeStepLimit;

@@ -23,27 +23,28 @@ std::vector<WaveProfilePoint> waveProfile(const TankState& s, double referenceLe
 SteadyWindow updateSteadyWindow(std::vector<std::array<double, 2>>& window, double time, double ct,
                                 const TowingRunCriterion& c) {
     window.push_back({time, ct});
-    // [start, split] and [split, time]: by steps, or by time with the entry at or before the
-    // start kept as the first interval's left end.
-    double start = 0.0, split = 0.0;
+    // The window boundaries edge[0] < edge[1] < edge[2] < edge[3] = time: by steps, or by time
+    // with the entry at or before the first kept as the first interval's left end.
+    std::array<double, 4> edge{};
     SteadyWindow w;
     if (c.windowSteps > 0) {
-        const std::size_t n = std::size_t(2 * c.windowSteps + 1);
+        const std::size_t n = std::size_t(3 * c.windowSteps + 1);
         if (window.size() > n) window.erase(window.begin(), window.end() - long(n));
         w.full = window.size() == n;
-        start = window.front()[0];
-        split = window[window.size() - 1 - std::min(window.size() - 1, std::size_t(c.windowSteps))][0];
+        for (int e = 0; e < 3; ++e) {
+            const std::size_t back = std::min(window.size() - 1, std::size_t((3 - e) * c.windowSteps));
+            edge[e] = window[window.size() - 1 - back][0];
+        }
     } else {
-        start = time - 2.0 * c.window;
-        split = time - c.window;
+        const double start = time - 3.0 * c.window;
         std::size_t first = 0;
         while (first + 1 < window.size() && window[first + 1][0] <= start) ++first;
         window.erase(window.begin(), window.begin() + long(first));
         w.full = window.front()[0] <= start;
-        start = std::max(start, window.front()[0]);
-        split = std::max(split, start);
+        for (int e = 0; e < 3; ++e) edge[e] = std::max(time - (3 - e) * c.window, window.front()[0]);
     }
-    // The integral of Ct over [a, b], Ct_n held on (t_n-1, t_n].
+    edge[3] = time;
+    // The average of Ct over [a, b], Ct_n held on (t_n-1, t_n].
     auto average = [&](double a, double b) {
         double sum = 0.0;
         for (std::size_t n = 1; n < window.size(); ++n) {
@@ -52,8 +53,7 @@ SteadyWindow updateSteadyWindow(std::vector<std::array<double, 2>>& window, doub
         }
         return b > a ? sum / (b - a) : window.back()[1];
     };
-    w.meanPrevious = average(start, split);
-    w.meanLast = average(split, time);
+    for (int e = 0; e < 3; ++e) w.means[e] = average(edge[e], edge[e + 1]);
     return w;
 }
 

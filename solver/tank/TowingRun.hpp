@@ -1,6 +1,7 @@
 #pragma once
 // A towing run: TowingTank steps until a steady resistance or a step limit, with the history rows
 // and the wave profile along the hull handed to the caller (the CLI writes them to files).
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <functional>
@@ -29,11 +30,13 @@ std::vector<WaveProfilePoint> waveProfile(const TankState& state, double referen
 struct TowingRunCriterion {
     long maxSteps = 1000;
     double maxTime = 1e300;  // stop at this time (L / U) too
-    // Steady when the time average of Ct over the last `window` (in L / U) differs from its
-    // average over the window before by less than ctTolerance (relative), after at least
+    // Steady when the time averages of Ct over the last three windows of `window` (in L / U)
+    // differ from one window to the next by less than ctTolerance (relative), after at least
     // minimumTime (the start-up transient): averages, because the step-to-step noise of the
     // pressure at a moving end point of the waterline and the slow oscillations of the wave
-    // pattern would keep the extremes apart long after the mean has settled.
+    // pattern keep the extremes apart long after the mean has settled; three windows, because two
+    // consecutive means of an oscillation lasting about three windows coincide where its extreme
+    // lies between them (the towed IACC's Ct would have passed with two, in the start-up).
     double ctTolerance = 0.005;
     double window = 1.0;
     long windowSteps = 0;  // > 0: the window is this many steps instead of `window`
@@ -41,14 +44,17 @@ struct TowingRunCriterion {
     double timeStep = 0.0;  // <= 0: TowingTank's stable step
 };
 
-// The steady-state test on the (t U / L, Ct) history of the last two windows (each Ct held over
-// the step that ends at its t): time averages of the last window and of the one before.
+// The steady-state test on the (t U / L, Ct) history of the last three windows (each Ct held over
+// the step that ends at its t): time averages, oldest first.
 struct SteadyWindow {
-    bool full = false;  // two whole windows are in the history
-    double meanLast = 0.0, meanPrevious = 0.0;
-    double relativeChange() const { return std::abs(meanLast - meanPrevious) / std::abs(meanLast); }
+    bool full = false;  // three whole windows are in the history
+    std::array<double, 3> means{};
+    // The larger change from one window to the next, relative to the last mean.
+    double relativeChange() const {
+        return std::max(std::abs(means[2] - means[1]), std::abs(means[1] - means[0])) / std::abs(means[2]);
+    }
 };
-// Appends (time, ct) to `window`, drops what lies before the last two windows, and averages.
+// Appends (time, ct) to `window`, drops what lies before the last three windows, and averages.
 SteadyWindow updateSteadyWindow(std::vector<std::array<double, 2>>& window, double time, double ct,
                                 const TowingRunCriterion& criterion);
 
@@ -64,7 +70,7 @@ struct TowingRunResult {
     bool steady = false;
     bool interrupted = false;  // stopRequested said so
     double ct = 0.0, cf = 0.0, cp = 0.0;  // at the last step
-    SteadyWindow window;                  // Ct averaged over the last two windows
+    SteadyWindow window;                  // Ct averaged over the last three windows
     std::string stopReason;
 };
 
