@@ -44,12 +44,28 @@ PY
   OMP_NUM_THREADS=${OMP_NUM_THREADS:-2} out/validation/sailtank-cli-iacc run "$dir/session.json" --hull-forces cfd \
     --out "$dir" > "$dir/run.log" 2>&1 || echo "$case FAILED: $(tail -1 "$dir/run.log")"
   python3 - "$dir" <<'PY'
-import json, sys
+import csv, json, sys
 d = sys.argv[1]
 s = json.load(open(f"{d}/summary.json"))
-print(f"{d}: Ct {s['ct']:.5f} Cf {s['cf']:.5f} Cp {s['cp']:.5f}; side force Fy {s['fy_n']:.0f} N, "
+print(f"{d}: last step: Ct {s['ct']:.5f} Cf {s['cf']:.5f} Cp {s['cp']:.5f}; side force Fy {s['fy_n']:.0f} N, "
       f"heeling Mx {s['mx_nm']:.0f} N m, yawing Mz {s['mz_nm']:.0f} N m, resistance {-s['fx_n']:.0f} N; "
       f"{s['steps']} steps, steady {s['converged']}")
+# The loads averaged over the last L/U (each row held over its step), as the steady test averages Ct.
+rows = list(csv.DictReader(open(f"{d}/history.csv")))
+end = float(rows[-1]["time"])
+keys = ["Ct", "Cf", "Cp", "Fx_N", "Fy_N", "Fz_N", "Mx_Nm", "My_Nm", "Mz_Nm"]
+sums, span = dict.fromkeys(keys, 0.0), 0.0
+for r in rows:
+    if float(r["time"]) > end - 1.0:
+        dt = float(r["dt"])
+        span += dt
+        for k in keys:
+            sums[k] += dt * float(r[k])
+mean = {k: v / span for k, v in sums.items()}
+json.dump({"t_from": end - 1.0, "t_to": end, **mean}, open(f"{d}/last_lu_means.json", "w"), indent=1)
+print(f"{d}: mean over t = {end - 1:.2f}-{end:.2f} L/U: Ct {mean['Ct']:.5f} Cf {mean['Cf']:.5f} Cp {mean['Cp']:.5f}; "
+      f"Fx {mean['Fx_N']:.0f} N, side force Fy {mean['Fy_N']:.0f} N, Fz {mean['Fz_N']:.0f} N, heeling Mx "
+      f"{mean['Mx_Nm']:.0f} N m, My {mean['My_Nm']:.0f} N m, yawing Mz {mean['Mz_Nm']:.0f} N m")
 PY
 }
 run_case iacc-upright-9kn &
