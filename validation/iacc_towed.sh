@@ -71,3 +71,4 @@ PY
 run_case iacc-upright-9kn &
 run_case iacc-heel21-leeway2 &
 wait
+python3 validation/iacc_towed.py "$GRID"
