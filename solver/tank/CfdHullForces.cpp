@@ -23,9 +23,12 @@ TankModel bodyDrivenModel(TankModel m, const MassProperties& mass, const RigidBo
 
 // The step at the scheme's Courant number for the water's velocity relative to a grid that moves
 // with the body, sum_f |(u - v_b(x_f)) . A_f| dt / (2 V) <= C: the flow's own limit sees only the
-// fluxes of the step before, nothing of a hull set moving through water at rest.
+// fluxes of the step before, nothing of a hull set moving through water at rest. The first
+// `implicitKFaces` k-faces off the hull are left out, as in the flow's own limit: their
+// convection is implicit (TowingTank::implicitWallNormalConvectionFaces). Counted, they held the
+// IACC's flow at dt 2.5e-5 L / U at speed, 500 flow steps per rigid-body step against 90.
 double motionTimeStep(const StructuredGrid& g, const std::vector<Vec3>& velocity, const RigidBodyMotion& body,
-                      double courant) {
+                      double courant, int implicitKFaces) {
     double worst = 0.0;
     for (int k = 0; k < g.nk(); ++k)
         for (int j = 0; j < g.nj(); ++j)
@@ -36,8 +39,9 @@ double motionTimeStep(const StructuredGrid& g, const std::vector<Vec3>& velocity
                 const int hi[3][3] = {{i + 1, j, k}, {i, j + 1, k}, {i, j, k + 1}};
                 for (int d = 0; d < 3; ++d)
                     for (const int* f : {lo[d], hi[d]})
-                        sum += std::abs((u - body.velocityAt(g.faceCentre(d, f[0], f[1], f[2])))
-                                            .dot(g.faceArea(d, f[0], f[1], f[2])));
+                        if (d != 2 || f[2] >= implicitKFaces)
+                            sum += std::abs((u - body.velocityAt(g.faceCentre(d, f[0], f[1], f[2])))
+                                                .dot(g.faceArea(d, f[0], f[1], f[2])));
                 worst = std::max(worst, sum / (2.0 * g.volume(i, j, k)));
             }
     return worst > 0.0 ? courant / worst : std::numeric_limits<double>::infinity();
@@ -125,7 +129,8 @@ AddedMass CfdHullForces::probeAddedMass(const RigidBodyState& body) {
     // own velocity change): the answer is linear in the acceleration, whatever the step.
     const double step = 0.1 * std::min(tank_.stableTimeStep(base),
                                        motionTimeStep(base.flow.grid, base.flow.velocity, moving,
-                                                      tank_.model().scheme.courantNumber));
+                                                      tank_.model().scheme.courantNumber,
+                                                      tank_.implicitWallNormalConvectionFaces()));
     const double dt = step * scales.timeScale_s();
     RigidBodyState next = body;
     next.time_s += dt;
@@ -208,7 +213,8 @@ int CfdHullForces::stepFlow(TankState& flow, const std::function<RigidBodyState(
         const RigidBodyMotion moving = flowHullMotion(previous, previous, 0.0, scales);
         const double stable = std::min(tank_.stableTimeStep(flow),
                                        motionTimeStep(flow.flow.grid, flow.flow.velocity, moving,
-                                                      tank_.model().scheme.courantNumber));
+                                                      tank_.model().scheme.courantNumber,
+                                                      tank_.implicitWallNormalConvectionFaces()));
         // The rest of the step in equal sub-steps, none longer than the stable step: a short
         // sub-step after a long one meets the divergence that the long one's cell-centred
         // velocity correction left in the face interpolation, divided by its own length (the
