@@ -55,6 +55,21 @@ def iacc(root):
     print(f"{root}: t = {t:.3f} s of {session['procedure']['duration_s']} s, heel {min(heel):.2f} to "
           f"{max(heel):.2f} deg, trim {min(trim):.3f} to {max(trim):.3f} deg, sinkage at the end "
           f"{float(h[0]['z_m']) - float(h[-1]['z_m']):.4f} m")
+    if session["procedure"]["dofs"].get("pitch", {}).get("mode") == "free":
+        # Released: sinkage (+ down) and trim (+ bow down) over the last L/U, and the net loads there.
+        L = session["hull"]["reference_length_m"]
+        U = session["procedure"]["froude_number"] * math.sqrt(9.80665 * L)
+        window = [r for r in h if float(r["time_s"]) >= t - L / U]
+        z0 = float(h[0]["z_m"])
+        sink = [z0 - float(r["z_m"]) for r in window]
+        trim = [float(r["trim_deg"]) for r in window]
+        fz = [sum(float(r[f"{p}_Fz_n"]) for p in ("hull_hydrostatic", "hull_hydrodynamic", "gravity")) for r in window]
+        my = [float(r["hull_hydrostatic_My_nm"]) + float(r["hull_hydrodynamic_My_nm"]) for r in window]
+        mean = lambda v: sum(v) / len(v)
+        print(f"  last L/U ({t * U / L - 1:.2f}-{t * U / L:.2f} L/U): sinkage {mean(sink):.4f} m "
+              f"(peak-to-peak {max(sink) - min(sink):.4f} m), trim {mean(trim):.3f} deg "
+              f"(peak-to-peak {max(trim) - min(trim):.3f} deg, + bow down); net vertical force {mean(fz):.0f} N, "
+              f"pitch moment {mean(my):.0f} N m (weight {-float(h[0]['gravity_Fz_n']):.0f} N)")
 
 
 if __name__ == "__main__":
