@@ -380,7 +380,21 @@ int runRun(const ParsedArguments& args, Streams& io) {
             interrupted = true;
             break;
         }
-        last = yacht.advance(state, dt);
+        const YachtState good = state;
+        try {
+            last = yacht.advance(state, dt);
+        } catch (const std::exception& e) {
+            // Keep the last good state (the CFD flow with it) as a restart: for a look, and for a
+            // resume with other numerics.
+            state = good;
+            history.flush();
+            Session restart = session;
+            restart.restart = run.restartSection(out / "restart.json", lastStep);
+            saveSession(restart, out / "restart.json");
+            throw ComputationError("run: the coupled boat stopped in step " + std::to_string(state.stepCount + 1) +
+                                   " (t = " + std::to_string(state.body.time_s) + " s): " + e.what() +
+                                   " (the last good state is in " + (out / "restart.json").string() + ")");
+        }
         history.write(last);
         if (snapshotEvery && state.stepCount % *snapshotEvery == 0) snapshot(last);
         const auto now = Clock::now();

@@ -245,3 +245,34 @@ TEST(CliTank, CfdHullForcesRunTheCoupledBoatAndResumeBitForBit) {
     ASSERT_EQ(resumed.size(), full.size());
     for (std::size_t n = 0; n < full.size(); ++n) EXPECT_EQ(resumed[n], full[n]) << "history line " << n;
 }
+
+TEST(CliTank, AFailingCoupledRunKeepsItsLastGoodState) {
+    // The small IACC rolled to 150 deg in 1.6 s: the grid or the flow fails some steps in. The
+    // run says where it stopped and leaves the last good state as a restart, which fails again
+    // in the same step when resumed.
+    const auto dir = outDir("coupled-failing");
+    const auto session = smallIaccSession(dir);
+    nlohmann::json s = nlohmann::json::parse(slurp(session));
+    s["procedure"]["dofs"]["roll"] = {{"mode", "forced"}, {"forced", {{"time_s", {0.0, 1.6}}, {"value_deg", {0.0, 150.0}}}}};
+    s["numerics"]["max_steps"] = 25;
+    const auto rolled = dir / "rolled.json";
+    std::ofstream(rolled) << s.dump(2);
+    const auto out = dir / "out";
+    CliResult r = runCli("run '" + rolled.string() + "' --hull-forces cfd --out '" + out.string() + "'");
+    std::printf("exit %d: %s", r.exitCode, r.err.c_str());
+    ASSERT_EQ(r.exitCode, 1) << r.err;
+    const std::size_t at = r.err.find("the coupled boat stopped in step ");
+    ASSERT_NE(at, std::string::npos) << r.err;
+    EXPECT_NE(r.err.find((out / "restart.json").string()), std::string::npos) << r.err;
+    ASSERT_TRUE(std::filesystem::exists(out / "restart.json"));
+    EXPECT_TRUE(std::filesystem::exists(out / "restart_tank.bin"));
+    const long failed = std::stol(r.err.substr(at + std::string("the coupled boat stopped in step ").size()));
+    EXPECT_GE(failed, 2);
+    // The history holds t = 0 and every good step.
+    EXPECT_EQ(lines(out / "history.csv").size(), std::size_t(2 + failed - 1 + 1));
+    const CliResult again = runCli("run '" + rolled.string() + "' --hull-forces cfd --out '" + (dir / "again").string() +
+                                   "' --resume '" + (out / "restart.json").string() + "'");
+    std::printf("resumed: exit %d: %s", again.exitCode, again.err.c_str());
+    EXPECT_EQ(again.exitCode, 1);
+    EXPECT_NE(again.err.find("stopped in step " + std::to_string(failed) + " "), std::string::npos) << again.err;
+}
