@@ -258,14 +258,15 @@ std::pair<Eigen::Vector2d, double> outerRim(const StructuredGrid& g) {
     return {Eigen::Vector2d(c.x(), c.y()), 0.5 * (fore - aft).norm()};
 }
 
-}  // namespace
-
-int TowingTank::implicitWallNormalConvectionFaces() const {
-    if (!model_.implicitWallNormalViscosity) return 0;
-    const double inner = model_.implicitConvectionYPlus * firstCellHeightForYPlus(1.0, model_.scales.reynoldsNumber());
-    const std::vector<double> y = wallNormalNodeDistances(model_.grid, model_.grid.outerRadius);
+// The k-faces at nominal y+ < implicitConvectionYPlus (TankModel::implicitConvectionYPlus).
+int innerLayerFaces(const TankModel& m) {
+    if (!m.implicitWallNormalViscosity) return 0;
+    const double inner = m.implicitConvectionYPlus * firstCellHeightForYPlus(1.0, m.scales.reynoldsNumber());
+    const std::vector<double> y = wallNormalNodeDistances(m.grid, m.grid.outerRadius);
     return int(std::find_if(y.begin(), y.end(), [inner](double d) { return d >= inner; }) - y.begin());
 }
+
+}  // namespace
 
 TowingTank::TowingTank(TankModel model) : model_(std::move(model)) {
     require(model_.scales.length_m > 0.0, "scales.length_m must be > 0 (the hull's length L)");
@@ -281,6 +282,7 @@ TowingTank::TowingTank(TankModel model) : model_(std::move(model)) {
     model_.grid.referenceLength_m = model_.scales.length_m;
     model_.grid.nondimensional = true;
     generator_ = std::make_unique<OOGridGenerator>(model_.hull, model_.grid);
+    implicitConvectionFaces_ = innerLayerFaces(model_);
 
     FlowModel flow;
     flow.ni = model_.grid.ni;
@@ -290,7 +292,7 @@ TowingTank::TowingTank(TankModel model) : model_(std::move(model)) {
     flow.scheme = model_.scheme;
     if (model_.implicitWallNormalViscosity) {
         flow.scheme.implicitViscousDirection = 2;
-        flow.scheme.implicitConvectionFaces = implicitWallNormalConvectionFaces();
+        flow.scheme.implicitConvectionFaces = implicitConvectionFaces_;
     }
     auto pole = std::make_shared<SlipWall>();  // the pole faces have zero area: no flux, no force
     flow.patches.push_back({GridSide::iMin, pole});

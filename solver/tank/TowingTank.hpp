@@ -150,7 +150,7 @@ public:
     double froudeNumber() const { return model_.scales.froudeNumber(); }
     // The k-faces from the hull whose wall-normal convection is implicit: those at nominal
     // y+ < model().implicitConvectionYPlus (0 without implicitWallNormalViscosity).
-    int implicitWallNormalConvectionFaces() const;
+    int implicitWallNormalConvectionFaces() const { return implicitConvectionFaces_; }
 
     // The tank at t = 0: flat surface, water at rest.
     TankState initialState() const;
@@ -193,6 +193,7 @@ private:
 
     TankModel model_;
     std::unique_ptr<OOGridGenerator> generator_;
+    int implicitConvectionFaces_ = 0;  // implicitWallNormalConvectionFaces(), from the model
     std::unique_ptr<FlowSolver> solver_;
     OOGrid next_;                // the grid regenerateGrid() built for t + dt
     double restWettedArea_ = 0.0;
