@@ -79,15 +79,15 @@ public:
     // Replace the pressure solver (benchmarks compare hypre and Eigen).
     void setPressureSolver(std::unique_ptr<PressureSolver> solver);
     const PressureSolver& pressureSolver() const { return *pressureSolver_; }
-
-private:
-    struct Cache;
-    StepReport advance(FlowState& state, double dt, const GridMotion* next);
     // Whether face `index` of direction d counts in the Courant number (not when its convection
     // is implicit: SchemeOptions::implicitConvectionFaces).
     bool explicitConvection(int d, int index) const {
         return !(d == model_.scheme.implicitViscousDirection && index < model_.scheme.implicitConvectionFaces);
     }
+
+private:
+    struct Cache;
+    StepReport advance(FlowState& state, double dt, const GridMotion* next);
 
     FlowModel model_;
     std::unique_ptr<PressureSolver> pressureSolver_;

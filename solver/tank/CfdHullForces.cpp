@@ -1,5 +1,7 @@
 #include "solver/tank/CfdHullForces.hpp"
 
+#include "solver/flow/FlowSolver.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <functional>
@@ -23,12 +25,12 @@ TankModel bodyDrivenModel(TankModel m, const MassProperties& mass, const RigidBo
 
 // The step at the scheme's Courant number for the water's velocity relative to a grid that moves
 // with the body, sum_f |(u - v_b(x_f)) . A_f| dt / (2 V) <= C: the flow's own limit sees only the
-// fluxes of the step before, nothing of a hull set moving through water at rest. The first
-// `implicitKFaces` k-faces off the hull are left out, as in the flow's own limit: their
-// convection is implicit (TowingTank::implicitWallNormalConvectionFaces). Counted, they held the
-// IACC's flow at dt 2.5e-5 L / U at speed, 500 flow steps per rigid-body step against 90.
+// fluxes of the step before, nothing of a hull set moving through water at rest. The faces whose
+// convection is implicit are left out, as in the flow's own limit (FlowSolver::
+// explicitConvection): counted, they held the IACC's flow at dt 2.5e-5 L / U at speed, 505 flow
+// steps per rigid-body step against 98.
 double motionTimeStep(const StructuredGrid& g, const std::vector<Vec3>& velocity, const RigidBodyMotion& body,
-                      double courant, int implicitKFaces) {
+                      double courant, const FlowSolver& flow) {
     double worst = 0.0;
     for (int k = 0; k < g.nk(); ++k)
         for (int j = 0; j < g.nj(); ++j)
@@ -39,7 +41,7 @@ double motionTimeStep(const StructuredGrid& g, const std::vector<Vec3>& velocity
                 const int hi[3][3] = {{i + 1, j, k}, {i, j + 1, k}, {i, j, k + 1}};
                 for (int d = 0; d < 3; ++d)
                     for (const int* f : {lo[d], hi[d]})
-                        if (d != 2 || f[2] >= implicitKFaces)
+                        if (flow.explicitConvection(d, f[d]))
                             sum += std::abs((u - body.velocityAt(g.faceCentre(d, f[0], f[1], f[2])))
                                                 .dot(g.faceArea(d, f[0], f[1], f[2])));
                 worst = std::max(worst, sum / (2.0 * g.volume(i, j, k)));
@@ -129,8 +131,7 @@ AddedMass CfdHullForces::probeAddedMass(const RigidBodyState& body) {
     // own velocity change): the answer is linear in the acceleration, whatever the step.
     const double step = 0.1 * std::min(tank_.stableTimeStep(base),
                                        motionTimeStep(base.flow.grid, base.flow.velocity, moving,
-                                                      tank_.model().scheme.courantNumber,
-                                                      tank_.implicitWallNormalConvectionFaces()));
+                                                      tank_.model().scheme.courantNumber, tank_.flowSolver()));
     const double dt = step * scales.timeScale_s();
     RigidBodyState next = body;
     next.time_s += dt;
@@ -213,8 +214,7 @@ int CfdHullForces::stepFlow(TankState& flow, const std::function<RigidBodyState(
         const RigidBodyMotion moving = flowHullMotion(previous, previous, 0.0, scales);
         const double stable = std::min(tank_.stableTimeStep(flow),
                                        motionTimeStep(flow.flow.grid, flow.flow.velocity, moving,
-                                                      tank_.model().scheme.courantNumber,
-                                                      tank_.implicitWallNormalConvectionFaces()));
+                                                      tank_.model().scheme.courantNumber, tank_.flowSolver()));
         // The rest of the step in equal sub-steps, none longer than the stable step: a short
         // sub-step after a long one meets the divergence that the long one's cell-centred
         // velocity correction left in the face interpolation, divided by its own length (the

@@ -151,6 +151,7 @@ public:
     // The k-faces from the hull whose wall-normal convection is implicit: those at nominal
     // y+ < model().implicitConvectionYPlus (0 without implicitWallNormalViscosity).
     int implicitWallNormalConvectionFaces() const { return implicitConvectionFaces_; }
+    const FlowSolver& flowSolver() const { return *solver_; }
 
     // The tank at t = 0: flat surface, water at rest.
     TankState initialState() const;
