@@ -80,15 +80,15 @@ struct OOGridOptions {
     double maxEndHalfAngle_deg = 45.0;
     // Points each side of the keel for the girth arc length of a section (0: 6 nj).
     int sectionSamples = 0;
-    // Transfinite by default: regeneration 4 % instead of 8 % of a 45k flow step (the bench),
-    // and the same CFD heave release as AtNode to 1e-4 L over 100 steps now that CfdHullForces
-    // cuts a rigid-body step into equal flow sub-steps. The failures once blamed on it came from
-    // the sub-stepping instead: a rigid-body step of 0.02 L / U cut into stable sub-steps and a
-    // remainder as short as 2e-5 L / U. The short sub-step's pressure answers the divergence
-    // that the long one's cell-centred velocity correction left in the face interpolation of u*
-    // (2.5 U / L against 1e-6 of the projected fluxes), divided by its own length: the hull's
-    // vertical force went from 245 N to -2800 N at a 1e-5 remainder, with either map.
-    VolumeSurfaceMap volumeSurfaceMap = VolumeSurfaceMap::Transfinite;
+    // AtNode by default: it keeps every volume node under the free surface at its own (x, y)
+    // by its flattened depth, whatever the hull's attitude. The transfinite map does not: its
+    // hull term (the tangent plane of h at the hull node, from h inside the waterplane) moved
+    // the first girth row of the IACC's 30 x 12 x 16 grid up to 1.7e-3 L above the free-surface
+    // sheet in the CFD forced roll at 1 degree of heel, where that row lies 1e-4 to 1e-3 L under
+    // it: the cells between flattened to 1e-10 L^3 and the flow step with them to 1e-11 L / U.
+    // With AtNode the same roll keeps its flow step at 1.5e-4 L / U. What it costs is the
+    // regeneration's share of a 45k flow step, 8 % against 4 % (the bench).
+    VolumeSurfaceMap volumeSurfaceMap = VolumeSurfaceMap::AtNode;
     // Nodes in metres (false) or in units of L for the non-dimensional flow solver (true).
     bool nondimensional = false;
     WaterlineOptions waterline;

@@ -37,8 +37,8 @@ inline Attitude attitude(double heel_deg, double trim_deg, double sinkageOverL, 
                                          sinkageOverL * length, degToRad(leeway_deg));
 }
 
-// The volume nodes at h (VolumeSurfaceMap::AtNode): the map the transfinite one is checked
-// against (test_oo_grid's transfinite()); the default, transfinite, is what the tank tests use.
+// The volume nodes at h (VolumeSurfaceMap::AtNode, the default, which the tank tests use): the
+// map the transfinite one is checked against (test_oo_grid's transfinite()).
 inline OOGridOptions options(double length, int ni, int nj, int nk) {
     OOGridOptions o;
     o.volumeSurfaceMap = VolumeSurfaceMap::AtNode;
