@@ -9,8 +9,11 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <limits>
 #include <stdexcept>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "OOGridCases.hpp"
 #include "solver/geometry/HullFile.hpp"
@@ -356,6 +359,60 @@ TEST(OOGrid, TransfiniteVolumeMapKeepsTheEdgesAndTheFirstCells) {
     EXPECT_EQ(horizontal, 0.0);
     EXPECT_LT(inner, 2.0 * a + opt.normalExtent * L * (2.0 * kPi / (0.5 * L)) * a / std::exp(1.0));
     EXPECT_LT(first, 0.05);
+}
+
+TEST(OOGrid, DefaultVolumeMapKeepsTheFirstGirthRowWhereTheSurfaceFallsAwayFromTheHull) {
+    // The tank's surface, as SheetHeightField gives it: inside the waterplane the waterline's
+    // height, outside a trough that falls 0.01 L within 0.003 L of the hull (the shape, not the
+    // depth, of the one the CFD forced roll met). The transfinite map's hull term extrapolates the
+    // tangent plane of h at the waterline node (steep, half inside) and at the first node under
+    // it (flat) over normalExtent; their difference lifts the first girth row out through the
+    // sheet 0.1-0.2 L off the hull. h at the node keeps every node under the surface at its own
+    // (x, y), so the first row's cells keep their share of the girth.
+    const double L = kIaccLength;
+    const HullSurface hull = iacc();
+    const OOGridOptions opt = options(L, 30, 12, 16);
+    const OOGrid upright = OOGridGenerator(hull, opt).generate(attitude(0, 0, 0, 0, L), flatSurface());
+    std::vector<double> xs, halfBreadths;  // the upright waterline, aft to fore
+    for (int i = opt.ni; i >= 0; --i) {
+        xs.push_back(upright.grid.node(i, 0, 0).x());
+        halfBreadths.push_back(std::abs(upright.grid.node(i, 0, 0).y()));
+    }
+    ASSERT_LT(xs.front(), xs.back());
+    auto halfBreadth = [&](double x) {
+        if (!(x > xs.front() && x < xs.back())) return 0.0;
+        const std::size_t n = std::size_t(std::upper_bound(xs.begin(), xs.end(), x) - xs.begin());
+        const double t = (x - xs[n - 1]) / (xs[n] - xs[n - 1]);
+        return (1.0 - t) * halfBreadths[n - 1] + t * halfBreadths[n];
+    };
+    const double waterline = -0.004 * L, trough = 0.01 * L, width = 0.003 * L;
+    const FreeSurfaceHeight h = [&](double x, double y) {
+        const double off = std::abs(y) - halfBreadth(x);
+        return off <= 0.0 ? waterline : waterline - trough * (1.0 - std::exp(-off / width));
+    };
+    // The smallest volume ratio of a cell next to a sheet to the cell inside it (0: folded).
+    auto firstRowRatio = [&](const OOGridOptions& o) {
+        try {
+            const StructuredGrid g = OOGridGenerator(hull, o).generate(attitude(1, 0, 0, 0, L), h).grid;
+            double ratio = std::numeric_limits<double>::infinity();
+            for (int k = 0; k < g.nk(); ++k)
+                for (int i = 0; i < g.ni(); ++i)
+                    for (const auto& [row, inner] : {std::pair{0, 1}, std::pair{g.nj() - 1, g.nj() - 2}})
+                        ratio = std::min(ratio, g.volume(i, row, k) / g.volume(i, inner, k));
+            return ratio;
+        } catch (const std::runtime_error& e) {
+            std::printf("%s: %s\n", mapName(o), e.what());
+            return 0.0;
+        }
+    };
+    const double atNode = firstRowRatio(opt), tfi = firstRowRatio(transfinite(opt));
+    std::printf("IACC 30x12x16 at 1 deg heel, a 0.01 L trough next to the hull: first girth row / second "
+                "row volume at least %.3f with h at the node (default), %.3f with the transfinite map\n",
+                atNode, tfi);
+    EXPECT_EQ(OOGridOptions{}.volumeSurfaceMap, VolumeSurfaceMap::AtNode);
+    EXPECT_GT(atNode, 0.25);
+    // The case must be one the transfinite map fails, or it would show nothing about the default.
+    EXPECT_LT(tfi, 0.1);
 }
 
 TEST(OOGrid, IaccSweepDefaultSizeCorners) {
