@@ -197,6 +197,9 @@ struct DofSpec {
     // Damped: linear artificial damping (paper Eqs. 12-13, F_damp), N s/m or N m s/rad.
     double damping = 0.0;
     ForcedHistory forced;  // forced mode only
+    // Free or damped: held fixed until this time, then released (the towing tank's release of a
+    // DOF once the flow has developed, paper "Simulation procedure"), s.
+    double released_at_s = 0.0;
     bool operator==(const DofSpec&) const = default;
 };
 

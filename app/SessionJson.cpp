@@ -647,6 +647,11 @@ DofSpec readDof(ObjectReader& o, Dof d, DofBinding fallback) {
     } else {
         o.ignore(dampingKey(d), "used only when mode is damped");
     }
+    if (s.mode == DofBinding::Free || s.mode == DofBinding::Damped) {
+        s.released_at_s = o.number("released_at_s", s.released_at_s, nonNegative("s"));
+    } else {
+        o.ignore("released_at_s", "used only when mode is free or damped");
+    }
     if (s.mode == DofBinding::Forced) {
         ObjectReader f = o.object("forced", "time_s and " + forcedValueKey(d));
         s.forced = readForced(f, d);
@@ -700,6 +705,7 @@ Json writeProcedure(const ProcedureSpec& p) {
         Json dj;
         dj["mode"] = nameOf(s.mode, dofModeNames());
         if (s.mode == DofBinding::Damped) dj[dampingKey(d)] = s.damping;
+        if (s.released_at_s > 0.0) dj["released_at_s"] = s.released_at_s;
         if (s.mode == DofBinding::Forced)
             dj["forced"] = {{"time_s", s.forced.time_s}, {forcedValueKey(d), s.forced.value}};
         dofs[kDofNames[i]] = dj;

@@ -227,6 +227,7 @@ Procedure sessionProcedure(const Session& s, const std::filesystem::path& file) 
     // engagement. Between two boundaries every DOF has one setting.
     std::vector<double> starts = {0.0, speedRampEnd, attitudeRampEnd};
     if (pilot) starts.push_back(s.autopilot->start_time_s);
+    for (const DofSpec& d : p.dofs) starts.push_back(d.released_at_s);
     for (int i = 0; i < kDofCount; ++i) {
         const DofSpec& d = p.dofs[i];
         if (d.mode != DofBinding::Forced) continue;
@@ -258,7 +259,9 @@ Procedure sessionProcedure(const Session& s, const std::filesystem::path& file) 
             const Dof d = Dof(i);
             const DofSpec& spec = p.dofs[i];
             DofSetting& out = phase.dofs[i];
-            switch (spec.mode) {
+            // Not yet released: held where the phase finds it.
+            const DofBinding mode = mid < spec.released_at_s ? DofBinding::Fixed : spec.mode;
+            switch (mode) {
                 case DofBinding::Free:
                     out = DofSetting::free();
                     break;

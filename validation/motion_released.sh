@@ -8,8 +8,8 @@
 #            model needs a keel and a rudder: 1 cm x 1 cm fins without profile drag (no load at
 #            zero leeway). The towed session's 0.72 s ramp blows the body-driven flow up
 #            (docs/validation.md).
-#   iacc     resources/sessions/iacc-released-9kn.json (towed up to 9 kn over 20 s, heave and pitch
-#            free) and iacc-forced-roll-25.json (towed up to Fn 0.35, then rolled at 30 deg per
+#   iacc     resources/sessions/iacc-released-9kn.json (towed up to 9 kn over 20 s with heave free,
+#            pitch released 2 L/U later, damped) and iacc-forced-roll-25.json (towed up to Fn 0.35, then rolled at 30 deg per
 #            L/U to +25, -25 and back, heave free), on a GRID (default 30x12x16).
 #   validation/motion_released.sh wigley|iacc [NIxNJxNK]
 # For iacc, SAILTANK_RAMP_LU=R shortens the sessions' 20 s speed ramp to R L/U (the towed runs
@@ -35,6 +35,9 @@ if ramp_lu > 0:
     L = s["hull"]["reference_length_m"]
     lu = L / (p["froude_number"] * math.sqrt(9.80665 * L))  # seconds per L/U
     shift = (ramp_lu + 0.5) * lu - p["speed_ramp_time_s"]
+    for dof in p["dofs"].values():  # a release keeps its distance from the end of the ramp
+        if "released_at_s" in dof:
+            dof["released_at_s"] = round(dof["released_at_s"] + (ramp_lu * lu - p["speed_ramp_time_s"]), 4)
     p["speed_ramp_time_s"] = ramp_lu * lu
     roll = p["dofs"].get("roll", {})
     if roll.get("mode") == "forced":

@@ -57,6 +57,8 @@ const BadSession kCases[] = {
      "expected a symmetric positive-definite 3x3"},
     {"speed-missing.json", "/procedure",
      "missing; expected one of froude_number, speed_kn, speed_mps"},
+    {"release-time-negative.json", "/procedure/dofs/pitch/released_at_s",
+     "expected a number >= 0 [s], got -2"},
     {"steady-window-twice.json", "/numerics/steady_state",
      "expected only one of window_steps, window_s, got window_steps and window_s"},
 };

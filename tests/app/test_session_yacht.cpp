@@ -13,6 +13,7 @@
 #include "app/SessionFile.hpp"
 #include "app/SessionGrid.hpp"
 #include "app/SessionHull.hpp"
+#include "app/SessionJson.hpp"
 #include "app/SessionYacht.hpp"
 
 using namespace sailtank;
@@ -170,6 +171,28 @@ TEST(SessionYacht, ForcedRollAndLeewayHeelProcedures) {
         EXPECT_EQ(st.body.velocity.norm(), 0.0);
         EXPECT_EQ(eulerAngles(st.body.orientation).x(), 0.0);
     }
+}
+
+TEST(SessionYacht, ADofReleasedLaterIsHeldUntilThen) {
+    // The towing tank's release: pitch held through the speed ramp and 2 L/U beyond (27.7 s),
+    // then free with its damping; heave free throughout.
+    const std::filesystem::path file = kSessions / "iacc-released-9kn.json";
+    const Session s = loadSession(file).session;
+    const Procedure p = sessionProcedure(s, file);
+    ASSERT_EQ(p.phases.size(), 3u);
+    EXPECT_EQ(p.phases[0].name, "accelerate");
+    EXPECT_EQ(p.phases[0].duration_s, 20.0);
+    EXPECT_NEAR(p.phases[1].duration_s, 7.7, 1e-12);
+    for (int k : {0, 1}) {
+        EXPECT_EQ(p.phases[k].dofs[int(Dof::Pitch)].mode, DofMode::Fixed) << "phase " << k;
+        EXPECT_EQ(p.phases[k].dofs[int(Dof::Heave)].mode, DofMode::Free) << "phase " << k;
+    }
+    EXPECT_EQ(p.phases[2].dofs[int(Dof::Pitch)].mode, DofMode::Free);
+    EXPECT_EQ(p.phases[2].dofs[int(Dof::Pitch)].damping, 2.0e6);
+    EXPECT_EQ(p.phases[2].dofs[int(Dof::Surge)].mode, DofMode::Forced);
+    // Saved and read back, the release time survives.
+    std::vector<std::string> warnings;
+    EXPECT_EQ(sessionFromJson(sessionToJson(s), file, warnings).procedure.dof(Dof::Pitch).released_at_s, 27.7);
 }
 
 TEST(SessionYacht, MappingErrorsNameTheField) {
