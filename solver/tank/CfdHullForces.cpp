@@ -23,12 +23,14 @@ TankModel bodyDrivenModel(TankModel m, const MassProperties& mass, const RigidBo
     return m;
 }
 
-// The step at the scheme's Courant number for the water's velocity relative to a grid that moves
-// with the body, sum_f |(u - v_b(x_f)) . A_f| dt / (2 V) <= C: the flow's own limit sees only the
-// fluxes of the step before, nothing of a hull set moving through water at rest. The faces whose
-// convection is implicit are left out, as in the flow's own limit (FlowSolver::
-// explicitConvection): counted, they held the IACC's flow at dt 2.5e-5 L / U at speed, 505 flow
-// steps per rigid-body step against 98.
+HydrostaticsOptions waterOf(const TankModel& m) {
+    HydrostaticsOptions o;
+    o.waterDensity = m.scales.constants.water_density;
+    return o;
+}
+
+}  // namespace
+
 double motionTimeStep(const StructuredGrid& g, const std::vector<Vec3>& velocity, const RigidBodyMotion& body,
                       double courant, const FlowSolver& flow) {
     double worst = 0.0;
@@ -48,14 +50,6 @@ double motionTimeStep(const StructuredGrid& g, const std::vector<Vec3>& velocity
             }
     return worst > 0.0 ? courant / worst : std::numeric_limits<double>::infinity();
 }
-
-HydrostaticsOptions waterOf(const TankModel& m) {
-    HydrostaticsOptions o;
-    o.waterDensity = m.scales.constants.water_density;
-    return o;
-}
-
-}  // namespace
 
 RigidBodyMotion flowHullMotion(const RigidBodyState& from, const RigidBodyState& to, double dt_s,
                                const ReferenceScales& scales) {

@@ -25,6 +25,16 @@ RigidBodyMotion flowHullMotion(const RigidBodyState& from, const RigidBodyState&
 // and time linear, orientation by slerp (the flow's sub-steps inside one rigid-body step).
 RigidBodyState interpolateBodyState(const RigidBodyState& from, const RigidBodyState& to, double s);
 
+// The flow step at the scheme's Courant number `courant` for the water's velocity relative to a
+// grid that moves with the body, sum_f |(u - v_b(x_f)) . A_f| dt / (2 V) <= C: the flow's own
+// limit sees only the fluxes of the step before, nothing of a hull set moving through water at
+// rest. The faces whose convection is implicit are left out, as in the flow's own limit
+// (FlowSolver::explicitConvection): counted, they held the IACC's flow at dt 2.5e-5 L / U at
+// speed, 505 flow steps per rigid-body step against 98. Infinite where no explicit face has a
+// relative flux.
+double motionTimeStep(const StructuredGrid& g, const std::vector<Vec3>& velocity, const RigidBodyMotion& body,
+                      double courant, const FlowSolver& flow);
+
 struct CfdStartOptions {
     // A body that starts moving starts in a flow that moves with it: the hull towed at its initial
     // attitude from rest to its initial velocity over rampTime along the towing tank's start

@@ -11,9 +11,12 @@
 #include <cmath>
 #include <cstdio>
 #include <functional>
+#include <limits>
+#include <memory>
 #include <stdexcept>
 #include <vector>
 
+#include "solver/flow/FlowSolver.hpp"
 #include "solver/geometry/Hydrostatics.hpp"
 #include "solver/tank/CfdHullForces.hpp"
 #include "CoarseWigleyTank.hpp"
@@ -104,6 +107,46 @@ std::pair<double, double> parabolicVertex(const std::vector<double>& t, const st
                  b = 0.5 * (z[n + 1] - z[n - 1]) / h;
     const double dt = a != 0.0 ? -b / (2.0 * a) : 0.0;
     return {t[n] + dt, z[n] + b * dt + a * dt * dt};
+}
+
+TEST(CfdHullForces, MotionTimeStepLeavesOutTheImplicitWallNormalFaces) {
+    // A cube of n^3 cells of side h, the body moving at w along k, the water with it from the
+    // third layer of cells out and at rest in the first two. The relative flux through a k-face
+    // is w h^2 where the cell below it is at rest: both faces of the first layer, the upper face
+    // of the second. Counted, the first layer gives dt = C 2 h^3 / (2 w h^2) = C h / w; with the
+    // first m k-faces of each line implicit: m = 1 leaves the second layer's two faces, C h / w;
+    // m = 2 leaves its upper face, 2 C h / w; m = 3 no explicit face with a flux, no bound.
+    const int n = 6;
+    const double h = 1.0 / n, w = 0.8, C = 0.5;
+    StructuredGrid g(n, n, n);
+    for (int k = 0; k <= n; ++k)
+        for (int j = 0; j <= n; ++j)
+            for (int i = 0; i <= n; ++i) g.node(i, j, k) = Vec3(i * h, j * h, k * h);
+    g.computeMetrics();
+    RigidBodyMotion body;
+    body.velocity = Vec3(0.0, 0.0, w);
+    std::vector<Vec3> u(g.cellCount(), Vec3::Zero());
+    for (int k = 2; k < n; ++k)
+        for (int j = 0; j < n; ++j)
+            for (int i = 0; i < n; ++i) u[g.cellIndex(i, j, k)] = body.velocity;
+    const double expected[] = {C * h / w, C * h / w, 2.0 * C * h / w, std::numeric_limits<double>::infinity()};
+    for (int m = 0; m <= 3; ++m) {
+        FlowModel model;
+        model.ni = model.nj = model.nk = n;
+        model.scheme.implicitViscousDirection = 2;
+        model.scheme.implicitConvectionFaces = m;
+        for (int side = 0; side < 6; ++side) {
+            BoundaryPatch wall;
+            wall.side = GridSide(side);
+            wall.condition = std::make_shared<NoSlipWall>(0);
+            model.patches.push_back(wall);
+        }
+        const FlowSolver flow(model);
+        const double dt = motionTimeStep(g, u, body, C, flow);
+        std::printf("implicit k-faces %d: motion time step %.6g, expected %.6g\n", m, dt, expected[m]);
+        if (std::isinf(expected[m])) EXPECT_TRUE(std::isinf(dt));
+        else EXPECT_NEAR(dt, expected[m], 1e-12 * expected[m]);
+    }
 }
 
 TEST(CfdHullForces, HeaveReleasedAboveDraftSettlesToHydrostaticEquilibrium) {
