@@ -28,6 +28,17 @@ nlohmann::json rawJson(const std::filesystem::path& p) {
     return nlohmann::json::parse(in);
 }
 
+// An example session and its procedure.
+struct ExampleProcedure {
+    Session session;
+    Procedure procedure;
+};
+ExampleProcedure exampleProcedure(const std::string& name) {
+    const std::filesystem::path file = kSessions / name;
+    Session s = loadSession(file).session;
+    Procedure p = sessionProcedure(s, file);
+    return {std::move(s), std::move(p)};
+}
 }  // namespace
 
 TEST(SessionYacht, EveryIaccSessionMapsAndTheWigleyNamesTheKeel) {
@@ -150,9 +161,7 @@ TEST(SessionYacht, ForcedRollAndLeewayHeelProcedures) {
         EXPECT_NEAR(initialYachtState(s).body.velocity.x(), u, 1e-12);
     }
     {
-        const std::filesystem::path file = kSessions / "iacc-heel21-leeway2.json";
-        const Session s = loadSession(file).session;
-        const Procedure p = sessionProcedure(s, file);
+        const auto [s, p] = exampleProcedure("iacc-heel21-leeway2.json");
         ASSERT_EQ(p.phases.size(), 3u);
         EXPECT_EQ(p.phases[0].name, "accelerate");
         EXPECT_EQ(p.phases[0].duration_s, 20.0);
@@ -176,9 +185,7 @@ TEST(SessionYacht, ForcedRollAndLeewayHeelProcedures) {
 TEST(SessionYacht, ADofReleasedLaterIsHeldUntilThen) {
     // The towing tank's release: pitch held through the speed ramp and 2 L/U beyond (27.7 s),
     // then free with its damping; heave free throughout.
-    const std::filesystem::path file = kSessions / "iacc-released-9kn.json";
-    const Session s = loadSession(file).session;
-    const Procedure p = sessionProcedure(s, file);
+    const auto [s, p] = exampleProcedure("iacc-released-9kn.json");
     ASSERT_EQ(p.phases.size(), 3u);
     EXPECT_EQ(p.phases[0].name, "accelerate");
     EXPECT_EQ(p.phases[0].duration_s, 20.0);
@@ -192,7 +199,9 @@ TEST(SessionYacht, ADofReleasedLaterIsHeldUntilThen) {
     EXPECT_EQ(p.phases[2].dofs[int(Dof::Surge)].mode, DofMode::Forced);
     // Saved and read back, the release time survives.
     std::vector<std::string> warnings;
-    EXPECT_EQ(sessionFromJson(sessionToJson(s), file, warnings).procedure.dof(Dof::Pitch).released_at_s, 27.7);
+    EXPECT_EQ(sessionFromJson(sessionToJson(s), kSessions / "iacc-released-9kn.json", warnings)
+                  .procedure.dof(Dof::Pitch).released_at_s,
+              27.7);
 }
 
 TEST(SessionYacht, MappingErrorsNameTheField) {
