@@ -428,6 +428,15 @@ void OOGridGenerator::generate(const Attitude& attitude, const FreeSurfaceHeight
         for (int j : {0, nj})
             dir[at(i, j)] = unitOr(horizontal(normal[j]), horizontal(outerNode(i, j) - hullFlat[at(i, j)]));
         for (int j = 1; j < nj; ++j) dir[at(i, j)] = normal[j];
+        // The transfinite map's tangent plane at a waterline node takes the slope of the node
+        // under it. Its own central difference straddles the waterline, half of it inside the
+        // waterplane: next to a trough that falls steeply away from the hull the two planes,
+        // extrapolated over normalExtent, differed by more than the first girth row's depth and
+        // lifted that row out through the sheet (the IACC's forced roll, OOGrid test). The sheet
+        // itself is mapped with h at its nodes, so its plane enters only the difference that
+        // the rows next to it take from it.
+        hullSlope[at(i, 0)] = hullSlope[at(i, 1)];
+        hullSlope[at(i, nj)] = hullSlope[at(i, nj - 1)];
     }
     // Jacobi smoothing of the directions (the sheets' along the waterline, horizontal), with the
     // pole lines' fixed: across a sharp keel or stem the normals of neighbouring nodes differ by

@@ -81,13 +81,12 @@ struct OOGridOptions {
     // Points each side of the keel for the girth arc length of a section (0: 6 nj).
     int sectionSamples = 0;
     // AtNode by default: it keeps every volume node under the free surface at its own (x, y)
-    // by its flattened depth, whatever the hull's attitude. The transfinite map does not: its
-    // hull term (the tangent plane of h at the hull node, from h inside the waterplane) moved
-    // the first girth row of the IACC's 30 x 12 x 16 grid up to 1.7e-3 L above the free-surface
-    // sheet in the CFD forced roll at 1 degree of heel, where that row lies 1e-4 to 1e-3 L under
-    // it: the cells between flattened to 1e-10 L^3 and the flow step with them to 1e-11 L / U.
-    // With AtNode the same roll keeps its flow step at 1.5e-4 L / U. What it costs is the
-    // regeneration's share of a 45k flow step, 8 % against 4 % (the bench).
+    // by its flattened depth, whatever the hull's attitude, and the coupled IACC runs (forced
+    // roll through +-25 degrees, the released hull) were made with it. The transfinite map costs
+    // less (regeneration 4 % against 7 % of a 45k flow step, the bench) but folded the first
+    // girth row of the IACC's 30 x 12 x 16 grid over the free-surface sheet in the CFD forced
+    // roll at 1 degree of heel (cells of 1e-10 L^3, flow steps of 1e-11 L / U) until its
+    // waterline tangent planes took the slope of the node under them (OOGrid.cpp).
     VolumeSurfaceMap volumeSurfaceMap = VolumeSurfaceMap::AtNode;
     // Nodes in metres (false) or in units of L for the non-dimensional flow solver (true).
     bool nondimensional = false;

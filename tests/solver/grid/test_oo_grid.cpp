@@ -361,14 +361,15 @@ TEST(OOGrid, TransfiniteVolumeMapKeepsTheEdgesAndTheFirstCells) {
     EXPECT_LT(first, 0.05);
 }
 
-TEST(OOGrid, DefaultVolumeMapKeepsTheFirstGirthRowWhereTheSurfaceFallsAwayFromTheHull) {
+TEST(OOGrid, VolumeMapsKeepTheFirstGirthRowWhereTheSurfaceFallsAwayFromTheHull) {
     // The tank's surface, as SheetHeightField gives it: inside the waterplane the waterline's
     // height, outside a trough that falls 0.01 L within 0.003 L of the hull (the shape, not the
-    // depth, of the one the CFD forced roll met). The transfinite map's hull term extrapolates the
-    // tangent plane of h at the waterline node (steep, half inside) and at the first node under
-    // it (flat) over normalExtent; their difference lifts the first girth row out through the
-    // sheet 0.1-0.2 L off the hull. h at the node keeps every node under the surface at its own
-    // (x, y), so the first row's cells keep their share of the girth.
+    // depth, of the one the CFD forced roll met). h at the node keeps every node under the
+    // surface at its own (x, y). The transfinite map's hull term extrapolates tangent planes of h
+    // over normalExtent; with the waterline node's own slope (a central difference, half inside
+    // the waterplane, steep here) against the flat one of the node under it, their difference
+    // lifted the first girth row out through the sheet 0.1-0.2 L off the hull: cell (15, 0, 7)
+    // folded. Both maps must leave the first row its share of the girth.
     const double L = kIaccLength;
     const HullSurface hull = iacc();
     const OOGridOptions opt = options(L, 30, 12, 16);
@@ -407,12 +408,10 @@ TEST(OOGrid, DefaultVolumeMapKeepsTheFirstGirthRowWhereTheSurfaceFallsAwayFromTh
     };
     const double atNode = firstRowRatio(opt), tfi = firstRowRatio(transfinite(opt));
     std::printf("IACC 30x12x16 at 1 deg heel, a 0.01 L trough next to the hull: first girth row / second "
-                "row volume at least %.3f with h at the node (default), %.3f with the transfinite map\n",
+                "row volume at least %.3f with h at the node, %.3f with the transfinite map\n",
                 atNode, tfi);
-    EXPECT_EQ(OOGridOptions{}.volumeSurfaceMap, VolumeSurfaceMap::AtNode);
     EXPECT_GT(atNode, 0.25);
-    // The case must be one the transfinite map fails, or it would show nothing about the default.
-    EXPECT_LT(tfi, 0.1);
+    EXPECT_GT(tfi, 0.25);
 }
 
 TEST(OOGrid, IaccSweepDefaultSizeCorners) {
