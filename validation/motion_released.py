@@ -6,12 +6,22 @@ wigley DIR: the released Wigley's sinkage (+ down) and trim (+ bow down) over th
             the towed run's vertical force and pitch moment at the rest attitude over its last
             100 steps (the loads the free hull sheds by sinking and trimming).
 iacc DIR:   how far an IACC run got (a grid failure or flow blow-up ends it early): the time
-            reached, the heel and trim extremes and the sinkage at the end.
+            reached, the heel and trim extremes and the sinkage at the end; released in pitch, the
+            last L/U as for the Wigley. Draws docs/images/iacc-released-history.png (trim and
+            sinkage) or iacc-forced-roll-history.png (heel, sinkage and roll moment) against t U/L.
 """
 import csv
 import json
 import math
+import pathlib
 import sys
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt
+
+IMAGES = pathlib.Path(__file__).resolve().parent.parent / "docs" / "images"
 
 
 def rows(path):
@@ -55,10 +65,12 @@ def iacc(root):
     print(f"{root}: t = {t:.3f} s of {session['procedure']['duration_s']} s, heel {min(heel):.2f} to "
           f"{max(heel):.2f} deg, trim {min(trim):.3f} to {max(trim):.3f} deg, sinkage at the end "
           f"{float(h[0]['z_m']) - float(h[-1]['z_m']):.4f} m")
-    if session["procedure"]["dofs"].get("pitch", {}).get("mode") == "free":
+    L = session["hull"]["reference_length_m"]
+    U = session["procedure"]["froude_number"] * math.sqrt(9.80665 * L)
+    released = session["procedure"]["dofs"].get("pitch", {}).get("mode") in ("free", "damped")
+    plot(h, L / U, released, session["procedure"]["dofs"].get("pitch", {}).get("released_at_s", 0.0))
+    if released:
         # Released: sinkage (+ down) and trim (+ bow down) over the last L/U, and the net loads there.
-        L = session["hull"]["reference_length_m"]
-        U = session["procedure"]["froude_number"] * math.sqrt(9.80665 * L)
         window = [r for r in h if float(r["time_s"]) >= t - L / U]
         z0 = float(h[0]["z_m"])
         sink = [z0 - float(r["z_m"]) for r in window]
@@ -70,6 +82,29 @@ def iacc(root):
               f"(peak-to-peak {max(sink) - min(sink):.4f} m), trim {mean(trim):.3f} deg "
               f"(peak-to-peak {max(trim) - min(trim):.3f} deg, + bow down); net vertical force {mean(fz):.0f} N, "
               f"pitch moment {mean(my):.0f} N m (weight {-float(h[0]['gravity_Fz_n']):.0f} N)")
+
+
+def plot(h, lu, released, release_s):
+    t = [float(r["time_s"]) / lu for r in h]
+    z0 = float(h[0]["z_m"])
+    sink = [z0 - float(r["z_m"]) for r in h]
+    panels = [("trim (deg, + bow down)", [float(r["trim_deg"]) for r in h])] if released else [
+        ("heel (deg, + starboard down)", [float(r["heel_deg"]) for r in h]),
+        ("hull roll moment about the CG (kN m)",
+         [1e-3 * (float(r["hull_hydrostatic_Mx_nm"]) + float(r["hull_hydrodynamic_Mx_nm"])) for r in h])]
+    panels.append(("sinkage of the CG (m, + down)", sink))
+    fig, axes = plt.subplots(len(panels), 1, figsize=(7, 2.2 * len(panels)), sharex=True)
+    for ax, (label, v) in zip(axes, panels):
+        ax.plot(t, v, lw=1)
+        ax.set_ylabel(label, fontsize=8)
+        ax.grid(alpha=0.3)
+        if released and release_s > 0:
+            ax.axvline(release_s / lu, color="k", ls=":", lw=0.8)
+    axes[-1].set_xlabel("t U / L")
+    axes[0].set_title("IACC, CFD hull forces, 30 x 12 x 16 cells: " +
+                      ("pitch released (dotted), heave free" if released else "forced roll, heave free"), fontsize=9)
+    fig.tight_layout()
+    fig.savefig(IMAGES / ("iacc-released-history.png" if released else "iacc-forced-roll-history.png"), dpi=110)
 
 
 if __name__ == "__main__":
