@@ -80,14 +80,14 @@ wigley)
     session_on_grid wigley-fn0316-coarse 30x12x16 $released > "$dir/session.json"
     $CLI run "$dir/session.json" --hull-forces cfd "${steps[@]}" --out "$dir" 2> "$dir/log.txt" || true
   done
-  python3 validation/motion_released.py wigley out/validation/motion/wigley ;;
+  /usr/bin/python3 validation/motion_released.py wigley out/validation/motion/wigley ;;
 iacc)
   for s in ${SAILTANK_SESSIONS:-iacc-released-9kn iacc-forced-roll-25}; do
     dir=out/validation/motion/iacc/$GRID/$s
     mkdir -p "$dir"
     session_on_grid $s "$GRID" > "$dir/session.json"
     $CLI run "$dir/session.json" --hull-forces cfd --out "$dir" 2> "$dir/log.txt" || true
-    python3 validation/motion_released.py iacc "$dir"
+    /usr/bin/python3 validation/motion_released.py iacc "$dir"  # Debian's python3-matplotlib
   done ;;
 *) echo "validation/motion_released.sh: expected wigley or iacc, got '$CASE'" >&2; exit 2 ;;
 esac
