@@ -83,7 +83,7 @@ struct OOGridOptions {
     // AtNode by default: it keeps every volume node under the free surface at its own (x, y)
     // by its flattened depth, whatever the hull's attitude, and the coupled IACC runs (forced
     // roll through +-25 degrees, the released hull) were made with it. The transfinite map costs
-    // less (regeneration 4 % against 7 % of a 45k flow step, the bench) but folded the first
+    // less (regeneration 3.6 % against 6.4 % of a 45k flow step, the bench) but folded the first
     // girth row of the IACC's 30 x 12 x 16 grid over the free-surface sheet in the CFD forced
     // roll at 1 degree of heel (cells of 1e-10 L^3, flow steps of 1e-11 L / U) until its
     // waterline tangent planes took the slope of the node under them (OOGrid.cpp).
