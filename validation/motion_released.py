@@ -67,8 +67,9 @@ def iacc(root):
           f"{float(h[0]['z_m']) - float(h[-1]['z_m']):.4f} m")
     L = session["hull"]["reference_length_m"]
     U = session["procedure"]["froude_number"] * math.sqrt(9.80665 * L)
-    released = session["procedure"]["dofs"].get("pitch", {}).get("mode") in ("free", "damped")
-    plot(h, L / U, released, session["procedure"]["dofs"].get("pitch", {}).get("released_at_s", 0.0))
+    pitch = session["procedure"]["dofs"].get("pitch", {})
+    released = pitch.get("mode") in ("free", "damped")
+    plot(h, L / U, released, pitch.get("released_at_s", 0.0))
     if released:
         # Released: sinkage (+ down) and trim (+ bow down) over the last L/U, and the net loads there.
         window = [r for r in h if float(r["time_s"]) >= t - L / U]
