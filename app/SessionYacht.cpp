@@ -75,17 +75,14 @@ LiftingSurface bulbSurface(const BulbSpec& b) {
 // Coefficients of a sail that gives no force: the session's procedure runs with no sails set.
 SailCoefficientTable bareMast() { return {{0.0, 180.0}, {0.0, 0.0}, {0.0, 0.0}}; }
 
-// Piecewise-linear forced history: the rate of the segment holding time t; held (fixed) before
-// its first and after its last time.
-DofSetting forcedSetting(const ForcedHistory& h, Dof d, double t) {
-    for (std::size_t i = 0; i + 1 < h.time_s.size(); ++i) {
-        if (t >= h.time_s[i] && t < h.time_s[i + 1]) {
-            const double rate = (h.value[i + 1] - h.value[i]) / (h.time_s[i + 1] - h.time_s[i]);
-            return DofSetting::forcedBy(
-                {ForcedMotion::Kind::Rate, 0.0, isRotation(d) ? degToRad(rate) : rate, 0.0});
-        }
-    }
-    return DofSetting::fixed();
+// A forced history in the session is measured from the initial attitude, in deg or m; the
+// rigid body follows it in generalised coordinates (rad, m), held before its first and after its
+// last knot.
+DofSetting forcedSetting(const ForcedHistory& h, Dof d, double initial) {
+    ForcedMotion m{ForcedMotion::Kind::Piecewise};
+    m.knotTime_s = h.time_s;
+    for (double v : h.value) m.knotValue.push_back(initial + (isRotation(d) ? degToRad(v) : v));
+    return DofSetting::forcedBy(m);
 }
 
 // The section of the hull placed at `a` below z = 0 at station xs: the polygon round the girth
@@ -223,8 +220,8 @@ Procedure sessionProcedure(const Session& s, const std::filesystem::path& file) 
     const double attitudeRampEnd = speedRampEnd + (rampsAttitude(p) ? p.attitude_ramp_time_s : 0.0);
     const bool pilot = !towed && s.autopilot.has_value();
 
-    // Phase boundaries: the ends of the ramps, the knots of the forced histories, the autopilot
-    // engagement. Between two boundaries every DOF has one setting.
+    // Phase boundaries: the ends of the ramps, the releases, the autopilot engagement. Between
+    // two boundaries every DOF has one setting; a forced history runs through them.
     std::vector<double> starts = {0.0, speedRampEnd, attitudeRampEnd};
     if (pilot) starts.push_back(s.autopilot->start_time_s);
     for (const DofSpec& d : p.dofs) starts.push_back(d.released_at_s);
@@ -235,8 +232,8 @@ Procedure sessionProcedure(const Session& s, const std::filesystem::path& file) 
         if (d.forced.value.empty() || d.forced.value.front() != 0.0)
             throw SessionError(file.string(), dofPointer(Dof(i)) + key + "/0",
                                "0 (forced values are measured from the initial attitude)");
-        starts.insert(starts.end(), d.forced.time_s.begin(), d.forced.time_s.end());
     }
+    const DofVector initial = generalisedCoordinates(initialYachtState(s).body);
     std::erase_if(starts, [](double t) { return !(t >= 0.0); });
     std::sort(starts.begin(), starts.end());
     starts.erase(std::unique(starts.begin(), starts.end()), starts.end());
@@ -269,7 +266,7 @@ Procedure sessionProcedure(const Session& s, const std::filesystem::path& file) 
                     out = DofSetting::free(spec.damping);
                     break;
                 case DofBinding::Forced:
-                    out = forcedSetting(spec.forced, d, mid);
+                    out = forcedSetting(spec.forced, d, initial(i));
                     break;
                 case DofBinding::Fixed:
                     out = DofSetting::fixed();

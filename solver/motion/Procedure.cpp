@@ -1,5 +1,7 @@
 #include "solver/motion/Procedure.hpp"
 
+#include <algorithm>
+#include <functional>
 #include <stdexcept>
 
 namespace sailtank {
@@ -20,6 +22,14 @@ void validate(const Procedure& p) {
                 !(s.forced.period > 0.0))
                 throw std::invalid_argument(where + ": " + dofName(static_cast<Dof>(d)) +
                                             " forced 'period' must be > 0");
+            if (s.mode == DofMode::Forced && s.forced.kind == ForcedMotion::Kind::Piecewise) {
+                const std::vector<double>& tk = s.forced.knotTime_s;
+                if (tk.empty() || tk.size() != s.forced.knotValue.size() ||
+                    std::adjacent_find(tk.begin(), tk.end(), std::greater_equal<>()) != tk.end())
+                    throw std::invalid_argument(
+                        where + ": " + dofName(static_cast<Dof>(d)) +
+                        " forced knots must be one value for each of increasing times");
+            }
         }
     }
 }
@@ -27,7 +37,11 @@ void validate(const Procedure& p) {
 int phaseAt(const Procedure& p, const ProcedureState& s, double t) {
     if (s.phase < 0) return 0;
     const bool last = s.phase + 1 >= static_cast<int>(p.phases.size());
-    if (!last && t >= s.anchor.t0 + p.phases[s.phase].duration_s - 1e-9) return s.phase + 1;
+    // The phase ends at its scheduled time, not its duration after its (late) start: otherwise
+    // the lateness of every start, up to one rigid-body step, would add up along the schedule.
+    double end = 0.0;
+    for (int k = 0; k <= s.phase; ++k) end += p.phases[k].duration_s;
+    if (!last && t >= end - 1e-9) return s.phase + 1;
     return s.phase;
 }
 

@@ -37,7 +37,8 @@ struct ProcedureState {
     DofAnchor anchor{};
 };
 
-// Index of the phase that should be active at time t given the current one and its start.
+// Index of the phase that should be active at time t given the current one. The procedure
+// starts at t = 0 and each phase is due at the sum of the durations before it.
 int phaseAt(const Procedure& p, const ProcedureState& s, double t);
 
 // Towing-tank test: accelerate to speed with all DOFs but heave fixed, then move heel and

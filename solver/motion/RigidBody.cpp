@@ -172,6 +172,15 @@ DofKinematics prescribedKinematics(const DofSetting& setting, int dof, const Dof
         return {q0 + m.amplitude * std::sin(om * dt), m.amplitude * om * std::cos(om * dt),
                 -m.amplitude * om * om * std::sin(om * dt)};
     }
+    case ForcedMotion::Kind::Piecewise: {
+        const std::vector<double>& tk = m.knotTime_s;
+        const std::vector<double>& qk = m.knotValue;
+        if (t <= tk.front()) return {qk.front(), 0.0, 0.0};
+        if (t >= tk.back()) return {qk.back(), 0.0, 0.0};
+        const std::size_t i = std::upper_bound(tk.begin(), tk.end(), t) - tk.begin();
+        const double slope = (qk[i] - qk[i - 1]) / (tk[i] - tk[i - 1]);
+        return {qk[i - 1] + slope * (t - tk[i - 1]), slope, 0.0};
+    }
     }
     return {q0, 0.0, 0.0};
 }

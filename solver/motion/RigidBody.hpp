@@ -10,6 +10,7 @@
 #include <array>
 #include <functional>
 #include <string>
+#include <vector>
 
 #include <Eigen/Geometry>
 
@@ -69,12 +70,14 @@ DofVector generalisedRates(const RigidBodyState& s);
 enum class DofMode { Free, Fixed, Forced };
 
 // A prescribed history for a forced DOF, measured from the value and rate the DOF had when the
-// procedure phase began (the anchor). Angles in rad, lengths in m, times in s.
+// procedure phase began (the anchor), or, for a piecewise-linear history, given in absolute time
+// and value. Angles in rad, lengths in m, times in s.
 struct ForcedMotion {
     enum class Kind {
-        RampTo,    // q goes smoothly from q0 to `target` in `duration` (zero rate at both ends)
-        Rate,      // qdot goes smoothly from qdot0 to `rate` in `duration`, then stays
-        Harmonic,  // q = q0 + amplitude sin(2 pi (t - t0) / period)
+        RampTo,     // q goes smoothly from q0 to `target` in `duration` (zero rate at both ends)
+        Rate,       // qdot goes smoothly from qdot0 to `rate` in `duration`, then stays
+        Harmonic,   // q = q0 + amplitude sin(2 pi (t - t0) / period)
+        Piecewise,  // q(t) linear between the knots (knotTime_s, knotValue), held beyond them
     };
     Kind kind = Kind::RampTo;
     double target = 0.0;
@@ -82,6 +85,11 @@ struct ForcedMotion {
     double duration = 0.0;
     double amplitude = 0.0;
     double period = 1.0;
+    // Piecewise: a knot falls between two rigid-body steps as often as not, so the history is
+    // followed in absolute time rather than restarted from each phase's anchor, which would let
+    // each late start shift the rest of the history.
+    std::vector<double> knotTime_s{};
+    std::vector<double> knotValue{};
 };
 
 struct DofSetting {

@@ -147,13 +147,18 @@ TEST(SessionYacht, ForcedRollAndLeewayHeelProcedures) {
         const std::filesystem::path file = kSessions / "iacc-forced-roll.json";
         const Session s = loadSession(file).session;
         const Procedure p = sessionProcedure(s, file);
-        // 0 .. 7.6986 s at 60 / 7.6986 deg/s, then held.
-        ASSERT_EQ(p.phases.size(), 2u);
+        // 0 -> 60 deg over 0 .. 7.6986 s, then held: one phase, the history in absolute time.
+        ASSERT_EQ(p.phases.size(), 1u);
         const DofSetting& roll = p.phases[0].dofs[int(Dof::Roll)];
         EXPECT_EQ(roll.mode, DofMode::Forced);
-        EXPECT_NEAR(radToDeg(roll.forced.rate), 60.0 / 7.6986, 1e-12);
-        EXPECT_EQ(p.phases[0].duration_s, 7.6986);
-        EXPECT_EQ(p.phases[1].dofs[int(Dof::Roll)].mode, DofMode::Fixed);
+        EXPECT_EQ(roll.forced.kind, ForcedMotion::Kind::Piecewise);
+        EXPECT_EQ(roll.forced.knotTime_s, (std::vector<double>{0.0, 7.6986}));
+        ASSERT_EQ(roll.forced.knotValue.size(), 2u);
+        EXPECT_EQ(roll.forced.knotValue[0], 0.0);  // upright at the start
+        EXPECT_NEAR(radToDeg(roll.forced.knotValue[1]), 60.0, 1e-12);
+        const DofKinematics mid = prescribedKinematics(roll, int(Dof::Roll), {}, 0.5 * 7.6986);
+        EXPECT_NEAR(radToDeg(mid.q), 30.0, 1e-12);
+        EXPECT_NEAR(radToDeg(mid.rate), 60.0 / 7.6986, 1e-12);
         // Towed at Fn 0.35 with no ramp: surge at U = 0.35 sqrt(g 17.8) from the start.
         const double u = 0.35 * std::sqrt(9.80665 * 17.8);
         EXPECT_NEAR(p.phases[0].dofs[int(Dof::Surge)].forced.rate, u, 1e-12);

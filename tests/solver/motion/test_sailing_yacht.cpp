@@ -1,6 +1,7 @@
 // The coupled boat with the fast hull model: the towing-tank procedure, and the paper's
 // course-change manoeuvre (4 deg at TWA 45 deg, 9 kn, leeway 3 deg; pitch, roll, heave fixed)
 // for the two autopilot gain sets. Histories go to the test output directory.
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -135,6 +136,77 @@ TEST(SailingYacht, ForcedRollAtThirtyDegreesPerTimeUnit) {
     EXPECT_NEAR(row.euler_rad.x(), 1.5 * rate, 1e-9);
     EXPECT_NEAR(row.angularVelocity.x(), rate, 1e-9);
     EXPECT_NEAR(row.speed_mps, kScales.speed_mps, 1e-9);
+}
+
+TEST(SailingYacht, AForcedHistoryHoldsItsKnotsBetweenSteps) {
+    // A roll history whose knots fall between the rigid-body steps (dt 0.05 s), through a
+    // reversal: at every step heel and roll rate are the history's, whatever the phases do.
+    const std::vector<double> knots_s = {0.0, 0.13, 1.01, 1.17, 2.29, 2.47};
+    const std::vector<double> heel_deg = {0.0, 2.0, 25.0, 24.0, -25.0, -25.0};
+    ForcedMotion roll{ForcedMotion::Kind::Piecewise};
+    roll.knotTime_s = knots_s;
+    for (double v : heel_deg) roll.knotValue.push_back(degToRad(v));
+    ProcedurePhase first;
+    first.name = "first";
+    first.duration_s = 0.33;
+    for (auto& d : first.dofs) d = DofSetting::fixed();
+    first.dofs[0] = DofSetting::forcedBy({ForcedMotion::Kind::Rate, 0.0, kScales.speed_mps, 0.0});
+    first.dofs[2] = DofSetting::free(2.0e5);
+    first.dofs[3] = DofSetting::forcedBy(roll);
+    ProcedurePhase second = first;
+    second.name = "second";
+    SailingYacht yacht(iaccModel({{first, second}}), iaccFastHull());
+    YachtState s;
+    s.body.position = Vec3(0.0, 0.0, -2.7);
+    s.body.velocity = Vec3(kScales.speed_mps, 0.0, 0.0);
+    auto history = [&](double t) {
+        std::size_t i = 1;
+        while (i + 1 < knots_s.size() && t > knots_s[i]) ++i;
+        const double w = std::clamp((t - knots_s[i - 1]) / (knots_s[i] - knots_s[i - 1]), 0.0, 1.0);
+        return degToRad((1.0 - w) * heel_deg[i - 1] + w * heel_deg[i]);
+    };
+    double worst = 0.0, lowest = 0.0;
+    for (int n = 0; n < 60; ++n) {
+        const HistoryRow row = yacht.advance(s, 0.05);
+        worst = std::max(worst, std::abs(row.euler_rad.x() - history(row.time_s)));
+        lowest = std::min(lowest, row.euler_rad.x());
+    }
+    std::printf("60 steps of 0.05 s: largest heel error %.3e deg, lowest heel %.9f deg (history "
+                "-25), end %.9f deg\n", radToDeg(worst), radToDeg(lowest),
+                radToDeg(eulerAngles(s.body.orientation).x()));
+    EXPECT_LT(worst, 1e-12);
+    EXPECT_NEAR(radToDeg(lowest), -25.0, 1e-10);
+    EXPECT_NEAR(radToDeg(generalisedRates(s.body)(3)), 0.0, 1e-10);  // held after the last knot
+}
+
+TEST(SailingYacht, PhasesBeginAtTheirScheduledTimes) {
+    // Phases of 0.33 s with steps of 0.1 s: each begins at the first step at or after the sum of
+    // the durations before it (0.33, 0.66, 0.99 -> 0.4, 0.7, 1.0), the lateness not carried on.
+    ProcedurePhase phase;
+    phase.duration_s = 0.33;
+    for (auto& d : phase.dofs) d = DofSetting::fixed();
+    Procedure p;
+    for (const char* name : {"a", "b", "c", "d"}) {
+        phase.name = name;
+        p.phases.push_back(phase);
+    }
+    SailingYacht yacht(iaccModel(p), iaccFastHull());
+    YachtState s;
+    s.body.position = Vec3(0.0, 0.0, -2.7);
+    std::string begins;
+    std::string last;
+    for (int n = 0; n < 12; ++n) {
+        const double t = s.body.time_s;
+        const HistoryRow row = yacht.advance(s, 0.1);
+        if (row.phase != last) {
+            char buf[32];
+            std::snprintf(buf, sizeof buf, "%s@%.1f ", row.phase.c_str(), t);
+            begins += buf;
+            last = row.phase;
+        }
+    }
+    std::printf("phases begin: %s\n", begins.c_str());
+    EXPECT_EQ(begins, "a@0.0 b@0.4 c@0.7 d@1.0 ");
 }
 
 TEST(SailingYacht, ResumedRunMatchesUninterruptedBitForBit) {
