@@ -268,6 +268,13 @@ int innerLayerFaces(const TankModel& m) {
 
 }  // namespace
 
+double outletPressure(double netOutflow, double outletArea, double outerRadius, double froudeNumber,
+                      double dampingRatio) {
+    const double columnLength = 0.7 * outerRadius, effectiveArea = 1.0 / 3.0;
+    const double resistance = 2.0 * dampingRatio * effectiveArea * std::sqrt(columnLength) / froudeNumber;
+    return resistance * netOutflow / outletArea;
+}
+
 TowingTank::TowingTank(TankModel model) : model_(std::move(model)) {
     require(model_.scales.length_m > 0.0, "scales.length_m must be > 0 (the hull's length L)");
     require(model_.scales.speed_mps > 0.0, "scales.speed_mps must be > 0 (the reference speed U)");
@@ -278,6 +285,7 @@ TowingTank::TowingTank(TankModel model) : model_(std::move(model)) {
             "freeSurface.dampingStart must be in (0, 1) (fraction of the outer radius)");
     require(model_.freeSurface.dampingStrength >= 0.0, "freeSurface.dampingStrength must be >= 0");
     require(model_.freeSurface.wallLayer >= 0.0, "freeSurface.wallLayer must be >= 0 (in L)");
+    require(model_.freeSurface.levelModeDamping >= 0.0, "freeSurface.levelModeDamping must be >= 0");
     require(model_.implicitConvectionYPlus >= 0.0, "implicitConvectionYPlus must be >= 0 (wall units)");
     model_.grid.referenceLength_m = model_.scales.length_m;
     model_.grid.nondimensional = true;
@@ -306,6 +314,7 @@ TowingTank::TowingTank(TankModel model) : model_(std::move(model)) {
     // Downstream the undisturbed hydrostatic pressure P = 0 (gravity is folded into P): an outlet
     // whose flux the pressure equation decides, so the water level cannot drift with the mass
     // imbalance of an extrapolated outflow under an open surface.
+    outletPatch_ = flow.patches.size();
     flow.patches.push_back({GridSide::kMax, std::make_shared<PrescribedPressure>(0.0), half, -1, 0, -1});
     starboardPatch_ = flow.patches.size();
     flow.patches.push_back({GridSide::jMin, std::make_shared<PrescribedPressure>()});
@@ -458,6 +467,25 @@ void TowingTank::flowStep(TankState& state, double dt, const RigidBodyMotion& mo
     const double fn = froudeNumber();
     state.flow.patchPressure[starboardPatch_] = surfacePressure(next_.grid, GridSide::jMin, fn);
     state.flow.patchPressure[portPatch_] = surfacePressure(next_.grid, GridSide::jMax, fn);
+    // The outlet's pressure follows the one of the last step's net outflow with a lag of
+    // kOutletLag L/U, a tenth of the level mode's period or less: a short step (the last one
+    // of a run, a sub-step of the coupled boat) then does not jolt the pressure, which the
+    // projection would answer with a pressure spike over the whole hull.
+    const StructuredGrid& g = state.flow.grid;
+    const int nk = g.nk();
+    double outflow = 0.0, outletArea = 0.0;
+    for (int j = 0; j < g.nj(); ++j)
+        for (int i = 0; i < g.ni(); ++i) {
+            const std::size_t f = g.faceIndex(2, i, j, nk);
+            const auto& swept = state.flow.gridFlux[2];
+            outflow += state.flow.faceFlux[2][f] - (swept.empty() ? 0.0 : swept[f]);
+            if (i >= g.ni() / 2) outletArea += g.faceArea(2, i, j, nk).norm();
+        }
+    constexpr double kOutletLag = 0.1;
+    const double target = outletPressure(outflow, outletArea, outerRim(g).second, fn, model_.freeSurface.levelModeDamping);
+    std::vector<double>& outlet = state.flow.patchPressure[outletPatch_];
+    const double lagged = outlet.front() + std::min(1.0, dt / kOutletLag) * (target - outlet.front());
+    std::fill(outlet.begin(), outlet.end(), lagged);
     GridMotion next{next_.grid, {motion}};
     const StepReport r = solver_->step(state.flow, dt, next);
     report.timeStep = r.timeStep;

@@ -2,6 +2,7 @@
 // free surface, and bad input.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -100,6 +101,72 @@ TEST(TowingTank, StillWaterStaysAtRest) {
     EXPECT_LT(err, 5e-3);
     EXPECT_LT(r.maxVelocity, 1e-4);
     EXPECT_EQ(r.steps, steps);
+}
+
+// Mean height of the free surface over both sheets, area-weighted (cell quads).
+double meanSurfaceLevel(const TankState& state) {
+    double area = 0.0, volume = 0.0;
+    for (const FreeSurfaceSheet* s : {&state.starboard, &state.port})
+        for (int b = 0; b < s->nb; ++b)
+            for (int a = 0; a < s->na; ++a) {
+                const std::size_t n0 = s->index(a, b), n1 = s->index(a + 1, b), n2 = s->index(a + 1, b + 1),
+                                  n3 = s->index(a, b + 1);
+                const double cell = 0.5 * std::abs((s->x[n2] - s->x[n0]) * (s->y[n3] - s->y[n1]) -
+                                                   (s->x[n3] - s->x[n1]) * (s->y[n2] - s->y[n0]));
+                area += cell;
+                volume += cell * 0.25 * (s->h[n0] + s->h[n1] + s->h[n2] + s->h[n3]);
+            }
+    return volume / area;
+}
+
+struct LevelHistory {
+    double firstMinimum = 0.0, firstMinimumTime = 0.0, after = 0.0;
+};
+
+// The Wigley at rest in still water with the whole surface raised by `rise`, no damping zone:
+// the basin drains through the outlet. The lowest mean level of the first swing and its time,
+// and the mean level after `duration` L/U.
+LevelHistory levelAfterARise(double dampingRatio, double rise, double duration) {
+    TankModel model = coarseWigleyTank(wigley(), 0.316, 0.0, 24, 10, 8);
+    model.freeSurface.dampingStrength = 0.0;
+    model.freeSurface.levelModeDamping = dampingRatio;
+    TowingTank tank(model);
+    TankState state = tank.initialState();
+    for (FreeSurfaceSheet* s : {&state.starboard, &state.port}) std::fill(s->h.begin(), s->h.end(), rise);
+    LevelHistory h;
+    h.firstMinimum = rise;
+    bool falling = true;
+    while (state.time < duration - 1e-9) {
+        tank.step(state, 0.01);
+        const double level = meanSurfaceLevel(state);
+        if (falling && level < h.firstMinimum) {
+            h.firstMinimum = level;
+            h.firstMinimumTime = state.time;
+        } else if (level > h.firstMinimum + 0.05 * rise) {
+            falling = false;  // past the first minimum
+        }
+        h.after = level;
+    }
+    return h;
+}
+
+TEST(TowingTank, TheBasinsLevelModeIsDampedAtTheOutlet) {
+    // A manometer: the surface's mean level against the outlet held at the undisturbed level,
+    // period 2 pi sqrt(l / g) with the water column l = 0.7 R (outletPressure), R = 2 L here:
+    // 2.35 L/U at Fn 0.316. With the plain outlet the level swings through zero to half the
+    // rise below it after half a period; critically damped it comes back without overshoot,
+    // (1 + w t) e^(-w t) of the rise for a pure second-order system.
+    const double rise = 1e-3, fn = 0.316, period = 2.0 * kPi * std::sqrt(0.7 * 2.0) * fn;
+    const LevelHistory plain = levelAfterARise(0.0, rise, 0.75 * period);
+    const LevelHistory damped = levelAfterARise(1.0, rise, period);
+    std::printf("plain outlet: lowest mean level %.3f of the rise at t = %.3f L/U (half period %.3f); "
+                "critically damped: lowest %.3f at t = %.3f, after one period %.3f (model %.3f)\n",
+                plain.firstMinimum / rise, plain.firstMinimumTime, 0.5 * period, damped.firstMinimum / rise,
+                damped.firstMinimumTime, damped.after / rise, (1.0 + 2.0 * kPi) * std::exp(-2.0 * kPi));
+    EXPECT_LT(plain.firstMinimum, -0.4 * rise);
+    EXPECT_NEAR(plain.firstMinimumTime, 0.5 * period, 0.1 * 0.5 * period);
+    EXPECT_GT(damped.firstMinimum, -0.1 * rise);
+    EXPECT_LT(std::abs(damped.after), 0.2 * rise);
 }
 
 TEST(TowingTank, BadModelNamesTheField) {
