@@ -110,6 +110,21 @@ void requireRows(const FreeSurfaceSheet& s, const std::vector<int>& firstRow, co
 
 }  // namespace
 
+SheetLevel sheetLevel(const FreeSurfaceSheet& s) {
+    SheetLevel out;
+    for (int b = 0; b < s.nb; ++b)
+        for (int a = 0; a < s.na; ++a) {
+            const std::size_t n0 = s.index(a, b), n1 = s.index(a + 1, b), n2 = s.index(a + 1, b + 1),
+                              n3 = s.index(a, b + 1);
+            // Half the cross product of the diagonals: the area of the quad.
+            const double area = 0.5 * std::abs((s.x[n2] - s.x[n0]) * (s.y[n3] - s.y[n1]) -
+                                               (s.x[n3] - s.x[n1]) * (s.y[n2] - s.y[n0]));
+            out.area += area;
+            out.volume += area * 0.25 * (s.h[n0] + s.h[n1] + s.h[n2] + s.h[n3]);
+        }
+    return out;
+}
+
 std::vector<int> wallLayerRows(const FreeSurfaceSheet& s, double thickness) {
     std::vector<int> first(std::size_t(s.nb) + 1, 0);
     for (int b = 0; b <= s.nb; ++b) {

@@ -40,6 +40,13 @@ std::vector<double> kinematicRate(const FreeSurfaceSheet& sheet, const std::vect
 // not limit the time step.
 std::vector<int> wallLayerRows(const FreeSurfaceSheet& sheet, double thickness);
 
+// Plan area of a sheet and the integral of h over it (its cells as bilinear quads, h at the
+// cell the mean of its corners): the mean level over sheets is the sum of one over the other.
+struct SheetLevel {
+    double area = 0.0, volume = 0.0;
+};
+SheetLevel sheetLevel(const FreeSurfaceSheet& sheet);
+
 // Largest dt (|c_a| + |c_b|) over the nodes, c the relative velocity in index units per time: the
 // Courant number of Eq. 9's transport for time step dt. Rows a < firstRow[b] are skipped
 // (wallLayerRows; empty: none).

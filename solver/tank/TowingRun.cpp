@@ -93,7 +93,7 @@ TowingRunResult runTowingTank(TowingTank& tank, TankState& state, const TowingRu
 
 std::string towingHistoryHeader() {
     return "step,time,Fx_N,Fy_N,Fz_N,Mx_Nm,My_Nm,Mz_Nm,Ct,Cf,Cp,dt,max_courant,max_divergence,"
-           "pressure_iterations,max_u,max_h,s_grid,s_flow,s_free_surface,s_forces";
+           "pressure_iterations,max_u,max_h,mean_h,s_grid,s_flow,s_free_surface,s_forces";
 }
 
 std::string towingHistoryLine(const TankHistoryRow& r) {
@@ -101,11 +101,11 @@ std::string towingHistoryLine(const TankHistoryRow& r) {
     const TankForces& f = p.forces;
     char line[640];
     std::snprintf(line, sizeof line,
-                  "%ld,%.8g,%.8g,%.8g,%.8g,%.8g,%.8g,%.8g,%.8g,%.8g,%.8g,%.6g,%.6g,%.6g,%d,%.6g,%.6g,%.4g,%.4g,"
+                  "%ld,%.8g,%.8g,%.8g,%.8g,%.8g,%.8g,%.8g,%.8g,%.8g,%.8g,%.6g,%.6g,%.6g,%d,%.6g,%.6g,%.6g,%.4g,%.4g,"
                   "%.4g,%.4g",
                   r.step, r.time, f.force_n.x(), f.force_n.y(), f.force_n.z(), f.moment_nm.x(), f.moment_nm.y(),
                   f.moment_nm.z(), f.ct, f.cf, f.cp, p.timeStep, p.maxCourant, p.maxDivergence,
-                  p.pressureIterations, p.maxVelocity, p.maxSurfaceHeight, p.seconds.regenerateGrid,
+                  p.pressureIterations, p.maxVelocity, p.maxSurfaceHeight, p.meanSurfaceLevel, p.seconds.regenerateGrid,
                   p.seconds.flowStep, p.seconds.updateFreeSurface, p.seconds.computeForces);
     return line;
 }

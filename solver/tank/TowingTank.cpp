@@ -631,8 +631,14 @@ void TowingTank::advance(TankState& state, double dt, const Attitude& nextAttitu
     state.time = state.flow.time;
     state.step = state.flow.step;
     for (const Vec3& u : state.flow.velocity) report.maxVelocity = std::max(report.maxVelocity, u.norm());
-    for (const FreeSurfaceSheet* s : {&state.starboard, &state.port})
+    double area = 0.0, volume = 0.0;
+    for (const FreeSurfaceSheet* s : {&state.starboard, &state.port}) {
         for (double h : s->h) report.maxSurfaceHeight = std::max(report.maxSurfaceHeight, std::abs(h));
+        const SheetLevel level = sheetLevel(*s);
+        area += level.area;
+        volume += level.volume;
+    }
+    report.meanSurfaceLevel = volume / area;
 }
 
 }  // namespace sailtank

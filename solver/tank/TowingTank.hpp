@@ -150,6 +150,7 @@ struct TankStepReport {
     int pressureIterations = 0;
     double maxVelocity = 0.0;        // max |u| / U over the cells
     double maxSurfaceHeight = 0.0;   // max |h| / L
+    double meanSurfaceLevel = 0.0;   // h / L averaged over the free surface's plan area (sheetLevel)
     TankPhaseTimings seconds;
     TankForces forces;
 };

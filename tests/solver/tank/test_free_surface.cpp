@@ -87,3 +87,36 @@ TEST(FreeSurface, DampingZoneDecaysHeightAtItsRate) {
     std::printf("damping: worst deviation from (1 - mu dt)^n decay %.3e\n", worst);
     EXPECT_LT(worst, 1e-15);
 }
+
+TEST(FreeSurface, SheetLevelIntegratesAreaAndHeightAtSecondOrder) {
+    // A half annulus 0.3 < r < 1, y > 0, with h = 1 + 2 y: area pi (1 - 0.3^2) / 2 and
+    // integral of h the area plus 2 * 2 (1 - 0.3^3) / 3. The cells are chords of the circles, so
+    // both converge at second order in the spacing.
+    const double area = 0.5 * kPi * (1.0 - 0.09), volume = area + 4.0 * (1.0 - 0.027) / 3.0;
+    double previousArea = 0.0, previousVolume = 0.0, orderArea = 0.0, orderVolume = 0.0;
+    for (int n : {8, 16, 32}) {
+        FreeSurfaceSheet s(2 * n, n);
+        for (int b = 0; b <= s.nb; ++b)
+            for (int a = 0; a <= s.na; ++a) {
+                const double angle = kPi * a / s.na, radius = 0.3 + 0.7 * b / s.nb;
+                const std::size_t i = s.index(a, b);
+                s.x[i] = radius * std::cos(angle);
+                s.y[i] = radius * std::sin(angle);
+                s.h[i] = 1.0 + 2.0 * s.y[i];
+            }
+        const SheetLevel level = sheetLevel(s);
+        const double eArea = std::abs(level.area - area), eVolume = std::abs(level.volume - volume);
+        if (previousArea > 0.0) {
+            orderArea = std::log2(previousArea / eArea);
+            orderVolume = std::log2(previousVolume / eVolume);
+        }
+        std::printf("n %2d: area %.8f (exact %.8f, error %.2e), integral of h %.8f (exact %.8f, error %.2e), "
+                    "orders %.2f / %.2f\n", n, level.area, area, eArea, level.volume, volume, eVolume, orderArea,
+                    orderVolume);
+        previousArea = eArea;
+        previousVolume = eVolume;
+    }
+    EXPECT_GT(orderArea, 1.9);
+    EXPECT_GT(orderVolume, 1.9);
+    EXPECT_LT(previousVolume, 2e-3 * volume);
+}

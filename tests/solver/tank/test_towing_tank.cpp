@@ -103,22 +103,6 @@ TEST(TowingTank, StillWaterStaysAtRest) {
     EXPECT_EQ(r.steps, steps);
 }
 
-// Mean height of the free surface over both sheets, area-weighted (cell quads).
-double meanSurfaceLevel(const TankState& state) {
-    double area = 0.0, volume = 0.0;
-    for (const FreeSurfaceSheet* s : {&state.starboard, &state.port})
-        for (int b = 0; b < s->nb; ++b)
-            for (int a = 0; a < s->na; ++a) {
-                const std::size_t n0 = s->index(a, b), n1 = s->index(a + 1, b), n2 = s->index(a + 1, b + 1),
-                                  n3 = s->index(a, b + 1);
-                const double cell = 0.5 * std::abs((s->x[n2] - s->x[n0]) * (s->y[n3] - s->y[n1]) -
-                                                   (s->x[n3] - s->x[n1]) * (s->y[n2] - s->y[n0]));
-                area += cell;
-                volume += cell * 0.25 * (s->h[n0] + s->h[n1] + s->h[n2] + s->h[n3]);
-            }
-    return volume / area;
-}
-
 struct LevelHistory {
     double firstMinimum = 0.0, firstMinimumTime = 0.0, after = 0.0;
 };
@@ -137,8 +121,7 @@ LevelHistory levelAfterARise(double dampingRatio, double rise, double duration) 
     h.firstMinimum = rise;
     bool falling = true;
     while (state.time < duration - 1e-9) {
-        tank.step(state, 0.01);
-        const double level = meanSurfaceLevel(state);
+        const double level = tank.step(state, 0.01).meanSurfaceLevel;
         if (falling && level < h.firstMinimum) {
             h.firstMinimum = level;
             h.firstMinimumTime = state.time;
