@@ -4,7 +4,7 @@
 // with --large 1.5M) cells; then the same against one flow step of the towing tank on the default
 // grid and on 360k cells, in the same process: the headline is (regeneration + swept volumes) /
 // flow step, which the grid issue wants below 5 % at both sizes; each with the volume nodes
-// mapped by h at the node (the default; OOGridOptions) and by the transfinite interpolation.
+// mapped by h at the node and by the transfinite interpolation (the default; OOGridOptions).
 // Median of repeats, wall clock, all OpenMP threads.
 //   bench_grid_regeneration            45k and 360k cells, then the tank at both
 //   bench_grid_regeneration --large    also 1.5M cells

@@ -80,14 +80,14 @@ struct OOGridOptions {
     double maxEndHalfAngle_deg = 45.0;
     // Points each side of the keel for the girth arc length of a section (0: 6 nj).
     int sectionSamples = 0;
-    // AtNode by default: it keeps every volume node under the free surface at its own (x, y)
-    // by its flattened depth, whatever the hull's attitude, and the coupled IACC runs (forced
-    // roll through +-25 degrees, the released hull) were made with it. The transfinite map costs
-    // less (regeneration 3.6 % against 6.4 % of a 45k flow step, the bench) but folded the first
-    // girth row of the IACC's 30 x 12 x 16 grid over the free-surface sheet in the CFD forced
-    // roll at 1 degree of heel (cells of 1e-10 L^3, flow steps of 1e-11 L / U) until its
-    // waterline tangent planes took the slope of the node under them (OOGrid.cpp).
-    VolumeSurfaceMap volumeSurfaceMap = VolumeSurfaceMap::AtNode;
+    // Transfinite by default: it costs less (regeneration 3.6 % against 6.4 % of a 45k flow
+    // step, the bench), and with its waterline tangent planes taking the slope of the node
+    // under them (OOGrid.cpp) it ran both coupled IACC cases of session 7 (forced roll through
+    // +-25 degrees, the hull released in pitch). Before that correction it folded the first girth
+    // row of the IACC's 30 x 12 x 16 grid over the free-surface sheet in the CFD forced roll at
+    // 1 degree of heel (cells of 1e-10 L^3, flow steps of 1e-11 L / U). AtNode keeps every volume
+    // node under the surface at its own (x, y) by its flattened depth, whatever the attitude.
+    VolumeSurfaceMap volumeSurfaceMap = VolumeSurfaceMap::Transfinite;
     // Nodes in metres (false) or in units of L for the non-dimensional flow solver (true).
     bool nondimensional = false;
     WaterlineOptions waterline;

@@ -37,7 +37,7 @@ inline Attitude attitude(double heel_deg, double trim_deg, double sinkageOverL, 
                                          sinkageOverL * length, degToRad(leeway_deg));
 }
 
-// The volume nodes at h (VolumeSurfaceMap::AtNode, the default, which the tank tests use): the
+// The volume nodes at h (VolumeSurfaceMap::AtNode, the default until session 7): the
 // map the transfinite one is checked against (test_oo_grid's transfinite()).
 inline OOGridOptions options(double length, int ni, int nj, int nk) {
     OOGridOptions o;
