@@ -223,6 +223,9 @@ std::array<DofBinding, kDofCount> defaultDofModes(ProcedureType type);
 // ---- numerics ------------------------------------------------------------------------------
 
 enum class TurbulenceModel { Laminar, BaldwinLomax, Smagorinsky, Hybrid };
+// The water plane of the CFD towing tank: the free surface, or the double-body flow (z = 0 a
+// symmetry plane; Ct is then the viscous resistance, Ct / Cf_ITTC the form factor 1 + k).
+enum class WaterSurface { Free, DoubleBody };
 
 struct GridCells {
     int cells = 45000;  // the paper's 45,000 control volumes; split into ni, nj, nk by the grid
@@ -253,6 +256,7 @@ struct NumericsSpec {
     TimeStepSpec time_step;
     double reynolds_number = 1.0e6;  // of the simulation; friction scaled to full size (Eq. 16)
     TurbulenceModel turbulence_model = TurbulenceModel::Hybrid;
+    WaterSurface water_surface = WaterSurface::Free;
     SteadyStateCriterion steady_state;
     int max_steps = 20000;
     bool operator==(const NumericsSpec&) const = default;

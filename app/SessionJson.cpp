@@ -724,6 +724,11 @@ const NameTable<TurbulenceModel>& turbulenceNames() {
     return t;
 }
 
+const NameTable<WaterSurface>& waterSurfaceNames() {
+    static const NameTable<WaterSurface> t = {{"free", WaterSurface::Free}, {"double_body", WaterSurface::DoubleBody}};
+    return t;
+}
+
 NumericsSpec readNumerics(ObjectReader& o) {
     NumericsSpec n;
     if (auto g = o.optionalObject("grid")) {
@@ -745,6 +750,7 @@ NumericsSpec readNumerics(ObjectReader& o) {
     n.reynolds_number = o.number("reynolds_number", n.reynolds_number, closed(1e2, 1e10, "-"));
     n.turbulence_model =
         o.choice("turbulence_model", turbulenceNames(), std::optional(n.turbulence_model));
+    n.water_surface = o.choice("water_surface", waterSurfaceNames(), std::optional(n.water_surface));
     if (auto s = o.optionalObject("steady_state")) {
         n.steady_state.force_tolerance =
             s->number("force_tolerance", n.steady_state.force_tolerance, positive("-", 1.0));
@@ -770,6 +776,9 @@ Json writeNumerics(const NumericsSpec& n) {
     j[n.time_step.kind == TimeStepSpec::Kind::Cfl ? "cfl" : "time_step_s"] = n.time_step.value;
     j["reynolds_number"] = n.reynolds_number;
     j["turbulence_model"] = nameOf(n.turbulence_model, turbulenceNames());
+    // Written only when it is not the free surface, so that the sessions of format_version 2
+    // without the key stay in canonical form.
+    if (n.water_surface != WaterSurface::Free) j["water_surface"] = nameOf(n.water_surface, waterSurfaceNames());
     j["steady_state"] = {{"force_tolerance", n.steady_state.force_tolerance}};
     if (n.steady_state.window_s)
         j["steady_state"]["window_s"] = *n.steady_state.window_s;

@@ -61,11 +61,16 @@ TankModel sessionTankModel(const Session& s, const std::filesystem::path& file) 
     m.attitude = toAttitude(s.hull.attitude);
     m.centreOfGravity = s.mass.cg_m;
     m.startupTime = s.procedure.speed_ramp_time_s / m.scales.timeScale_s();
+    m.freeSurface.enabled = s.numerics.water_surface == WaterSurface::Free;
     return m;
 }
 
 std::shared_ptr<CfdHullForces> sessionCfdHullForces(const Session& s, const std::filesystem::path& file,
                                                     const RigidBodyState& initial) {
+    if (s.numerics.water_surface != WaterSurface::Free)
+        throw SessionError(file.string(), "/numerics/water_surface",
+                           "\"free\" for the coupled boat (the double body's fixed water plane carries no "
+                           "hydrostatics; it is for the towing tank)");
     return std::make_shared<CfdHullForces>(sessionFlowModel(s, file), sessionMass(s), initial);
 }
 

@@ -2,12 +2,14 @@
 """Tabulates and plots the Wigley towing runs of validation/wigley_resistance.sh.
 
 For every grid given (NIxNJxNK) it reads out/validation/wigley/<grid>/fn*/ (summary.json,
-run_info.json, wave_profile.csv, history.csv) and writes
-  out/validation/wigley/resistance.csv          grid, Fn, Ct, Cf, Cp, Michell Cw, ITTC Cf, 1 + k, ...
-  docs/images/wigley-resistance.png             Cp against Michell's Cw, Cf against ITTC-1957
+run_info.json, wave_profile.csv, history.csv) and the double body's <grid>/double-body/, and writes
+  out/validation/wigley/resistance.csv          grid, Fn, Ct, Cf, Cp, Michell Cw, ITTC Cf, 1 + k,
+                                                Ct_db and the wave resistance Ct - Ct_db, ...
+  docs/images/wigley-resistance.png             Cp and Ct - Ct_db against Michell's Cw, Cf
+                                                against ITTC-1957
   docs/images/wigley-wave-profile.png           h/L along the hull at every Fn (finest grid)
   docs/images/wigley-ct-history.png             Ct against t U/L (the approach to steady state)
-With three grids refined by a constant ratio it adds the observed order of Ct at each Fn."""
+With three grids it adds the observed order of Ct, Cp, Cf (and Ct - Ct_db) at each Fn."""
 import csv
 import json
 import math
@@ -73,8 +75,17 @@ def describe_order(cells, phi):
 
 
 def main(grids):
-    rows, runs = [], {}
+    rows, runs, double_body = [], {}, {}
     for grid in grids:
+        folder = BASE / grid / "double-body"
+        if (folder / "summary.json").exists():
+            summary, info, _, _, means = read_run(folder)
+            # ITTC-1978's form factor: the double body's resistance on the ITTC-1957 line
+            double_body[grid] = {**means, "one_plus_k": means["Ct"] / info["cf_ittc1957"],
+                                 "t_L_over_U": info["time_L_over_U"], "converged": summary["converged"]}
+            print(f"{grid} double body: Ct_db {means['Ct']:.5f} Cf {means['Cf']:.5f} Cp {means['Cp']:.5f}, "
+                  f"1 + k = Ct_db / Cf_ITTC = {double_body[grid]['one_plus_k']:.3f}, t U/L {info['time_L_over_U']:.2f}, "
+                  f"steady {summary['converged']}")
         for folder in sorted((BASE / grid).glob("fn*")):
             if not (folder / "summary.json").exists():
                 print(f"{folder}: no summary.json (run failed or still going)")
@@ -90,6 +101,9 @@ def main(grids):
                          "cf_over_ittc": means["Cf"] / info["cf_ittc1957"],
                          # the viscous resistance, Ct less the thin-ship wave part, on the ITTC line
                          "one_plus_k": (means["Ct"] - info.get("cw_michell", float("nan"))) / info["cf_ittc1957"],
+                         "ct_double_body": double_body.get(grid, {}).get("Ct", float("nan")),
+                         # the wave resistance: Ct less the same grid's double-body (viscous) Ct
+                         "cw_cfd": means["Ct"] - double_body.get(grid, {}).get("Ct", float("nan")),
                          "steps": summary["steps"], "t_L_over_U": info["time_L_over_U"],
                          "converged": summary["converged"], "wall_s": summary["wall_s"]})
     if not rows:
@@ -100,18 +114,18 @@ def main(grids):
         w.writeheader()
         w.writerows(rows)
     print(f"{'grid':>10} {'Fn':>6} {'Ct':>9} {'Cf':>9} {'Cp':>9} {'Cw Mich':>9} {'Cf ITTC':>9} {'1+k':>6} "
-          f"{'Cf/ITTC':>7} {'t U/L':>6} {'steady':>6}")
+          f"{'Cf/ITTC':>7} {'Ct-Ct_db':>9} {'t U/L':>6} {'steady':>6}")
     for r in rows:
         print(f"{r['grid']:>10} {r['fn']:6.3f} {r['ct']:9.5f} {r['cf']:9.5f} {r['cp']:9.5f} {r['cw_michell']:9.5f} "
-              f"{r['cf_ittc1957']:9.5f} {r['one_plus_k']:6.3f} {r['cf_over_ittc']:7.3f} {r['t_L_over_U']:6.2f} "
+              f"{r['cf_ittc1957']:9.5f} {r['one_plus_k']:6.3f} {r['cf_over_ittc']:7.3f} {r['cw_cfd']:9.5f} {r['t_L_over_U']:6.2f} "
               f"{str(r['converged']):>6}")
 
     if len(grids) == 3:  # observed order from three grids, coarse to fine (generalised Richardson)
         cells = [next(r["cells"] for r in rows if r["grid"] == g) for g in grids]
         for fn in sorted({r["fn"] for r in rows}):
-            for key in ("ct", "cp", "cf"):
+            for key in ("ct", "cp", "cf", "cw_cfd"):
                 phi = [next((r[key] for r in rows if r["grid"] == g and r["fn"] == fn), None) for g in grids]
-                if None in phi:
+                if None in phi or any(math.isnan(v) for v in phi):
                     continue
                 print(f"Fn {fn:.3f} {key}: {describe_order(cells, phi)}")
         print("(GCI: the fine grid's grid-convergence index, 1.25 |phi_fine - phi_medium| / |phi_fine| / (r^p - 1))")
@@ -121,7 +135,9 @@ def main(grids):
     for grid in grids:
         rs = sorted((r for r in rows if r["grid"] == grid), key=lambda r: r["fn"])
         fns = [r["fn"] for r in rs]
-        a.plot(fns, [1e3 * r["cp"] for r in rs], "o-", label=f"CFD Cp, {grid}")
+        line, = a.plot(fns, [1e3 * r["cp"] for r in rs], "o-", label=f"CFD Cp, {grid}")
+        if grid in double_body:
+            a.plot(fns, [1e3 * r["cw_cfd"] for r in rs], "s:", color=line.get_color(), label=f"CFD Ct - Ct_db, {grid}")
         b.plot(fns, [1e3 * r["cf"] for r in rs], "o-", label=f"CFD Cf, {grid}")
     rs = sorted(rows, key=lambda r: r["fn"])
     a.plot([r["fn"] for r in rs], [1e3 * r["cw_michell"] for r in rs], "k--", label="Michell thin ship Cw")

@@ -184,7 +184,7 @@ int runTank(const ParsedArguments& args, Streams& io, const InterruptFlag& inter
     if (!history) throw ComputationError("cannot write " + historyPath.string());
     if (!append) history << towingHistoryHeader() << "\n";
     const ReferenceScales& scales = model.scales;
-    io.err << "run: CFD towing tank, Fn " << tank.froudeNumber() << ", Re " << scales.reynoldsNumber() << ", "
+    io.err << "run: CFD towing tank" << (model.freeSurface.enabled ? "" : " (double body)") << ", Fn " << tank.froudeNumber() << ", Re " << scales.reynoldsNumber() << ", "
            << model.grid.ni << " x " << model.grid.nj << " x " << model.grid.nk << " = "
            << model.grid.ni * model.grid.nj * model.grid.nk << " cells\n";
 
@@ -273,7 +273,12 @@ int runTank(const ParsedArguments& args, Streams& io, const InterruptFlag& inter
     info["reynolds_number_full_scale"] = friction.reynoldsFullScale;
     info["cf_full_scale_ittc1957"] = friction.cfFullScale();
     info["ct_full_scale"] = forces.cp + forces.cf * friction.ratio();  // Eq. 16
-    if (const auto* w = std::get_if<WigleyHull>(&session.hull.shape)) {
+    if (!model.freeSurface.enabled) {
+        // The double body: its Ct is the viscous resistance, and on the ITTC-1957 line the form
+        // factor (ITTC-1978's 1 + k = Ct_db / Cf0).
+        info["water_surface"] = "double_body";
+        info["form_factor_1_plus_k"] = forces.ct / friction.cfSimulation();
+    } else if (const auto* w = std::get_if<WigleyHull>(&session.hull.shape)) {
         // Michell's thin-ship wave resistance of the same Wigley hull, on the same 0.5 rho U^2 S.
         const double rho = scales.constants.water_density, U = scales.speed_mps;
         const double cw = michellWaveResistanceWigley(w->length_m, w->beam_m, w->draft_m, U, rho) /

@@ -3,6 +3,7 @@
 // stopped at step k and resumed matching the uninterrupted one bit for bit, and bad input.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -197,6 +198,52 @@ TEST(CliTank, BadInputIsAClearError) {
     EXPECT_EQ(r.exitCode, 2);
     EXPECT_NE(r.err.find("/procedure/dofs"), std::string::npos) << r.err;
     std::printf("free heave: %s", r.err.c_str());
+    // A water surface that is neither.
+    s["procedure"]["dofs"]["heave"]["mode"] = "fixed";
+    s["numerics"]["water_surface"] = "rigid_lid";
+    std::ofstream(dir / "rigid-lid.json") << s.dump(2);
+    r = runCli("run '" + (dir / "rigid-lid.json").string() + "' --hull-forces cfd --out '" + dir.string() + "'");
+    EXPECT_EQ(r.exitCode, 2);
+    EXPECT_NE(r.err.find("/numerics/water_surface"), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find("double_body"), std::string::npos) << r.err;
+    std::printf("water_surface rigid_lid: %s", r.err.c_str());
+}
+
+TEST(CliTank, TheDoubleBodyRunReportsItsFormFactor) {
+    // numerics.water_surface = double_body: the water plane z = 0 stays flat (a symmetry plane),
+    // and run_info gives 1 + k = Ct / Cf_ITTC-1957 (ITTC-1978's form factor from the double body).
+    const auto dir = outDir("double-body");
+    std::ifstream in(smallWigleySession(dir));
+    nlohmann::json s = nlohmann::json::parse(in);
+    s["numerics"]["water_surface"] = "double_body";
+    std::ofstream(dir / "double-body.json") << s.dump(2);
+    const CliResult r =
+        runCli("run '" + (dir / "double-body.json").string() + "' --hull-forces cfd --out '" + (dir / "out").string() + "'");
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+    EXPECT_NE(r.err.find("CFD towing tank (double body)"), std::string::npos) << r.err;
+    const nlohmann::json summary = nlohmann::json::parse(slurp(dir / "out" / "summary.json"));
+    const nlohmann::json info = nlohmann::json::parse(slurp(dir / "out" / "run_info.json"));
+    EXPECT_EQ(info["water_surface"], "double_body");
+    const double ct = summary["ct"].get<double>(), cf0 = info["cf_ittc1957"].get<double>();
+    const double formFactor = info["form_factor_1_plus_k"].get<double>();
+    std::printf("double body after %d steps: Ct %.6g, Cf %.6g, Cp %.6g, Cf_ITTC %.6g, 1 + k %.6g (Ct / Cf_ITTC %.6g)\n",
+                summary["steps"].get<int>(), ct, summary["cf"].get<double>(), summary["cp"].get<double>(), cf0,
+                formFactor, ct / cf0);
+    EXPECT_NEAR(formFactor, ct / cf0, 1e-12 * formFactor);
+    EXPECT_EQ(info.count("cw_michell"), 0u) << "no wave resistance to compare in the double body";
+    double largest = 0.0;
+    const auto profile = lines(dir / "out" / "wave_profile.csv");
+    ASSERT_EQ(profile.size(), std::size_t(kNi + 2));
+    for (std::size_t n = 1; n < profile.size(); ++n) {
+        std::istringstream row(profile[n]);
+        std::string x, starboard, port;
+        std::getline(row, x, ',');
+        std::getline(row, starboard, ',');
+        std::getline(row, port, ',');
+        largest = std::max({largest, std::abs(std::stod(starboard)), std::abs(std::stod(port))});
+    }
+    std::printf("largest |h| / L along the hull: %.3g\n", largest);
+    EXPECT_EQ(largest, 0.0) << "the double body's water plane moved";
 }
 
 namespace {
@@ -244,6 +291,16 @@ TEST(CliTank, CfdHullForcesRunTheCoupledBoatAndResumeBitForBit) {
     const std::vector<std::string> resumed = lines(part / "history.csv");
     ASSERT_EQ(resumed.size(), full.size());
     for (std::size_t n = 0; n < full.size(); ++n) EXPECT_EQ(resumed[n], full[n]) << "history line " << n;
+
+    // The double body has no hydrostatics for the coupled boat: a clear error, not a run.
+    std::ifstream in(session);
+    nlohmann::json s = nlohmann::json::parse(in);
+    s["numerics"]["water_surface"] = "double_body";
+    std::ofstream(dir / "double-body.json") << s.dump(2);
+    r = runCli("run '" + (dir / "double-body.json").string() + "' --hull-forces cfd --out '" + (dir / "db").string() + "'");
+    EXPECT_EQ(r.exitCode, 2);
+    EXPECT_NE(r.err.find("/numerics/water_surface"), std::string::npos) << r.err;
+    std::printf("coupled boat in the double body: %s", r.err.c_str());
 }
 
 TEST(CliTank, AFailingCoupledRunKeepsItsLastGoodState) {
