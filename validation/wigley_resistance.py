@@ -7,9 +7,12 @@ run_info.json, wave_profile.csv, history.csv) and the double body's <grid>/doubl
                                                 Ct_db and the wave resistance Ct - Ct_db, ...
   docs/images/wigley-resistance.png             Cp and Ct - Ct_db against Michell's Cw, Cf
                                                 against ITTC-1957
-  docs/images/wigley-wave-profile.png           h/L along the hull at every Fn (finest grid)
+  docs/images/wigley-wave-profile.png           h/L along the hull at every Fn (the finest grid
+                                                that has them all)
+  docs/images/wigley-wave-profile-grids.png     h/L along the hull at Fn 0.316 on every grid
   docs/images/wigley-ct-history.png             Ct against t U/L (the approach to steady state)
-With three grids it adds the observed order of Ct, Cp, Cf (and Ct - Ct_db) at each Fn."""
+With three grids or more it adds the observed order of Ct, Cp, Cf (and Ct - Ct_db) at each Fn
+from every three successive grids (coarse to fine, in the order given)."""
 import csv
 import json
 import math
@@ -120,14 +123,16 @@ def main(grids):
               f"{r['cf_ittc1957']:9.5f} {r['one_plus_k']:6.3f} {r['cf_over_ittc']:7.3f} {r['cw_cfd']:9.5f} {r['t_L_over_U']:6.2f} "
               f"{str(r['converged']):>6}")
 
-    if len(grids) == 3:  # observed order from three grids, coarse to fine (generalised Richardson)
-        cells = [next(r["cells"] for r in rows if r["grid"] == g) for g in grids]
+    for n in range(len(grids) - 2):  # observed order from three grids, coarse to fine (generalised Richardson)
+        triplet = grids[n:n + 3]
+        cells = [next(r["cells"] for r in rows if r["grid"] == g) for g in triplet]
         for fn in sorted({r["fn"] for r in rows}):
             for key in ("ct", "cp", "cf", "cw_cfd"):
-                phi = [next((r[key] for r in rows if r["grid"] == g and r["fn"] == fn), None) for g in grids]
+                phi = [next((r[key] for r in rows if r["grid"] == g and r["fn"] == fn), None) for g in triplet]
                 if None in phi or any(math.isnan(v) for v in phi):
                     continue
-                print(f"Fn {fn:.3f} {key}: {describe_order(cells, phi)}")
+                print(f"{' / '.join(triplet)} Fn {fn:.3f} {key}: {describe_order(cells, phi)}")
+    if len(grids) >= 3:
         print("(GCI: the fine grid's grid-convergence index, 1.25 |phi_fine - phi_medium| / |phi_fine| / (r^p - 1))")
 
     IMAGES.mkdir(parents=True, exist_ok=True)
@@ -153,7 +158,8 @@ def main(grids):
     fig.tight_layout()
     fig.savefig(IMAGES / "wigley-resistance.png", dpi=120)
 
-    finest = grids[-1]
+    runs_per_grid = {g: sum(1 for key in runs if key[0] == g) for g in grids}
+    finest = [g for g in grids if runs_per_grid[g] == max(runs_per_grid.values())][-1]
     fig, ax = plt.subplots(figsize=(8, 4))
     for (grid, fn), (_, _, profile, _) in sorted(runs.items()):
         if grid == finest:
@@ -166,6 +172,19 @@ def main(grids):
     ax.legend(fontsize=8)
     fig.tight_layout()
     fig.savefig(IMAGES / "wigley-wave-profile.png", dpi=120)
+
+    fig, ax = plt.subplots(figsize=(8, 4))
+    for (grid, fn), (summary, _, profile, _) in runs.items():
+        if abs(fn - 0.316) < 1e-9:
+            ax.plot([p[0] for p in profile], [p[1] for p in profile], label=f"{grid}, {summary['cells']} cells")
+    ax.set_xlabel("x / L (bow at +0.5)")
+    ax.set_ylabel("h / L")
+    ax.invert_xaxis()
+    ax.set_title("Wigley hull: wave profile along the hull at Fn 0.316 on each grid")
+    ax.grid(alpha=0.3)
+    ax.legend(fontsize=8)
+    fig.tight_layout()
+    fig.savefig(IMAGES / "wigley-wave-profile-grids.png", dpi=120)
 
     fig, ax = plt.subplots(figsize=(8, 4))
     for (grid, fn), (_, _, _, history) in sorted(runs.items()):
