@@ -184,9 +184,10 @@ int runTank(const ParsedArguments& args, Streams& io, const InterruptFlag& inter
     if (!history) throw ComputationError("cannot write " + historyPath.string());
     if (!append) history << towingHistoryHeader() << "\n";
     const ReferenceScales& scales = model.scales;
-    io.err << "run: CFD towing tank" << (model.freeSurface.enabled ? "" : " (double body)") << ", Fn " << tank.froudeNumber() << ", Re " << scales.reynoldsNumber() << ", "
-           << model.grid.ni << " x " << model.grid.nj << " x " << model.grid.nk << " = "
-           << model.grid.ni * model.grid.nj * model.grid.nk << " cells\n";
+    io.err << "run: CFD towing tank" << (model.freeSurface.enabled ? "" : " (double body)") << ", Fn "
+           << tank.froudeNumber() << ", Re " << scales.reynoldsNumber() << ", " << model.grid.ni << " x "
+           << model.grid.nj << " x " << model.grid.nk << " = " << model.grid.ni * model.grid.nj * model.grid.nk
+           << " cells\n";
 
     using Clock = std::chrono::steady_clock;
     const auto started = Clock::now();
