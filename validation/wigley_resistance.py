@@ -50,14 +50,17 @@ def read_run(folder):
 def observed_order(cells, phi):
     """Observed order p, the Richardson extrapolation and the fine grid's GCI from three grids,
     coarse to fine, of unequal refinement ratios (the fixed-point iteration of the ASME V&V
-    procedure, h ~ cells^(-1/3)); None where the convergence is not monotone."""
+    procedure, h ~ cells^(-1/3)); None where the convergence is not monotone or the change grows
+    with refinement (a negative order: the procedure's absolute value would hide it)."""
     r32, r21 = (cells[1] / cells[0]) ** (1 / 3), (cells[2] / cells[1]) ** (1 / 3)
     e32, e21 = phi[1] - phi[0], phi[2] - phi[1]  # medium - coarse, fine - medium
     if e21 == 0.0 or e32 / e21 <= 0.0:
         return None
     p = 2.0
     for _ in range(200):
-        p_next = abs(math.log(abs(e32 / e21)) + math.log((r21 ** p - 1.0) / (r32 ** p - 1.0))) / math.log(r21)
+        p_next = (math.log(e32 / e21) + math.log((r21 ** p - 1.0) / (r32 ** p - 1.0))) / math.log(r21)
+        if p_next <= 0.0:
+            return None
         if abs(p_next - p) < 1e-10:
             break
         p = p_next
@@ -70,7 +73,9 @@ def describe_order(cells, phi):
     values = [f"{v:.5f}" for v in phi]
     found = observed_order(cells, phi)
     if found is None:
-        return f"{values}: not monotone, no observed order"
+        if (phi[1] - phi[0]) * (phi[2] - phi[1]) <= 0.0:
+            return f"{values}: not monotone, no observed order"
+        return f"{values}: the change grows with refinement, no observed order"
     p, extrapolated, gci = found
     r32, r21 = (cells[1] / cells[0]) ** (1 / 3), (cells[2] / cells[1]) ** (1 / 3)
     return (f"{values} ratios {r32:.2f}, {r21:.2f}: observed order {p:.2f}, extrapolated {extrapolated:.5f}, "
@@ -213,6 +218,9 @@ def check_order():
     phi = [1.2, 0.9, 1.1]  # not monotone: no order
     failures += observed_order(cells, phi) is not None
     print(f"oscillating {phi}: {describe_order(cells, phi)}")
+    phi = [1.0, 1.1, 1.3]  # monotone, but the finer step changes phi more: diverging, no order
+    failures += observed_order(cells, phi) is not None
+    print(f"diverging {phi}: {describe_order(cells, phi)}")
     sys.exit(1 if failures else 0)
 
 
