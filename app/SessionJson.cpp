@@ -776,9 +776,7 @@ Json writeNumerics(const NumericsSpec& n) {
     j[n.time_step.kind == TimeStepSpec::Kind::Cfl ? "cfl" : "time_step_s"] = n.time_step.value;
     j["reynolds_number"] = n.reynolds_number;
     j["turbulence_model"] = nameOf(n.turbulence_model, turbulenceNames());
-    // Written only when it is not the free surface, so that the sessions of format_version 2
-    // without the key stay in canonical form.
-    if (n.water_surface != WaterSurface::Free) j["water_surface"] = nameOf(n.water_surface, waterSurfaceNames());
+    j["water_surface"] = nameOf(n.water_surface, waterSurfaceNames());
     j["steady_state"] = {{"force_tolerance", n.steady_state.force_tolerance}};
     if (n.steady_state.window_s)
         j["steady_state"]["window_s"] = *n.steady_state.window_s;
