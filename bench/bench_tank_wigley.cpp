@@ -1,14 +1,20 @@
 // Benchmark: wall time of the steady towing run of the Wigley hull (L = 2 m, B/L = 0.1,
 // T/L = 1/16) fixed at its rest attitude, Fn 0.316, until Ct changes by less than 0.5 % over one
-// L/U. Prints the history every `print` steps, then Ct, Cf, Cp against ITTC-1957 and Michell.
+// L/U. Prints the history every `print` steps, then Ct, Cf, Cp against ITTC-1957 and Michell,
+// and where the convective Courant limit of the time step sits: the smallest limits with the
+// shares of their cells' flux by face direction, and the limit without the cells next to the
+// bow and stern pole lines (docs/validation.md, "What sets dt on the finer grids").
 //   bench_tank_wigley [ni nj nk [Re [Fn [maxSteps [historyCsv [firstCell/L [R/L]]]]]]]
 //   (default 60 25 30 1e6 0.316 4000, no csv, first cell at y+ = 1, R = 3 L)
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
+#include <limits>
 #include <omp.h>
+#include <vector>
 
 #include "solver/tank/MichellWaveResistance.hpp"
 #include "solver/tank/TowingRun.hpp"
@@ -16,6 +22,7 @@
 using namespace sailtank;
 
 int run(const TankModel& m, double re, double fn, const TowingRunCriterion& criterion, const char* csvPath);
+void printCourantLimits(const TowingTank& tank, const TankState& state);
 
 int main(int argc, char** argv) {
     const double L = 2.0, B = 0.1 * L, T = L / 16.0;
@@ -79,5 +86,51 @@ int run(const TankModel& m, double re, double fn, const TowingRunCriterion& crit
                 ittc1957Cf(re), r.cp, cw, S);
     std::printf("wave profile x/L, h/L starboard, h/L port:\n");
     for (const auto& p : waveProfile(state, L)) std::printf("%8.4f %10.5f %10.5f\n", p.x, p.starboard, p.port);
+    printCourantLimits(tank, state);
     return 0;
+}
+
+// The convective limit C 2 V / sum |F - dV/dt| of each cell over its explicit faces (the flow
+// solver's; the implicit wall-normal faces next to the hull left out), with the share of the flux
+// through the i-, j- and k-faces.
+void printCourantLimits(const TowingTank& tank, const TankState& state) {
+    const FlowState& f = state.flow;
+    const StructuredGrid& g = f.grid;
+    const int implicitFaces = tank.implicitWallNormalConvectionFaces();
+    struct Limit {
+        double dt;
+        std::array<double, 3> share;
+        int i, j, k;
+    };
+    std::vector<Limit> limits;
+    for (int k = 0; k < g.nk(); ++k)
+        for (int j = 0; j < g.nj(); ++j)
+            for (int i = 0; i < g.ni(); ++i) {
+                std::array<double, 3> flux{0.0, 0.0, 0.0};
+                for (int d = 0; d < 3; ++d)
+                    for (int e = 0; e < 2; ++e) {
+                        std::array<int, 3> face{i, j, k};
+                        face[d] += e;
+                        if (d == 2 && face[2] < implicitFaces) continue;
+                        const std::size_t fi = g.faceIndex(d, face[0], face[1], face[2]);
+                        flux[d] += std::abs(f.faceFlux[d][fi] - (f.gridFlux[d].empty() ? 0.0 : f.gridFlux[d][fi]));
+                    }
+                const double total = flux[0] + flux[1] + flux[2];
+                if (total <= 0.0) continue;
+                const double V = g.volumes()[g.cellIndex(i, j, k)];
+                limits.push_back({tank.model().scheme.courantNumber * 2.0 * V / total,
+                                  {flux[0] / total, flux[1] / total, flux[2] / total}, i, j, k});
+            }
+    std::sort(limits.begin(), limits.end(), [](const Limit& a, const Limit& b) { return a.dt < b.dt; });
+    std::printf("convective Courant limits (%d implicit wall-normal faces), the smallest:\n", implicitFaces);
+    for (std::size_t n = 0; n < std::min<std::size_t>(10, limits.size()); ++n) {
+        const Limit& l = limits[n];
+        std::printf("  dt %.3e L/U  cell (%d, %d, %d)  flux shares i %.2f j %.2f k %.2f\n", l.dt, l.i, l.j, l.k,
+                    l.share[0], l.share[1], l.share[2]);
+    }
+    double away = std::numeric_limits<double>::infinity();
+    for (const Limit& l : limits)
+        if (l.i > 0 && l.i < g.ni() - 1) away = std::min(away, l.dt);
+    std::printf("the limit without the pole rings i = 0 and i = ni - 1: dt %.3e L/U (%.2f x)\n", away,
+                away / limits.front().dt);
 }
