@@ -42,13 +42,13 @@ lu = L / (fn * math.sqrt(9.80665 * L))  # one L / U [s]
 # omega T = 3 pi), and the steady test averages Ct over windows of one T_m (docs/validation.md).
 # The double body has no surface to slosh (nor a Froude number but for the time scale): a start
 # and windows of one L / U.
-sloshing = lu if double_body else 2.0 * math.pi * fn * math.sqrt(3.0 / 1.8412) * lu
+window = lu if double_body else 2.0 * math.pi * fn * math.sqrt(3.0 / 1.8412) * lu
 if double_body:
     s["numerics"]["water_surface"] = "double_body"
-s["procedure"]["speed_ramp_time_s"] = lu if double_body else 1.5 * sloshing
+s["procedure"]["speed_ramp_time_s"] = lu if double_body else 1.5 * window
 s["numerics"]["grid"] = {"ni": ni, "nj": nj, "nk": nk}
 s["numerics"]["max_steps"] = steps
-s["numerics"]["steady_state"] = {"force_tolerance": 0.005, "window_s": sloshing}  # mean Ct within 0.5 % from one window to the next
+s["numerics"]["steady_state"] = {"force_tolerance": 0.005, "window_s": window}  # mean Ct within 0.5 % from one window to the next
 if duration > 0:
     s["procedure"]["duration_s"] = duration * lu
 print(json.dumps(s, indent=2))
