@@ -2,10 +2,12 @@
 // T/L = 1/16) fixed at its rest attitude, Fn 0.316, until Ct changes by less than 0.5 % over one
 // L/U. Prints the history every `print` steps, then Ct, Cf, Cp against ITTC-1957 and Michell,
 // and where the convective Courant limit of the time step sits: the smallest limits with the
-// shares of their cells' flux by face direction, and the limit without the cells next to the
-// bow and stern pole lines (docs/validation.md, "What sets dt on the finer grids").
-//   bench_tank_wigley [ni nj nk [Re [Fn [maxSteps [historyCsv [firstCell/L [R/L]]]]]]]
-//   (default 60 25 30 1e6 0.316 4000, no csv, first cell at y+ = 1, R = 3 L)
+// shares of their cells' flux by face direction, and, with the pole layers explicit, the limit
+// without the cells next to the bow and stern pole lines (docs/validation.md, "What sets dt on
+// the finer grids").
+//   bench_tank_wigley [ni nj nk [Re [Fn [maxSteps [historyCsv [firstCell/L [R/L [poleLayers]]]]]]]]
+//   (default 60 25 30 1e6 0.316 4000, no csv, first cell at y+ = 1, R = 3 L, the tank's
+//   implicitPoleLayers)
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -16,6 +18,7 @@
 #include <omp.h>
 #include <vector>
 
+#include "solver/flow/FlowSolver.hpp"
 #include "solver/tank/MichellWaveResistance.hpp"
 #include "solver/tank/TowingRun.hpp"
 
@@ -41,6 +44,7 @@ int main(int argc, char** argv) {
     m.scales.constants.kinematic_viscosity = m.scales.speed_mps * L / re;
     m.grid.firstCellHeight = argc > 8 ? std::atof(argv[8]) : firstCellHeightForYPlus(1.0, re);
     if (argc > 9) m.grid.outerRadius = std::atof(argv[9]);
+    if (argc > 10) m.implicitPoleLayers = std::atoi(argv[10]);
     try {
         return run(m, re, fn, criterion, argc > 7 ? argv[7] : nullptr);
     } catch (const std::exception& e) {
@@ -96,7 +100,7 @@ int run(const TankModel& m, double re, double fn, const TowingRunCriterion& crit
 void printCourantLimits(const TowingTank& tank, const TankState& state) {
     const FlowState& f = state.flow;
     const StructuredGrid& g = f.grid;
-    const int implicitFaces = tank.implicitWallNormalConvectionFaces();
+    const FlowSolver& flow = tank.flowSolver();
     struct Limit {
         double dt;
         std::array<double, 3> share;
@@ -106,12 +110,13 @@ void printCourantLimits(const TowingTank& tank, const TankState& state) {
     for (int k = 0; k < g.nk(); ++k)
         for (int j = 0; j < g.nj(); ++j)
             for (int i = 0; i < g.ni(); ++i) {
+                if (flow.implicitEndCell(i)) continue;
                 std::array<double, 3> flux{0.0, 0.0, 0.0};
                 for (int d = 0; d < 3; ++d)
                     for (int e = 0; e < 2; ++e) {
                         std::array<int, 3> face{i, j, k};
                         face[d] += e;
-                        if (d == 2 && face[2] < implicitFaces) continue;
+                        if (!flow.explicitConvection(d, face[d])) continue;
                         const std::size_t fi = g.faceIndex(d, face[0], face[1], face[2]);
                         flux[d] += std::abs(f.faceFlux[d][fi] - (f.gridFlux[d].empty() ? 0.0 : f.gridFlux[d][fi]));
                     }
@@ -122,12 +127,15 @@ void printCourantLimits(const TowingTank& tank, const TankState& state) {
                                   {flux[0] / total, flux[1] / total, flux[2] / total}, i, j, k});
             }
     std::sort(limits.begin(), limits.end(), [](const Limit& a, const Limit& b) { return a.dt < b.dt; });
-    std::printf("convective Courant limits (%d implicit wall-normal faces), the smallest:\n", implicitFaces);
+    const int poleLayers = tank.model().implicitPoleLayers;
+    std::printf("convective Courant limits (%d implicit wall-normal faces, %d implicit pole layers), the smallest:\n",
+                tank.implicitWallNormalConvectionFaces(), poleLayers);
     for (std::size_t n = 0; n < std::min<std::size_t>(10, limits.size()); ++n) {
         const Limit& l = limits[n];
         std::printf("  dt %.3e L/U  cell (%d, %d, %d)  flux shares i %.2f j %.2f k %.2f\n", l.dt, l.i, l.j, l.k,
                     l.share[0], l.share[1], l.share[2]);
     }
+    if (poleLayers > 0) return;
     double away = std::numeric_limits<double>::infinity();
     for (const Limit& l : limits)
         if (l.i > 0 && l.i < g.ni() - 1) away = std::min(away, l.dt);

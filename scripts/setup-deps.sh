@@ -7,7 +7,7 @@ PACKAGES=(
   build-essential cmake ninja-build pkg-config
   libeigen3-dev nlohmann-json3-dev libgtest-dev libbenchmark-dev
   libhypre-dev libopenmpi-dev
-  qt6-base-dev qt6-base-dev-tools libgl-dev
+  qt6-base-dev qt6-base-dev-tools libqt6opengl6-dev libgl-dev
   libvtk9-dev libosmesa6-dev
   xvfb xauth
   python3 python3-matplotlib python3-numpy

@@ -10,7 +10,8 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 scripts/build.sh >/dev/null
 mkdir -p out/validation
-cp build/bin/sailtank-cli out/validation/sailtank-cli-iacc
+# Copied under a new name and renamed: a second sweep may start while the copy runs.
+cp build/bin/sailtank-cli out/validation/sailtank-cli-iacc.$$ && mv -f out/validation/sailtank-cli-iacc.$$ out/validation/sailtank-cli-iacc
 GRID=${1:-30x12x16}
 MAX_STEPS=${SAILTANK_MAX_STEPS:-200000}
 DURATION_LU=${SAILTANK_DURATION_LU:-0}  # > 0: stop at t U / L even if Ct is not steady yet

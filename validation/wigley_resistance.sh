@@ -14,7 +14,8 @@ cd "$(dirname "$0")/.."
 scripts/build.sh >/dev/null
 # A copy of the CLI, so that rebuilding during the sweep does not pull the binary from under it.
 mkdir -p out/validation
-cp build/bin/sailtank-cli out/validation/sailtank-cli
+# Copied under a new name and renamed: a second sweep may start while the copy runs.
+cp build/bin/sailtank-cli out/validation/sailtank-cli.$$ && mv -f out/validation/sailtank-cli.$$ out/validation/sailtank-cli
 CLI=out/validation/sailtank-cli
 GRIDS=${*:-40x16x20}
 FROUDE=${SAILTANK_FROUDE:-"0.25 0.267 0.289 0.316 0.35 0.40"}

@@ -55,6 +55,15 @@ struct SchemeOptions {
     // grid's artefact: implicit everywhere, the first-order operator damps a heaving hull's flow
     // (an amplitude ratio of 22 per period).
     int implicitConvectionFaces = 0;
+    // The cells of the first and last implicitEndLayers layers of grid direction 0 (i <
+    // implicitEndLayers, i >= ni - implicitEndLayers): all their convection relative to the grid
+    // first-order upwind and implicit, their orthogonal viscous terms of every direction implicit
+    // (backward Euler, delta form: implicitEndLayerTransport), and the cells out of both time-step
+    // limits. For the wedge cells round the pole lines of an O-O grid, whose girthwise width
+    // vanishes at the pole: at the stem the flow splits girthwise through them, and on a 20k-cell
+    // Wigley grid one such cell held the step 6.5 times below the rest of the grid. Needs
+    // implicitViscousDirection != 0 and a non-periodic direction 0.
+    int implicitEndLayers = 0;
     PressureSolverKind pressureSolver = PressureSolverKind::HypreBoomerAMG;
     double pressureTolerance = 1e-8;  // relative residual of the pressure equation
     int pressureMaxIterations = 500;
@@ -64,6 +73,10 @@ struct SchemeOptions {
     // tolerance, not bit for bit (the hierarchy is not part of the state). 0: rebuilt every step.
     int pressurePreconditionerReuse = 0;
 };
+
+// Whether cell layer i of the ni of direction 0 is one of the `layers` first or last (an end
+// layer: SchemeOptions::implicitEndLayers).
+inline bool inEndLayer(int i, int ni, int layers) { return i < layers || i >= ni - layers; }
 
 struct FlowModel {
     int ni = 0, nj = 0, nk = 0;

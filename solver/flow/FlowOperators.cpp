@@ -1,6 +1,10 @@
 #include "solver/flow/FlowOperators.hpp"
 
+#include <Eigen/SparseLU>
 #include <algorithm>
+#include <stdexcept>
+
+#include "solver/flow/FlowModel.hpp"
 
 namespace sailtank {
 
@@ -61,7 +65,7 @@ void viscousFluxes(const FiniteVolumeMetrics& m, const std::vector<Vec3>& u, con
 }
 
 void implicitLineTransport(const FiniteVolumeMetrics& m, int d, const FaceField& nu, const FaceField& relativeFlux,
-                           int convectionFaces,
+                           int convectionFaces, int endLayers,
                            const std::vector<double>& newVolume,
                            const std::array<std::vector<double>, 2>& boundaryWeight, double dt,
                            const std::vector<Vec3>& un, std::vector<Vec3>& u) {
@@ -82,6 +86,7 @@ void implicitLineTransport(const FiniteVolumeMetrics& m, int d, const FaceField&
                 std::array<int, 3> at{};
                 at[e1] = a;
                 at[e2] = b;
+                if (endLayers > 0 && inEndLayer(at[0], g.ni(), endLayers)) continue;
                 for (int q = 0; q <= n; ++q) {
                     at[d] = q;
                     const std::size_t f = g.faceIndex(d, at[0], at[1], at[2]);
@@ -123,6 +128,73 @@ void implicitLineTransport(const FiniteVolumeMetrics& m, int d, const FaceField&
                 for (int q = 0; q < n; ++q) u[cell[q]] += change[q];
             }
     }
+}
+
+void implicitEndLayerTransport(const FiniteVolumeMetrics& m, int layers, const FaceField& nu,
+                               const FaceField& relativeFlux, const std::vector<double>& newVolume,
+                               const std::array<std::array<std::vector<double>, 2>, 3>& boundaryWeight, double dt,
+                               const std::vector<Vec3>& un, std::vector<Vec3>& u) {
+    const auto& g = m.grid();
+    const int n[3] = {g.ni(), g.nj(), g.nk()};
+    // The unknowns: the end-layer cells, numbered in cellIndex order.
+    std::vector<int> unknown(g.cellCount(), -1);
+    std::vector<std::array<int, 3>> cells;
+    std::vector<std::size_t> cellOf;
+    for (int k = 0; k < n[2]; ++k)
+        for (int j = 0; j < n[1]; ++j)
+            for (int i = 0; i < n[0]; ++i)
+                if (inEndLayer(i, n[0], layers)) {
+                    unknown[g.cellIndex(i, j, k)] = int(cells.size());
+                    cells.push_back({i, j, k});
+                    cellOf.push_back(g.cellIndex(i, j, k));
+                }
+    const Eigen::Index N = Eigen::Index(cells.size());
+    if (N == 0) return;
+    // A as triplets: row r, column of the neighbour (or r itself), coefficient.
+    std::vector<Eigen::Triplet<double>> A;
+    A.reserve(std::size_t(N) * 7);
+    for (Eigen::Index r = 0; r < N; ++r) {
+        const auto& c = cells[std::size_t(r)];
+        for (int d = 0; d < 3; ++d)
+            for (int e = 0; e < 2; ++e) {
+                std::array<int, 3> face = c;
+                face[d] += e;
+                const std::size_t f = g.faceIndex(d, face[0], face[1], face[2]);
+                const double out = e == 1 ? relativeFlux[d][f] : -relativeFlux[d][f];  // outward
+                const double coupling = std::max(0.0, nu[d][f] * m.faceAlpha(d, f)[d]);
+                // Outflow carries the cell's own value out; inflow the neighbour's (upwind).
+                A.emplace_back(int(r), int(r), -std::max(out, 0.0) - coupling);
+                const double in = std::max(-out, 0.0) + coupling;
+                std::array<int, 3> nb = c;
+                nb[d] += e == 1 ? 1 : -1;
+                if (nb[d] < 0 || nb[d] >= n[d]) {
+                    if (m.periodic(d)) {
+                        nb[d] = (nb[d] + n[d]) % n[d];
+                    } else {  // the dummy w x_c
+                        const int a = c[(d + 1) % 3], b = c[(d + 2) % 3];
+                        const double w = boundaryWeight[d][e][std::size_t(a) + std::size_t(n[(d + 1) % 3]) * b];
+                        A.emplace_back(int(r), int(r), w * in);
+                        continue;
+                    }
+                }
+                const int col = unknown[g.cellIndex(nb[0], nb[1], nb[2])];
+                if (col >= 0) A.emplace_back(int(r), col, in);
+            }
+    }
+    Eigen::SparseMatrix<double> op(N, N);
+    op.setFromTriplets(A.begin(), A.end());
+    Eigen::MatrixXd x(N, 3);
+    for (Eigen::Index r = 0; r < N; ++r) x.row(r) = (u[cellOf[std::size_t(r)]] - un[cellOf[std::size_t(r)]]).transpose();
+    const Eigen::MatrixXd rhs = dt * (op * x);
+    Eigen::SparseMatrix<double> system = -dt * op;
+    for (Eigen::Index r = 0; r < N; ++r) system.coeffRef(r, r) += newVolume[cellOf[std::size_t(r)]];
+    system.makeCompressed();
+    Eigen::SparseLU<Eigen::SparseMatrix<double>> lu;
+    lu.compute(system);
+    if (lu.info() != Eigen::Success)
+        throw std::runtime_error("implicitEndLayerTransport: the end-layer matrix is singular");
+    const Eigen::MatrixXd delta = lu.solve(rhs);
+    for (Eigen::Index r = 0; r < N; ++r) u[cellOf[std::size_t(r)]] += delta.row(r).transpose();
 }
 
 void cellGradient(const FiniteVolumeMetrics& m, const std::vector<double>& p, std::vector<Vec3>& grad) {

@@ -37,12 +37,27 @@ void viscousFluxes(const FiniteVolumeMetrics& m, const std::vector<Vec3>& u, con
 // dummy cell is w u_c, w the boundary condition's weight (-1 at a no-slip wall), given per side as
 // boundaryWeight[side][a + na b] over the side's tangential indices. A steady state (u = un) is
 // left unchanged; the explicit viscous (and on those faces the convective) time-step limit of
-// cells thin along d is lifted. Not for a periodic direction d.
+// cells thin along d is lifted. Not for a periodic direction d. With endLayers > 0 (d != 0) the
+// lines in the end layers of direction 0 are left alone: implicitEndLayerTransport treats them.
 void implicitLineTransport(const FiniteVolumeMetrics& m, int d, const FaceField& nu, const FaceField& relativeFlux,
-                           int convectionFaces,
+                           int convectionFaces, int endLayers,
                            const std::vector<double>& newVolume,
                            const std::array<std::vector<double>, 2>& boundaryWeight, double dt,
                            const std::vector<Vec3>& un, std::vector<Vec3>& u);
+
+// The convection by relativeFlux, first-order upwind through every face, and the orthogonal
+// viscous coupling nu_f alpha_f[e] (x_+ - x_-) of every direction e taken implicitly in the cells of
+// the end layers of direction 0 (inEndLayer, FlowModel.hpp), in the delta form of implicitLineTransport:
+// solves (V1 - dt A) delta = dt A (u - un) over those cells by one sparse LU and adds delta to u.
+// A couples the end-layer cells among themselves; a face to a cell outside them counts on the
+// diagonal only (outflow, viscous coupling), the outside cell's part staying explicit; at a
+// boundary face of direction e the dummy is w u_c, w = boundaryWeight[e][side][a + na b] over the
+// side's tangential indices. Backward Euler upwind in those cells, stable at any Courant number;
+// a steady state (u = un) and the cells outside are left unchanged. Direction 0 not periodic.
+void implicitEndLayerTransport(const FiniteVolumeMetrics& m, int layers, const FaceField& nu,
+                               const FaceField& relativeFlux, const std::vector<double>& newVolume,
+                               const std::array<std::array<std::vector<double>, 2>, 3>& boundaryWeight, double dt,
+                               const std::vector<Vec3>& un, std::vector<Vec3>& u);
 
 // Cell-centred gradient J^-T (centred differences), exact for linear fields.
 void cellGradient(const FiniteVolumeMetrics& m, const std::vector<double>& p, std::vector<Vec3>& grad);

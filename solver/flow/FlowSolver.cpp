@@ -189,6 +189,11 @@ FlowSolver::FlowSolver(FlowModel model)
     if (d < -1 || d > 2 || (d >= 0 && c.periodic[d]))
         throw std::invalid_argument("FlowModel: scheme.implicitViscousDirection must be -1 (none) or a "
                                     "non-periodic grid direction 0, 1 or 2, got " + std::to_string(d));
+    const int layers = model_.scheme.implicitEndLayers;
+    if (layers < 0 || (layers > 0 && (d == 0 || c.periodic[0])))
+        throw std::invalid_argument("FlowModel: scheme.implicitEndLayers must be >= 0, and with end layers grid "
+                                    "direction 0 must be non-periodic and not the implicitViscousDirection, got " +
+                                    std::to_string(layers));
 }
 
 FlowSolver::~FlowSolver() = default;
@@ -240,6 +245,7 @@ TimeStepLimit FlowSolver::timeStepLimit(const FlowState& s) const {
     for (int k = 0; k < g.nk(); ++k)
         for (int j = 0; j < g.nj(); ++j)
             for (int i = 0; i < g.ni(); ++i) {
+                if (implicitEndCell(i)) continue;  // implicit convection and orthogonal viscous terms
                 const std::size_t c = g.cellIndex(i, j, k);
                 double flux = 0.0, area2 = 0.0;
                 for (int d = 0; d < 3; ++d)
@@ -391,6 +397,17 @@ StepReport FlowSolver::advance(FlowState& s, double dt, const GridMotion* next) 
                     faceU[d][f] = w[d][f] >= 0.0 ? u[fc.left] : u[fc.right];
                 }
     }
+    if (model_.scheme.implicitEndLayers > 0) {
+        // The same for every face of an end-layer cell (implicitEndLayerTransport).
+        forEachFace(mn, [&](int d, int i, int j, int k, bool) {
+            const bool endCell = d == 0 ? (i > 0 && implicitEndCell(i - 1)) || (i < gn.ni() && implicitEndCell(i))
+                                        : implicitEndCell(i);
+            if (!endCell) return;
+            const std::size_t f = gn.faceIndex(d, i, j, k);
+            const auto fc = mn.faceCells(d, i, j, k);
+            faceU[d][f] = w[d][f] >= 0.0 ? u[fc.left] : u[fc.right];
+        });
+    }
     viscousFluxes(mn, u, nu, turbulent ? &nuT : nullptr, faceQ);
     for (int d = 0; d < 3; ++d) {
         const std::size_t nf = faceQ[d].size();
@@ -419,10 +436,11 @@ StepReport FlowSolver::advance(FlowState& s, double dt, const GridMotion* next) 
         if (next) R += gridTransport[q];
         uStar[q] = (gn.volumes()[q] * s.velocity[q] + dt * R) / g1.volumes()[q];
     }
-    if (const int d = model_.scheme.implicitViscousDirection; d >= 0) {
-        // The dummy weight of each boundary face of direction d (a scalar: the mean of the
-        // diagonal of the condition's weight; -1 at a no-slip wall, +1 at an outlet).
+    // The dummy weight of each boundary face of direction d (a scalar: the mean of the diagonal of
+    // the condition's weight; -1 at a no-slip wall, +1 at an outlet), for the implicit parts.
+    const auto boundaryWeights = [&](int d) {
         std::array<std::vector<double>, 2> weight;
+        if (c.periodic[d]) return weight;
         const int na = tangentialCount(g1, d, 0), nb = tangentialCount(g1, d, 1);
         for (int side = 0; side < 2; ++side) {
             weight[side].resize(std::size_t(na) * nb);
@@ -433,9 +451,15 @@ StepReport FlowSolver::advance(FlowState& s, double dt, const GridMotion* next) 
                     weight[side][std::size_t(a) + std::size_t(na) * b] = vg.weight.trace() / 3.0;
                 }
         }
-        implicitLineTransport(mn, d, nu, w, model_.scheme.implicitConvectionFaces, g1.volumes(), weight, dt, s.velocity,
-                              uStar);
-    }
+        return weight;
+    };
+    const int endLayers = model_.scheme.implicitEndLayers;
+    if (endLayers > 0)
+        implicitEndLayerTransport(mn, endLayers, nu, w, g1.volumes(), {boundaryWeights(0), boundaryWeights(1), boundaryWeights(2)},
+                                  dt, s.velocity, uStar);
+    if (const int d = model_.scheme.implicitViscousDirection; d >= 0)
+        implicitLineTransport(mn, d, nu, w, model_.scheme.implicitConvectionFaces, endLayers, g1.volumes(),
+                              boundaryWeights(d), dt, s.velocity, uStar);
 
     // --- Face fluxes of u* on grid n+1 (momentum interpolation; boundary rules).
     std::vector<Vec3>& us = ws.us;
@@ -534,6 +558,8 @@ StepReport FlowSolver::advance(FlowState& s, double dt, const GridMotion* next) 
                 const std::size_t q = g1.cellIndex(i, j, k);
                 uNew[q] = uStar[q] - dt * gradP[q];
                 pNew[q] = p[L(i, j, k)];
+                courant[q] = 0.0;
+                if (implicitEndCell(i)) continue;
                 double total = 0.0;
                 for (int d = 0; d < 3; ++d)
                     for (int e = 0; e < 2; ++e) {

@@ -84,6 +84,9 @@ public:
     bool explicitConvection(int d, int index) const {
         return !(d == model_.scheme.implicitViscousDirection && index < model_.scheme.implicitConvectionFaces);
     }
+    // Whether the cells of layer i of direction 0 have all their convection and orthogonal
+    // viscous terms implicit, out of the time-step limits (SchemeOptions::implicitEndLayers).
+    bool implicitEndCell(int i) const { return inEndLayer(i, model_.ni, model_.scheme.implicitEndLayers); }
 
 private:
     struct Cache;

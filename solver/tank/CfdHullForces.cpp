@@ -37,6 +37,7 @@ double motionTimeStep(const StructuredGrid& g, const std::vector<Vec3>& velocity
     for (int k = 0; k < g.nk(); ++k)
         for (int j = 0; j < g.nj(); ++j)
             for (int i = 0; i < g.ni(); ++i) {
+                if (flow.implicitEndCell(i)) continue;
                 const Vec3& u = velocity[g.cellIndex(i, j, k)];
                 double sum = 0.0;
                 const int lo[3][3] = {{i, j, k}, {i, j, k}, {i, j, k}};

@@ -30,8 +30,8 @@ RigidBodyState interpolateBodyState(const RigidBodyState& from, const RigidBodyS
 // limit sees only the fluxes of the step before, nothing of a hull set moving through water at
 // rest. The faces whose convection is implicit are left out, as in the flow's own limit
 // (FlowSolver::explicitConvection): counted, they held the IACC's flow at dt 2.5e-5 L / U at
-// speed, 505 flow steps per rigid-body step against 98. Infinite where no explicit face has a
-// relative flux.
+// speed, 505 flow steps per rigid-body step against 98; so are the cells of the implicit pole
+// layers (FlowSolver::implicitEndCell). Infinite where no explicit face has a relative flux.
 double motionTimeStep(const StructuredGrid& g, const std::vector<Vec3>& velocity, const RigidBodyMotion& body,
                       double courant, const FlowSolver& flow);
 

@@ -291,6 +291,8 @@ TowingTank::TowingTank(TankModel model) : model_(std::move(model)) {
     require(model_.freeSurface.wallLayer >= 0.0, "freeSurface.wallLayer must be >= 0 (in L)");
     require(model_.freeSurface.levelRelaxationRate >= 0.0, "freeSurface.levelRelaxationRate must be >= 0 (in U / L)");
     require(model_.implicitConvectionYPlus >= 0.0, "implicitConvectionYPlus must be >= 0 (wall units)");
+    require(model_.implicitPoleLayers >= 0 && 2 * model_.implicitPoleLayers < model_.grid.ni,
+            "implicitPoleLayers must be >= 0 and leave cells between the two poles (2 layers < grid.ni)");
     model_.grid.referenceLength_m = model_.scales.length_m;
     model_.grid.nondimensional = true;
     generator_ = std::make_unique<OOGridGenerator>(model_.hull, model_.grid);
@@ -302,6 +304,7 @@ TowingTank::TowingTank(TankModel model) : model_(std::move(model)) {
     flow.nk = model_.grid.nk;
     flow.reynolds = model_.scales.reynoldsNumber();
     flow.scheme = model_.scheme;
+    flow.scheme.implicitEndLayers = model_.implicitPoleLayers;
     if (model_.implicitWallNormalViscosity) {
         flow.scheme.implicitViscousDirection = 2;
         flow.scheme.implicitConvectionFaces = implicitConvectionFaces_;

@@ -81,24 +81,32 @@ TEST(FlowOperators, FreeStreamPreservedOnMovingDeformingGrid) {
             return Vec3(distortedUnitCube(a, b, c) + Vec3(0.4 * t + bump, 0.1 * t - bump, 0.6 * bump));
         });
     };
-    FlowModel model;
-    model.ni = model.nj = model.nk = n;
-    model.reynolds = 100.0;
-    for (int s = 0; s < 6; ++s) model.patches.push_back(patch(GridSide(s), std::make_shared<Inflow>(U)));
-    FlowSolver solver(model);
-    FlowState state = makeFlowState(model, gridAt(0.0), [&](const Vec3&) { return U; });
-    const double dt = 0.02;
-    double worstU = 0.0, worstP = 0.0;
-    for (int step = 0; step < 8; ++step) {
-        GridMotion next{gridAt(state.time + dt), {}};
-        solver.step(state, dt, next);
-        for (const Vec3& u : state.velocity) worstU = std::max(worstU, (u - U).cwiseAbs().maxCoeff());
-        for (double p : state.pressure) worstP = std::max(worstP, std::abs(p));
+    // Explicit (the paper), and with the implicit wall-normal faces and end layers.
+    for (const bool implicit : {false, true}) {
+        FlowModel model;
+        model.ni = model.nj = model.nk = n;
+        model.reynolds = 100.0;
+        if (implicit) {
+            model.scheme.implicitViscousDirection = 2;
+            model.scheme.implicitConvectionFaces = 3;
+            model.scheme.implicitEndLayers = 2;
+        }
+        for (int s = 0; s < 6; ++s) model.patches.push_back(patch(GridSide(s), std::make_shared<Inflow>(U)));
+        FlowSolver solver(model);
+        FlowState state = makeFlowState(model, gridAt(0.0), [&](const Vec3&) { return U; });
+        const double dt = 0.02;
+        double worstU = 0.0, worstP = 0.0;
+        for (int step = 0; step < 8; ++step) {
+            GridMotion next{gridAt(state.time + dt), {}};
+            solver.step(state, dt, next);
+            for (const Vec3& u : state.velocity) worstU = std::max(worstU, (u - U).cwiseAbs().maxCoeff());
+            for (double p : state.pressure) worstP = std::max(worstP, std::abs(p));
+        }
+        std::printf("free stream on a moving, deforming grid (%d^3, 8 steps, %s): max |u - U| = %.3e, max |P| = %.3e\n",
+                    n, implicit ? "implicit wall faces and end layers" : "explicit", worstU, worstP);
+        EXPECT_LT(worstU, 1e-12);
+        EXPECT_LT(worstP, 1e-10);
     }
-    std::printf("free stream on a moving, deforming grid (%d^3, 8 steps): max |u - U| = %.3e, max |P| = %.3e\n", n,
-                worstU, worstP);
-    EXPECT_LT(worstU, 1e-12);
-    EXPECT_LT(worstP, 1e-10);
 }
 
 // The implicit wall-normal convection (implicitLineTransport with relative fluxes, no
@@ -155,7 +163,7 @@ TEST(FlowOperators, ImplicitLineConvectionIsBackwardEulerUpwind) {
                     expected[g.cellIndex(a, b, q)] = backwardEuler.row(q).transpose();
                 }
             }
-        implicitLineTransport(m, 2, nu, flux, faces, g.volumes(), weight, dt, un, u);
+        implicitLineTransport(m, 2, nu, flux, faces, 0, g.volumes(), weight, dt, un, u);
         double error = 0.0, scale = 0.0;
         for (std::size_t c = 0; c < u.size(); ++c)
             error = std::max(error, (u[c] - expected[c]).norm()), scale = std::max(scale, expected[c].norm());
@@ -164,13 +172,175 @@ TEST(FlowOperators, ImplicitLineConvectionIsBackwardEulerUpwind) {
         worst = std::max(worst, error / scale);
         // A steady state is left alone.
         std::vector<Vec3> steady = un;
-        implicitLineTransport(m, 2, nu, flux, faces, g.volumes(), weight, dt, un, steady);
+        implicitLineTransport(m, 2, nu, flux, faces, 0, g.volumes(), weight, dt, un, steady);
         double moved = 0.0;
         for (std::size_t c = 0; c < un.size(); ++c) moved = std::max(moved, (steady[c] - un[c]).norm());
         EXPECT_EQ(moved, 0.0);
     }
     EXPECT_GT(largestCourant, 10.0);
     EXPECT_LT(worst, 1e-12);
+}
+
+// The implicit end layers (implicitEndLayerTransport): after an explicit step of the first-order
+// upwind convection and orthogonal viscous coupling of every cell, its delta form must give, in
+// the end-layer cells, exactly the backward-Euler step of that operator with the cells outside
+// explicit, (V - dt C_ee) u_e = V un_e + dt C_eo un_o, and leave the cells outside at the explicit
+// step. The reference operator C is assembled densely face by face (the code works cell by cell),
+// on a distorted grid with random fluxes of either sign, random viscosities and dummy weights,
+// end cells ten times thinner along i than the rest, Courant numbers up to ~100; with one and two
+// end layers, and a periodic j direction. A steady state (u = un) must come back unchanged.
+TEST(FlowOperators, ImplicitEndLayersAreBackwardEulerUpwind) {
+    const int ni = 7, nj = 5, nk = 4;
+    // i nodes at 0, 0.02, 0.04 then evenly to 1 - 0.04, 1 - 0.02, 1: thin cells at both ends.
+    auto xi = [&](double a) {
+        const double q = a * ni;
+        const double edge[] = {0.0, 0.02, 0.04};
+        if (q <= 2.0) return edge[int(std::lround(q))];
+        if (q >= ni - 2.0) return 1.0 - edge[int(std::lround(ni - q))];
+        return 0.04 + (q - 2.0) / (ni - 4.0) * 0.92;
+    };
+    std::mt19937 rng(11);
+    std::uniform_real_distribution<double> sample(-1.0, 1.0);
+    double worst = 0.0, largestCourant = 0.0;
+    for (const bool periodicJ : {false, true})
+        for (const int layers : {1, 2}) {
+            const StructuredGrid g = mappedGrid(ni, nj, nk, [&](double a, double b, double c) { return distortedUnitCube(xi(a), b, c); });
+            const std::array<bool, 3> periodic{false, periodicJ, false};
+            const FiniteVolumeMetrics m(g, periodic);
+            const int n[3] = {ni, nj, nk};
+            FaceField flux, nu;
+            for (int d = 0; d < 3; ++d) {
+                flux[d].resize(g.faceCount(d));
+                nu[d].resize(g.faceCount(d));
+                for (double& f : flux[d]) f = 0.3 * sample(rng);
+                for (double& v : nu[d]) v = 0.02 * (1.0 + sample(rng));
+            }
+            if (periodicJ)  // the seam's two faces are one face
+                for (int k = 0; k < nk; ++k)
+                    for (int i = 0; i < ni; ++i)
+                        flux[1][g.faceIndex(1, i, nj, k)] = flux[1][g.faceIndex(1, i, 0, k)],
+                        nu[1][g.faceIndex(1, i, nj, k)] = nu[1][g.faceIndex(1, i, 0, k)];
+            std::array<std::array<std::vector<double>, 2>, 3> weight;
+            for (int d = 0; d < 3; ++d)
+                for (auto& side : weight[d]) {
+                    side.resize(std::size_t(n[(d + 1) % 3]) * n[(d + 2) % 3]);
+                    for (double& w : side) w = sample(rng);
+                }
+            // C face by face: the face between cells L and R (a dummy w x beyond a boundary).
+            const Eigen::Index N = Eigen::Index(g.cellCount());
+            Eigen::MatrixXd C = Eigen::MatrixXd::Zero(N, N);
+            for (int d = 0; d < 3; ++d)
+                for (int k = 0; k <= nk - (d != 2); ++k)
+                    for (int j = 0; j <= nj - (d != 1); ++j)
+                        for (int i = 0; i <= ni - (d != 0); ++i) {
+                            std::array<int, 3> at{i, j, k}, left = at;
+                            if (periodic[d] && at[d] == n[d]) continue;  // the seam, visited at index 0
+                            const std::size_t f = g.faceIndex(d, i, j, k);
+                            const double phi = flux[d][f], c = std::max(0.0, nu[d][f] * m.faceAlpha(d, f)[d]);
+                            left[d] -= 1;
+                            if (periodic[d] && left[d] < 0) left[d] += n[d];
+                            const bool hasLeft = left[d] >= 0, hasRight = at[d] < n[d];
+                            const int a = at[(d + 1) % 3], b = at[(d + 2) % 3];
+                            if (hasLeft && hasRight) {
+                                const Eigen::Index L = Eigen::Index(g.cellIndex(left[0], left[1], left[2]));
+                                const Eigen::Index R = Eigen::Index(g.cellIndex(i, j, k));
+                                const Eigen::Index up = phi >= 0.0 ? L : R;
+                                C(L, up) -= phi, C(R, up) += phi;
+                                C(L, R) += c, C(L, L) -= c, C(R, L) += c, C(R, R) -= c;
+                            } else if (hasRight) {  // low boundary: the dummy is below
+                                const double w = weight[d][0][std::size_t(a) + std::size_t(n[(d + 1) % 3]) * b];
+                                const Eigen::Index R = Eigen::Index(g.cellIndex(i, j, k));
+                                C(R, R) += phi * (phi >= 0.0 ? w : 1.0) - c * (1.0 - w);
+                            } else {  // high boundary
+                                const double w = weight[d][1][std::size_t(a) + std::size_t(n[(d + 1) % 3]) * b];
+                                const Eigen::Index L = Eigen::Index(g.cellIndex(left[0], left[1], left[2]));
+                                C(L, L) -= phi * (phi >= 0.0 ? 1.0 : w) + c * (1.0 - w);
+                            }
+                        }
+            const double dt = 0.05;
+            Eigen::VectorXd V(N);
+            Eigen::MatrixXd un(N, 3);
+            for (Eigen::Index q = 0; q < N; ++q) {
+                V[q] = g.volumes()[std::size_t(q)];
+                un.row(q) = Eigen::RowVector3d(sample(rng), sample(rng), sample(rng));
+            }
+            const Eigen::MatrixXd explicitStep = un + dt * V.cwiseInverse().asDiagonal() * (C * un);
+            // The expected step: backward Euler in the end cells, explicit outside.
+            std::vector<Eigen::Index> ends, outside;
+            for (Eigen::Index q = 0; q < N; ++q) (inEndLayer(int(q % ni), ni, layers) ? ends : outside).push_back(q);
+            const Eigen::Index ne = Eigen::Index(ends.size());
+            Eigen::MatrixXd M(ne, ne), rhs(ne, 3);
+            for (Eigen::Index r = 0; r < ne; ++r) {
+                double courant = 0.0;
+                for (Eigen::Index q = 0; q < ne; ++q) M(r, q) = -dt * C(ends[r], ends[q]);
+                M(r, r) += V[ends[r]];
+                rhs.row(r) = V[ends[r]] * un.row(ends[r]);
+                for (const Eigen::Index o : outside) rhs.row(r) += dt * C(ends[r], o) * un.row(o);
+                const std::array<int, 3> c{int(ends[r] % ni), int(ends[r] / ni % nj), int(ends[r] / (ni * nj))};
+                for (int d = 0; d < 3; ++d)
+                    for (int e = 0; e < 2; ++e) {
+                        std::array<int, 3> face = c;
+                        face[d] += e;
+                        courant += std::abs(flux[d][g.faceIndex(d, face[0], face[1], face[2])]);
+                    }
+                largestCourant = std::max(largestCourant, dt * courant / (2.0 * V[ends[r]]));
+            }
+            const Eigen::MatrixXd backwardEuler = M.fullPivLu().solve(rhs);
+            Eigen::MatrixXd expected = explicitStep;
+            for (Eigen::Index r = 0; r < ne; ++r) expected.row(ends[r]) = backwardEuler.row(r);
+
+            std::vector<Vec3> u(static_cast<std::size_t>(N)), uOld(static_cast<std::size_t>(N));
+            for (Eigen::Index q = 0; q < N; ++q) {
+                u[std::size_t(q)] = explicitStep.row(q).transpose();
+                uOld[std::size_t(q)] = un.row(q).transpose();
+            }
+            implicitEndLayerTransport(m, layers, nu, flux, g.volumes(), weight, dt, uOld, u);
+            double error = 0.0, scale = 0.0;
+            for (Eigen::Index q = 0; q < N; ++q)
+                error = std::max(error, (u[std::size_t(q)] - Vec3(expected.row(q).transpose())).norm()),
+                scale = std::max(scale, expected.row(q).norm());
+            std::printf("end layers %d%s: |delta form - backward Euler| %.3e (of %.3f)\n", layers,
+                        periodicJ ? ", periodic j" : "", error, scale);
+            worst = std::max(worst, error / scale);
+            std::vector<Vec3> steady = uOld;
+            implicitEndLayerTransport(m, layers, nu, flux, g.volumes(), weight, dt, uOld, steady);
+            double moved = 0.0;
+            for (std::size_t q = 0; q < steady.size(); ++q) moved = std::max(moved, (steady[q] - uOld[q]).norm());
+            EXPECT_EQ(moved, 0.0);
+        }
+    std::printf("largest Courant number of an end cell %.3g\n", largestCourant);
+    EXPECT_GT(largestCourant, 10.0);
+    EXPECT_LT(worst, 1e-12);
+}
+
+// The end layers leave the time-step limit: a uniform stream along i through cells of width h
+// except the first and last, h / 10, is held at C h / (10 U) by them, at C h / U without them.
+TEST(FlowOperators, ImplicitEndLayersLeaveTheTimeStepLimit) {
+    const int n = 10;
+    const double U = 1.0, C = 0.5, h = 1.0 / n;
+    StructuredGrid g(n, 4, 4);
+    const auto x = [&](int i) { return i == 0 ? 0.0 : i == n ? (n - 1.8) * h : (i - 0.9) * h; };
+    for (int k = 0; k <= 4; ++k)
+        for (int j = 0; j <= 4; ++j)
+            for (int i = 0; i <= n; ++i) g.node(i, j, k) = Vec3(x(i), j * h, k * h);
+    g.computeMetrics();
+    for (const int layers : {0, 1}) {
+        FlowModel model;
+        model.ni = n, model.nj = model.nk = 4;
+        model.reynolds = 1e6;
+        model.scheme.courantNumber = C;
+        model.scheme.implicitEndLayers = layers;
+        for (int s = 0; s < 6; ++s) model.patches.push_back(patch(GridSide(s), std::make_shared<Inflow>(Vec3(U, 0, 0))));
+        const FlowSolver flow(model);
+        const FlowState state = makeFlowState(model, g, [&](const Vec3&) { return Vec3(U, 0, 0); });
+        const TimeStepLimit limit = flow.timeStepLimit(state);
+        const double expected = layers == 0 ? C * 0.1 * h / U : C * h / U;
+        std::printf("end layers %d: time step %.6g at cell (%d, %d, %d), expected %.6g\n", layers, limit.timeStep,
+                    limit.cell.i, limit.cell.j, limit.cell.k, expected);
+        EXPECT_NEAR(limit.timeStep, expected, 1e-12 * expected);
+        EXPECT_FALSE(limit.viscous);
+        if (layers > 0) EXPECT_FALSE(inEndLayer(limit.cell.i, n, layers));
+    }
 }
 
 TEST(FlowOperators, ConvectionSecondOrderOnDistortedGrid) {
