@@ -19,6 +19,8 @@
 #include <vector>
 
 #include "solver/flow/FlowSolver.hpp"
+#include "solver/tank/FreeSurface.hpp"
+#include "solver/tank/FreeSurfaceCoupling.hpp"
 #include "solver/tank/MichellWaveResistance.hpp"
 #include "solver/tank/TowingRun.hpp"
 
@@ -26,6 +28,7 @@ using namespace sailtank;
 
 int run(const TankModel& m, double re, double fn, const TowingRunCriterion& criterion, const char* csvPath);
 void printCourantLimits(const TowingTank& tank, const TankState& state);
+void printSurfaceCourantLimits(const TowingTank& tank, const TankState& state);
 
 int main(int argc, char** argv) {
     const double L = 2.0, B = 0.1 * L, T = L / 16.0;
@@ -91,6 +94,7 @@ int run(const TankModel& m, double re, double fn, const TowingRunCriterion& crit
     std::printf("wave profile x/L, h/L starboard, h/L port:\n");
     for (const auto& p : waveProfile(state, L)) std::printf("%8.4f %10.5f %10.5f\n", p.x, p.starboard, p.port);
     printCourantLimits(tank, state);
+    printSurfaceCourantLimits(tank, state);
     return 0;
 }
 
@@ -141,4 +145,46 @@ void printCourantLimits(const TowingTank& tank, const TankState& state) {
         if (l.i > 0 && l.i < g.ni() - 1) away = std::min(away, l.dt);
     std::printf("the limit without the pole rings i = 0 and i = ni - 1: dt %.3e L/U (%.2f x)\n", away,
                 away / limits.front().dt);
+}
+
+// The free surface's limit C / (|c_a| + |c_b|) at the sheets' nodes (Eq. 9's explicit transport,
+// as TowingTank::timeStepLimit takes it, the wall layer's rows left out): the smallest, and the
+// smallest off the pole lines i = 0 and i = ni.
+void printSurfaceCourantLimits(const TowingTank& tank, const TankState& state) {
+    const FlowState& f = state.flow;
+    const Vec3 carriage = f.bodies.empty() ? Vec3::Zero() : f.bodies.front().velocity;
+    const double C = tank.model().scheme.courantNumber;
+    struct Limit {
+        double dt;
+        const char* sheet;
+        int i, k;
+        double x, y;
+    };
+    std::vector<Limit> limits;
+    for (GridSide side : {GridSide::jMin, GridSide::jMax}) {
+        const FreeSurfaceSheet& sheet = side == GridSide::jMin ? state.starboard : state.port;
+        const auto u = surfaceNodeVelocity(f.grid, side, f.velocity, f.faceFlux);
+        const auto courant = surfaceCourantNumbers(sheet, u, std::vector<Vec3>(u.size(), carriage), 1.0,
+                                                   wallLayerRows(sheet, tank.model().freeSurface.wallLayer));
+        for (int b = 0; b <= sheet.nb; ++b)
+            for (int a = 0; a <= sheet.na; ++a) {
+                const std::size_t n = sheet.index(a, b);
+                if (courant[n] > 0.0)
+                    limits.push_back({C / courant[n], side == GridSide::jMin ? "starboard" : "port", b, a, sheet.x[n],
+                                      sheet.y[n]});
+            }
+    }
+    std::sort(limits.begin(), limits.end(), [](const Limit& a, const Limit& b) { return a.dt < b.dt; });
+    std::printf("free-surface Courant limits, the smallest (sheet node i, k; x, y / L):\n");
+    for (std::size_t n = 0; n < std::min<std::size_t>(8, limits.size()); ++n) {
+        const Limit& l = limits[n];
+        std::printf("  dt %.3e L/U  %s node (%d, %d) at (%.4f, %.4f)\n", l.dt, l.sheet, l.i, l.k, l.x, l.y);
+    }
+    const int ni = f.grid.ni();
+    for (const Limit& l : limits)
+        if (l.i > 0 && l.i < ni) {
+            std::printf("the smallest off the pole lines: dt %.3e L/U, %s node (%d, %d) (%.2f x)\n", l.dt, l.sheet, l.i,
+                        l.k, l.dt / limits.front().dt);
+            break;
+        }
 }

@@ -136,19 +136,29 @@ std::vector<int> wallLayerRows(const FreeSurfaceSheet& s, double thickness) {
     return first;
 }
 
-double surfaceCourant(const FreeSurfaceSheet& s, const std::vector<Vec3>& u, const std::vector<Vec3>& v,
-                      double dt, const std::vector<int>& firstRow) {
+std::vector<double> surfaceCourantNumbers(const FreeSurfaceSheet& s, const std::vector<Vec3>& u,
+                                          const std::vector<Vec3>& v, double dt, const std::vector<int>& firstRow) {
     requireSheet(s, u.size(), v.size(), "surfaceCourant");
     requireRows(s, firstRow, "surfaceCourant");
-    double worst = 0.0;
+    std::vector<double> courant(s.nodeCount(), 0.0);
     for (int b = 0; b <= s.nb; ++b)
         for (int a = firstRow.empty() ? 0 : firstRow[b]; a <= s.na; ++a) {
             const std::size_t n = s.index(a, b);
             Eigen::Matrix2d inv;
             if (!inverseJacobian(s, a, b, inv)) continue;
             const Eigen::Vector2d c = indexVelocity(inv, u[n], v[n]);
-            worst = std::max(worst, dt * (std::abs(c.x()) + std::abs(c.y())));
+            courant[n] = dt * (std::abs(c.x()) + std::abs(c.y()));
         }
+    return courant;
+}
+
+SurfaceCourant surfaceCourant(const FreeSurfaceSheet& s, const std::vector<Vec3>& u, const std::vector<Vec3>& v,
+                              double dt, const std::vector<int>& firstRow) {
+    const std::vector<double> courant = surfaceCourantNumbers(s, u, v, dt, firstRow);
+    SurfaceCourant worst;
+    for (int b = 0; b <= s.nb; ++b)
+        for (int a = 0; a <= s.na; ++a)
+            if (courant[s.index(a, b)] > worst.courant) worst = {courant[s.index(a, b)], a, b};
     return worst;
 }
 

@@ -48,11 +48,19 @@ struct SheetLevel {
 SheetLevel sheetLevel(const FreeSurfaceSheet& sheet);
 
 // Largest dt (|c_a| + |c_b|) over the nodes, c the relative velocity in index units per time: the
-// Courant number of Eq. 9's transport for time step dt. Rows a < firstRow[b] are skipped
-// (wallLayerRows; empty: none).
-double surfaceCourant(const FreeSurfaceSheet& sheet, const std::vector<Vec3>& fluidVelocity,
-                      const std::vector<Vec3>& nodeVelocity, double dt,
-                      const std::vector<int>& firstRow = {});
+// Courant number of Eq. 9's transport for time step dt, and the node (a, b) where it is. Rows
+// a < firstRow[b] are skipped (wallLayerRows; empty: none).
+struct SurfaceCourant {
+    double courant = 0.0;
+    int a = 0, b = 0;
+};
+SurfaceCourant surfaceCourant(const FreeSurfaceSheet& sheet, const std::vector<Vec3>& fluidVelocity,
+                              const std::vector<Vec3>& nodeVelocity, double dt,
+                              const std::vector<int>& firstRow = {});
+// The same Courant number at every node (0 at a skipped or degenerate node).
+std::vector<double> surfaceCourantNumbers(const FreeSurfaceSheet& sheet, const std::vector<Vec3>& fluidVelocity,
+                                          const std::vector<Vec3>& nodeVelocity, double dt,
+                                          const std::vector<int>& firstRow = {});
 
 // Relaxation of h towards the undisturbed level in an annulus r0 < r < r1 about `centre`:
 // dh/dt += -mu(r) h, mu = strength * ((r - r0) / (r1 - r0))^2 (zero inside r0).

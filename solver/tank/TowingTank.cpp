@@ -579,11 +579,12 @@ TankTimeStepLimit TowingTank::timeStepLimit(const TankState& state) const {
     for (GridSide side : {GridSide::jMin, GridSide::jMax}) {
         const FreeSurfaceSheet& sheet = side == GridSide::jMin ? state.starboard : state.port;
         const auto u = surfaceNodeVelocity(state.flow.grid, side, state.flow.velocity, state.flow.faceFlux);
-        const double perUnitTime = surfaceCourant(sheet, u, std::vector<Vec3>(u.size(), carriage), 1.0,
-                                                  wallLayerRows(sheet, model_.freeSurface.wallLayer));
-        if (perUnitTime > 0.0 && model_.scheme.courantNumber / perUnitTime < limit.timeStep) {
-            limit.timeStep = model_.scheme.courantNumber / perUnitTime;
-            limit.reason = std::string("free-surface Courant limit on the ") +
+        const SurfaceCourant perUnitTime = surfaceCourant(sheet, u, std::vector<Vec3>(u.size(), carriage), 1.0,
+                                                          wallLayerRows(sheet, model_.freeSurface.wallLayer));
+        if (perUnitTime.courant > 0.0 && model_.scheme.courantNumber / perUnitTime.courant < limit.timeStep) {
+            limit.timeStep = model_.scheme.courantNumber / perUnitTime.courant;
+            limit.reason = "free-surface Courant limit at node i = " + std::to_string(perUnitTime.b) +
+                           ", k = " + std::to_string(perUnitTime.a) + " of the " +
                            (side == GridSide::jMin ? "starboard" : "port") + " sheet";
         }
     }
