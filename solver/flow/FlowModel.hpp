@@ -56,13 +56,19 @@ struct SchemeOptions {
     // (an amplitude ratio of 22 per period).
     int implicitConvectionFaces = 0;
     // The cells of the first and last implicitEndLayers layers of grid direction 0 (i <
-    // implicitEndLayers, i >= ni - implicitEndLayers): all their convection relative to the grid
-    // first-order upwind and implicit, their orthogonal viscous terms of every direction implicit
-    // (backward Euler, delta form: implicitEndLayerTransport), and the cells out of both time-step
-    // limits. For the wedge cells round the pole lines of an O-O grid, whose girthwise width
-    // vanishes at the pole: at the stem the flow splits girthwise through them, and on a 20k-cell
-    // Wigley grid one such cell held the step 6.5 times below the rest of the grid. Needs
-    // implicitViscousDirection != 0 and a non-periodic direction 0.
+    // implicitEndLayers, i >= ni - implicitEndLayers): their convection relative to the grid
+    // (first-order upwind) and their orthogonal viscous terms of every direction implicit, in the
+    // delta form (implicitEndLayerTransport), and the cells out of both time-step limits. For the
+    // wedge cells round the pole lines of an O-O grid, whose girthwise width vanishes at the pole:
+    // at the stem the flow splits girthwise through them, and on a 20k-cell Wigley grid one such
+    // cell held the step 6.5 times below the rest of the grid. The explicit part keeps the
+    // scheme's face values (a deferred correction): the implicit part vanishes in a steady state,
+    // which is the explicit scheme's. With first-order face values in the explicit part too (as
+    // at the implicit wall faces) the steady loads moved, because the end cells do not shrink in
+    // i as the grid is refined (the end stations' spacing has a floor): the Wigley double body's
+    // viscous pressure drag on 5.8k cells went from 0.36e-3 to 0.85e-3 (0.18e-3 of it from the
+    // bow's layer, 0.32e-3 from the stern's). Needs implicitViscousDirection != 0 and a
+    // non-periodic direction 0.
     int implicitEndLayers = 0;
     PressureSolverKind pressureSolver = PressureSolverKind::HypreBoomerAMG;
     double pressureTolerance = 1e-8;  // relative residual of the pressure equation

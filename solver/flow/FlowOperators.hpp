@@ -52,8 +52,10 @@ void implicitLineTransport(const FiniteVolumeMetrics& m, int d, const FaceField&
 // A couples the end-layer cells among themselves; a face to a cell outside them counts on the
 // diagonal only (outflow, viscous coupling), the outside cell's part staying explicit; at a
 // boundary face of direction e the dummy is w u_c, w = boundaryWeight[e][side][a + na b] over the
-// side's tangential indices. Backward Euler upwind in those cells, stable at any Courant number;
-// a steady state (u = un) and the cells outside are left unchanged. Direction 0 not periodic.
+// side's tangential indices. After an explicit step of A it gives the backward-Euler step of A in
+// those cells; after the scheme's own explicit step, a deferred correction whose steady state is
+// the explicit one. A steady state (u = un) and the cells outside are left unchanged. Direction 0
+// not periodic.
 void implicitEndLayerTransport(const FiniteVolumeMetrics& m, int layers, const FaceField& nu,
                                const FaceField& relativeFlux, const std::vector<double>& newVolume,
                                const std::array<std::array<std::vector<double>, 2>, 3>& boundaryWeight, double dt,

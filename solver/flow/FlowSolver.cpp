@@ -397,17 +397,6 @@ StepReport FlowSolver::advance(FlowState& s, double dt, const GridMotion* next) 
                     faceU[d][f] = w[d][f] >= 0.0 ? u[fc.left] : u[fc.right];
                 }
     }
-    if (model_.scheme.implicitEndLayers > 0) {
-        // The same for every face of an end-layer cell (implicitEndLayerTransport).
-        forEachFace(mn, [&](int d, int i, int j, int k, bool) {
-            const bool endCell = d == 0 ? (i > 0 && implicitEndCell(i - 1)) || (i < gn.ni() && implicitEndCell(i))
-                                        : implicitEndCell(i);
-            if (!endCell) return;
-            const std::size_t f = gn.faceIndex(d, i, j, k);
-            const auto fc = mn.faceCells(d, i, j, k);
-            faceU[d][f] = w[d][f] >= 0.0 ? u[fc.left] : u[fc.right];
-        });
-    }
     viscousFluxes(mn, u, nu, turbulent ? &nuT : nullptr, faceQ);
     for (int d = 0; d < 3; ++d) {
         const std::size_t nf = faceQ[d].size();

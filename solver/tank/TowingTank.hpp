@@ -89,10 +89,11 @@ struct TankModel {
     // while on a coarse grid whose first cells reach into the outer flow no face qualifies.
     double implicitConvectionYPlus = 100.0;
     // The wedge cells round the pole lines ahead of the stem and behind the stern, the first and
-    // last implicitPoleLayers cell layers of i, with all their convection first-order upwind and
-    // implicit (SchemeOptions::implicitEndLayers): the stem splits the flow girthwise through
-    // cells whose girthwise width vanishes at the pole, and on the 20k-cell Wigley grid their
-    // Courant limit held the step at 7.5e-4 L/U, 6.5 times below the rest of the grid. 0: explicit.
+    // last implicitPoleLayers cell layers of i, with their convection and viscous terms implicit
+    // and out of the time-step limit (SchemeOptions::implicitEndLayers, a deferred correction: the
+    // steady flow is the explicit scheme's): the stem splits the flow girthwise through cells whose
+    // girthwise width vanishes at the pole, and on the 20k-cell Wigley grid their Courant limit
+    // held the step at 7.5e-4 L/U, 6.5 times below the rest of the grid. 0: explicit.
     int implicitPoleLayers = 1;
     // The eddy viscosity on the hull's grid lines (k from the hull), recomputed before every
     // flow step: laminar, Baldwin-Lomax, Smagorinsky or the paper's Eq. 11 hybrid (whose blend

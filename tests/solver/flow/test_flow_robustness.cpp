@@ -244,3 +244,67 @@ TEST(FlowRobustness, KeptPressurePreconditionerOnMovingGridMatchesRebuiltOne) {
     EXPECT_LE(setups[1], 3);
     EXPECT_LE(iterations[1], iterations[0] + iterations[0] / 4);
 }
+
+// The implicit end layers (SchemeOptions::implicitEndLayers): a stream along i through a box
+// whose first and last cells are `thin` times thinner than the rest, at the time step of the
+// interior cells' Courant number 0.5, so that the end cells run far beyond their explicit limit.
+// Explicit, the run blows up; with the end layers implicit it stays bounded, and its steady state
+// is the explicit scheme's: the explicit run at the end cells' own stable step reaches the same
+// flow.
+TEST(FlowRobustness, ImplicitEndLayersRunBeyondTheirExplicitLimitToTheExplicitSteadyState) {
+    const int ni = 16, n = 6;
+    const double h = 1.0 / n, thin = 8.0, U = 1.0;
+    StructuredGrid g(ni, n, n);
+    // i nodes: a cell of h / thin at each end, h between.
+    const auto x = [&](int i) { return i == 0 ? 0.0 : i == ni ? (ni - 2 + 2.0 / thin) * h : (i - 1 + 1.0 / thin) * h; };
+    for (int k = 0; k <= n; ++k)
+        for (int j = 0; j <= n; ++j)
+            for (int i = 0; i <= ni; ++i) {
+                const double y = j * h, z = k * h;
+                g.node(i, j, k) = Vec3(x(i), y + 0.02 * std::sin(2 * kPi * z), z + 0.02 * std::sin(kPi * y));
+            }
+    g.computeMetrics();
+    const auto model = [&](int layers) {
+        FlowModel m;
+        m.ni = ni, m.nj = m.nk = n;
+        m.reynolds = 200.0;
+        m.scheme.implicitEndLayers = layers;
+        m.patches.push_back(patch(GridSide::iMin, std::make_shared<Inflow>(Vec3(U, 0.0, 0.0))));
+        m.patches.push_back(patch(GridSide::iMax, std::make_shared<Outflow>()));
+        for (GridSide s : {GridSide::jMin, GridSide::jMax, GridSide::kMin, GridSide::kMax})
+            m.patches.push_back(patch(s, std::make_shared<SlipWall>()));
+        return m;
+    };
+    const auto initial = [&](const Vec3& p) { return Vec3(U, 0.0, 0.0) + 0.3 * swirl(p); };
+    const double dt = 0.5 * h / U;  // Courant ~ 0.5 thin at the ends
+    // Explicit at that step: a blow-up.
+    {
+        FlowSolver explicitFlow(model(0));
+        FlowState s = makeFlowState(explicitFlow.model(), g, initial);
+        long blewUp = -1;
+        try {
+            for (int step = 0; step < 400; ++step) explicitFlow.step(s, dt);
+        } catch (const FlowBlowUp& e) {
+            blewUp = e.step;
+        }
+        std::printf("explicit at dt %.4f (end cells' Courant ~%.1f): blew up in step %ld\n", dt, 0.5 * thin, blewUp);
+        EXPECT_GT(blewUp, 0);
+    }
+    // Implicit end layers at that step, and explicit at the end cells' own limit, to t = 40.
+    FlowSolver implicitFlow(model(1));
+    FlowState a = makeFlowState(implicitFlow.model(), g, initial);
+    double largest = 0.0;
+    const double end = 40.0;
+    while (a.time < end - 1e-9) {
+        implicitFlow.step(a, std::min(dt, end - a.time));
+        for (const Vec3& v : a.velocity) largest = std::max(largest, v.norm());
+    }
+    FlowSolver explicitFlow(model(0));
+    FlowState b = makeFlowState(explicitFlow.model(), g, initial);
+    while (b.time < end - 1e-9) explicitFlow.step(b, std::min(explicitFlow.stableTimeStep(b), end - b.time));
+    const double change = maxDifference(a.velocity, b.velocity);
+    std::printf("implicit end layers: %ld steps of %.4f, largest |u| %.3f; explicit at its stable step: %ld steps; "
+                "the flows at t = %.0f differ by %.3e\n", a.step, dt, largest, b.step, end, change);
+    EXPECT_LT(largest, 2.0 * U);
+    EXPECT_LT(change, 1e-6);
+}
