@@ -136,25 +136,37 @@ std::vector<int> wallLayerRows(const FreeSurfaceSheet& s, double thickness) {
     return first;
 }
 
+namespace {
+
+bool localColumn(const FreeSurfaceSheet& s, int b, int localColumns) { return b < localColumns || b > s.nb - localColumns; }
+
+// |c_a| + |c_b| at node (a, b): the Courant number per unit time; 0 at a degenerate node.
+double transportRate(const FreeSurfaceSheet& s, const std::vector<Vec3>& u, const std::vector<Vec3>& v, int a, int b) {
+    Eigen::Matrix2d inv;
+    if (!inverseJacobian(s, a, b, inv)) return 0.0;
+    const std::size_t n = s.index(a, b);
+    const Eigen::Vector2d c = indexVelocity(inv, u[n], v[n]);
+    return std::abs(c.x()) + std::abs(c.y());
+}
+
+}  // namespace
+
 std::vector<double> surfaceCourantNumbers(const FreeSurfaceSheet& s, const std::vector<Vec3>& u,
-                                          const std::vector<Vec3>& v, double dt, const std::vector<int>& firstRow) {
+                                          const std::vector<Vec3>& v, double dt, const std::vector<int>& firstRow,
+                                          int localColumns) {
     requireSheet(s, u.size(), v.size(), "surfaceCourant");
     requireRows(s, firstRow, "surfaceCourant");
     std::vector<double> courant(s.nodeCount(), 0.0);
     for (int b = 0; b <= s.nb; ++b)
-        for (int a = firstRow.empty() ? 0 : firstRow[b]; a <= s.na; ++a) {
-            const std::size_t n = s.index(a, b);
-            Eigen::Matrix2d inv;
-            if (!inverseJacobian(s, a, b, inv)) continue;
-            const Eigen::Vector2d c = indexVelocity(inv, u[n], v[n]);
-            courant[n] = dt * (std::abs(c.x()) + std::abs(c.y()));
+        for (int a = firstRow.empty() ? 0 : firstRow[b]; a <= s.na && !localColumn(s, b, localColumns); ++a) {
+            courant[s.index(a, b)] = dt * transportRate(s, u, v, a, b);
         }
     return courant;
 }
 
 SurfaceCourant surfaceCourant(const FreeSurfaceSheet& s, const std::vector<Vec3>& u, const std::vector<Vec3>& v,
-                              double dt, const std::vector<int>& firstRow) {
-    const std::vector<double> courant = surfaceCourantNumbers(s, u, v, dt, firstRow);
+                              double dt, const std::vector<int>& firstRow, int localColumns) {
+    const std::vector<double> courant = surfaceCourantNumbers(s, u, v, dt, firstRow, localColumns);
     SurfaceCourant worst;
     for (int b = 0; b <= s.nb; ++b)
         for (int a = 0; a <= s.na; ++a)
@@ -171,11 +183,17 @@ double WaveDampingZone::coefficient(double x, double y) const {
 }
 
 void advanceFreeSurface(FreeSurfaceSheet& s, const std::vector<Vec3>& u, const std::vector<Vec3>& v,
-                        const WaveDampingZone& damping, double dt, const std::vector<int>& firstRow) {
+                        const WaveDampingZone& damping, double dt, const std::vector<int>& firstRow,
+                        int localColumns, double courant) {
     requireRows(s, firstRow, "advanceFreeSurface");
     const auto rate = kinematicRate(s, u, v);
-    for (std::size_t n = 0; n < rate.size(); ++n)
-        s.h[n] += dt * (rate[n] - damping.coefficient(s.x[n], s.y[n]) * s.h[n]);
+    for (int b = 0; b <= s.nb; ++b)
+        for (int a = 0; a <= s.na; ++a) {
+            const std::size_t n = s.index(a, b);
+            const double step =
+                localColumn(s, b, localColumns) ? dt / (1.0 + dt * transportRate(s, u, v, a, b) / courant) : dt;
+            s.h[n] += step * (rate[n] - damping.coefficient(s.x[n], s.y[n]) * s.h[n]);
+        }
     if (firstRow.empty()) return;
     for (int b = 0; b <= s.nb; ++b)
         for (int a = 0; a < firstRow[b]; ++a) s.h[s.index(a, b)] = s.h[s.index(firstRow[b], b)];

@@ -49,18 +49,19 @@ SheetLevel sheetLevel(const FreeSurfaceSheet& sheet);
 
 // Largest dt (|c_a| + |c_b|) over the nodes, c the relative velocity in index units per time: the
 // Courant number of Eq. 9's transport for time step dt, and the node (a, b) where it is. Rows
-// a < firstRow[b] are skipped (wallLayerRows; empty: none).
+// a < firstRow[b] are skipped (wallLayerRows; empty: none), and so are the localColumns first and
+// last columns b (advanceFreeSurface's local step).
 struct SurfaceCourant {
     double courant = 0.0;
     int a = 0, b = 0;
 };
 SurfaceCourant surfaceCourant(const FreeSurfaceSheet& sheet, const std::vector<Vec3>& fluidVelocity,
                               const std::vector<Vec3>& nodeVelocity, double dt,
-                              const std::vector<int>& firstRow = {});
+                              const std::vector<int>& firstRow = {}, int localColumns = 0);
 // The same Courant number at every node (0 at a skipped or degenerate node).
 std::vector<double> surfaceCourantNumbers(const FreeSurfaceSheet& sheet, const std::vector<Vec3>& fluidVelocity,
                                           const std::vector<Vec3>& nodeVelocity, double dt,
-                                          const std::vector<int>& firstRow = {});
+                                          const std::vector<int>& firstRow = {}, int localColumns = 0);
 
 // Relaxation of h towards the undisturbed level in an annulus r0 < r < r1 about `centre`:
 // dh/dt += -mu(r) h, mu = strength * ((r - r0) / (r1 - r0))^2 (zero inside r0).
@@ -74,9 +75,14 @@ struct WaveDampingZone {
 };
 
 // One explicit Euler step of Eq. 9 with damping (the paper's first-order time discretisation);
-// rows a < firstRow[b] then take the height of row firstRow[b] (wallLayerRows; empty: none).
+// rows a < firstRow[b] then take the height of row firstRow[b] (wallLayerRows; empty: none). The
+// localColumns first and last columns b (the pole lines of the O-O grid's sheets) advance at the
+// local step dt / (1 + dt lambda / courant), lambda = |c_a| + |c_b| the node's rate of transport
+// in index units: their Courant number stays under `courant` at any dt, and a steady state is
+// left as it is (only the rate is scaled); their transient lags where dt exceeds their own limit.
 void advanceFreeSurface(FreeSurfaceSheet& sheet, const std::vector<Vec3>& fluidVelocity,
                         const std::vector<Vec3>& nodeVelocity, const WaveDampingZone& damping,
-                        double dt, const std::vector<int>& firstRow = {});
+                        double dt, const std::vector<int>& firstRow = {}, int localColumns = 0,
+                        double courant = 0.5);
 
 }  // namespace sailtank

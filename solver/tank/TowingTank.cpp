@@ -290,6 +290,8 @@ TowingTank::TowingTank(TankModel model) : model_(std::move(model)) {
     require(model_.freeSurface.dampingStrength >= 0.0, "freeSurface.dampingStrength must be >= 0");
     require(model_.freeSurface.wallLayer >= 0.0, "freeSurface.wallLayer must be >= 0 (in L)");
     require(model_.freeSurface.levelRelaxationRate >= 0.0, "freeSurface.levelRelaxationRate must be >= 0 (in U / L)");
+    require(model_.freeSurface.localStepPoleColumns >= 0 && 2 * model_.freeSurface.localStepPoleColumns <= model_.grid.ni,
+            "freeSurface.localStepPoleColumns must be >= 0 and at most half the grid's ni");
     require(model_.implicitConvectionYPlus >= 0.0, "implicitConvectionYPlus must be >= 0 (wall units)");
     require(model_.implicitPoleLayers >= 0 && 2 * model_.implicitPoleLayers < model_.grid.ni,
             "implicitPoleLayers must be >= 0 and leave cells between the two poles (2 layers < grid.ni)");
@@ -506,7 +508,8 @@ void TowingTank::updateFreeSurface(TankState& state, double dt) {
             const auto u = surfaceNodeVelocity(g, side, state.flow.velocity, state.flow.faceFlux);
             const auto v = sheetNodeVelocity(sheet, moved, dt);
             // Eq. 9 following the nodes
-            advanceFreeSurface(sheet, u, v, damping, dt, wallLayerRows(moved, model_.freeSurface.wallLayer));
+            advanceFreeSurface(sheet, u, v, damping, dt, wallLayerRows(moved, model_.freeSurface.wallLayer),
+                               model_.freeSurface.localStepPoleColumns, model_.scheme.courantNumber);
             moved.h = sheet.h;
         } else {
             std::fill(moved.h.begin(), moved.h.end(), 0.0);
@@ -579,8 +582,9 @@ TankTimeStepLimit TowingTank::timeStepLimit(const TankState& state) const {
     for (GridSide side : {GridSide::jMin, GridSide::jMax}) {
         const FreeSurfaceSheet& sheet = side == GridSide::jMin ? state.starboard : state.port;
         const auto u = surfaceNodeVelocity(state.flow.grid, side, state.flow.velocity, state.flow.faceFlux);
-        const SurfaceCourant perUnitTime = surfaceCourant(sheet, u, std::vector<Vec3>(u.size(), carriage), 1.0,
-                                                          wallLayerRows(sheet, model_.freeSurface.wallLayer));
+        const SurfaceCourant perUnitTime =
+            surfaceCourant(sheet, u, std::vector<Vec3>(u.size(), carriage), 1.0,
+                           wallLayerRows(sheet, model_.freeSurface.wallLayer), model_.freeSurface.localStepPoleColumns);
         if (perUnitTime.courant > 0.0 && model_.scheme.courantNumber / perUnitTime.courant < limit.timeStep) {
             limit.timeStep = model_.scheme.courantNumber / perUnitTime.courant;
             limit.reason = "free-surface Courant limit at node i = " + std::to_string(perUnitTime.b) +

@@ -120,3 +120,45 @@ TEST(FreeSurface, SheetLevelIntegratesAreaAndHeightAtSecondOrder) {
     EXPECT_GT(orderVolume, 1.9);
     EXPECT_LT(previousVolume, 2e-3 * volume);
 }
+
+// The local step of the columns at the sheet's ends (the pole lines of the O-O grid): at a step
+// ten times the sheet's explicit limit, those nodes move by dt / (1 + dt lambda / C) times their
+// rate, which keeps their Courant number under C; every other node by dt times its rate, as
+// without local columns; and the sheet's Courant number leaves those columns out.
+TEST(FreeSurface, LocalColumnsAdvanceAtTheirOwnCourantLimit) {
+    const FreeSurfaceSheet s0 = sheet(16, 0.2);
+    std::vector<Vec3> u(s0.nodeCount()), v(s0.nodeCount(), Vec3::Zero());
+    for (std::size_t n = 0; n < u.size(); ++n) u[n] = Vec3(1.5 + s0.y[n], 0.5 - s0.x[n], 0.1 * s0.x[n]);
+    const WaveDampingZone none;
+    const double C = 0.5;
+    const SurfaceCourant all = surfaceCourant(s0, u, v, 1.0);
+    const double dt = 10.0 * C / all.courant;
+    const std::vector<double> rate = kinematicRate(s0, u, v);
+    const std::vector<double> perUnitTime = surfaceCourantNumbers(s0, u, v, 1.0);
+    FreeSurfaceSheet plain = s0, local = s0;
+    advanceFreeSurface(plain, u, v, none, dt);
+    advanceFreeSurface(local, u, v, none, dt, {}, 1, C);
+    double worstLocal = 0.0, worstOther = 0.0, largestCourant = 0.0;
+    for (int b = 0; b <= s0.nb; ++b)
+        for (int a = 0; a <= s0.na; ++a) {
+            const std::size_t n = s0.index(a, b);
+            if (b == 0 || b == s0.nb) {
+                const double step = dt / (1.0 + dt * perUnitTime[n] / C);
+                worstLocal = std::max(worstLocal, std::abs(local.h[n] - s0.h[n] - step * rate[n]));
+                largestCourant = std::max(largestCourant, step * perUnitTime[n]);
+            } else {
+                worstOther = std::max(worstOther, std::abs(local.h[n] - plain.h[n]));
+            }
+        }
+    const SurfaceCourant inner = surfaceCourant(s0, u, v, 1.0, {}, 1);
+    std::printf("dt = %.3g (10 x the sheet's limit): end columns off their local step by %.2e, largest Courant %.3f "
+                "(C = %.2f); other nodes off the plain step by %.2e; sheet Courant per unit time %.3f at b = %d, "
+                "without the end columns %.3f at b = %d\n",
+                dt, worstLocal, largestCourant, C, worstOther, all.courant, all.b, inner.courant, inner.b);
+    EXPECT_LT(worstLocal, 1e-15);
+    EXPECT_LT(largestCourant, C);
+    EXPECT_EQ(worstOther, 0.0);
+    EXPECT_GT(inner.b, 0);
+    EXPECT_LT(inner.b, s0.nb);
+    EXPECT_LE(inner.courant, all.courant);
+}
