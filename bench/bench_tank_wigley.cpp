@@ -7,7 +7,8 @@
 // the finer grids").
 //   bench_tank_wigley [ni nj nk [Re [Fn [maxSteps [historyCsv [firstCell/L [R/L [poleLayers]]]]]]]]
 //   (default 60 25 30 1e6 0.316 4000, no csv, first cell at y+ = 1, R = 3 L, the tank's
-//   implicitPoleLayers)
+//   defaults; poleLayers sets TankModel::implicitPoleLayers and the surface's local-step pole
+//   columns, 1 the fast path of docs/validation.md)
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -47,7 +48,7 @@ int main(int argc, char** argv) {
     m.scales.constants.kinematic_viscosity = m.scales.speed_mps * L / re;
     m.grid.firstCellHeight = argc > 8 ? std::atof(argv[8]) : firstCellHeightForYPlus(1.0, re);
     if (argc > 9) m.grid.outerRadius = std::atof(argv[9]);
-    if (argc > 10) m.implicitPoleLayers = std::atoi(argv[10]);
+    if (argc > 10) m.implicitPoleLayers = m.freeSurface.localStepPoleColumns = std::atoi(argv[10]);
     try {
         return run(m, re, fn, criterion, argc > 7 ? argv[7] : nullptr);
     } catch (const std::exception& e) {

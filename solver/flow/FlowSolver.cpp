@@ -444,8 +444,8 @@ StepReport FlowSolver::advance(FlowState& s, double dt, const GridMotion* next) 
     };
     const int endLayers = model_.scheme.implicitEndLayers;
     if (endLayers > 0)
-        implicitEndLayerTransport(mn, endLayers, nu, w, g1.volumes(), {boundaryWeights(0), boundaryWeights(1), boundaryWeights(2)},
-                                  dt, s.velocity, uStar);
+        implicitEndLayerTransport(mn, endLayers, nu, w, g1.volumes(),
+                                  {boundaryWeights(0), boundaryWeights(1), boundaryWeights(2)}, dt, s.velocity, uStar);
     if (const int d = model_.scheme.implicitViscousDirection; d >= 0)
         implicitLineTransport(mn, d, nu, w, model_.scheme.implicitConvectionFaces, endLayers, g1.volumes(),
                               boundaryWeights(d), dt, s.velocity, uStar);

@@ -304,14 +304,13 @@ TEST(CliTank, CfdHullForcesRunTheCoupledBoatAndResumeBitForBit) {
 }
 
 TEST(CliTank, AFailingCoupledRunKeepsItsLastGoodState) {
-    // The small IACC rolled to 150 deg in 4.8 s: the grid or the flow fails some steps in. The
+    // The small IACC rolled to 150 deg in 1.6 s: the grid or the flow fails some steps in. The
     // run says where it stopped and leaves the last good state as a restart, which fails again
-    // in the same step when resumed. (Rolled in 1.6 or 3.2 s, the flow blows up in the first
-    // step, in the cell next to the implicit pole layer at the bow.)
+    // in the same step when resumed.
     const auto dir = outDir("coupled-failing");
     const auto session = smallIaccSession(dir);
     nlohmann::json s = nlohmann::json::parse(slurp(session));
-    s["procedure"]["dofs"]["roll"] = {{"mode", "forced"}, {"forced", {{"time_s", {0.0, 4.8}}, {"value_deg", {0.0, 150.0}}}}};
+    s["procedure"]["dofs"]["roll"] = {{"mode", "forced"}, {"forced", {{"time_s", {0.0, 1.6}}, {"value_deg", {0.0, 150.0}}}}};
     s["numerics"]["max_steps"] = 25;
     const auto rolled = dir / "rolled.json";
     std::ofstream(rolled) << s.dump(2);

@@ -625,15 +625,13 @@ private slots:
         QVERIFY(w.shownFlowStep().has_value());  // the last flow stays in view
     }
 
-    // A CFD run that blows up (the coarse Wigley at a fixed step of 0.06 s, 3 % of L/U and some
-    // 20 times the stable one: ten good steps): the error dialog says
+    // A CFD run that blows up (the coarse Wigley at Courant number 8): the error dialog says
     // where, the run ends failed, the view keeps the last flow it was sent, of a good step (the
     // first step's, then at most one each kFlowSceneInterval), and the window can run again.
     void cfdBlowUpIsShownAndTheLastGoodFlowKept() {
         LoadedSession loaded =
             loadSession(std::string(SAILTANK_SOURCE_DIR) + "/resources/sessions/wigley-fn0316-coarse.json");
-        // A fixed step: at CFL 4 to 10 the explicit free surface fails first, and with it the grid.
-        loaded.session.numerics.time_step = TimeStepSpec{TimeStepSpec::Kind::Fixed, 0.06};
+        loaded.session.numerics.time_step = TimeStepSpec{TimeStepSpec::Kind::Cfl, 8.0};
         saveSession(loaded.session, path("blow-up.json").toStdString());
         MainWindow w;
         w.setSimulationFactory(sessionSimulation);
