@@ -5,10 +5,11 @@
 // shares of their cells' flux by face direction, and, with the pole layers explicit, the limit
 // without the cells next to the bow and stern pole lines (docs/validation.md, "What sets dt on
 // the finer grids").
-//   bench_tank_wigley [ni nj nk [Re [Fn [maxSteps [historyCsv [firstCell/L [R/L [poleLayers]]]]]]]]
+//   bench_tank_wigley [ni nj nk [Re [Fn [maxSteps [historyCsv [firstCell/L [R/L [poleLayers [dtMax]]]]]]]]]
 //   (default 60 25 30 1e6 0.316 4000, no csv, first cell at y+ = 1, R = 3 L, the tank's
 //   defaults; poleLayers sets TankModel::implicitPoleLayers and the surface's local-step pole
-//   columns, 1 the fast path of docs/validation.md)
+//   columns, 1 the fast path of docs/validation.md; dtMax the tank's maxTimeStep in L/U; "-"
+//   for a default)
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -17,6 +18,7 @@
 #include <fstream>
 #include <limits>
 #include <omp.h>
+#include <string>
 #include <vector>
 
 #include "solver/flow/FlowSolver.hpp"
@@ -46,9 +48,12 @@ int main(int argc, char** argv) {
     m.scales.speed_mps = fn * std::sqrt(m.scales.constants.gravity * L);
     // Re through the viscosity: the tank's Re is the scales' U L / nu.
     m.scales.constants.kinematic_viscosity = m.scales.speed_mps * L / re;
-    m.grid.firstCellHeight = argc > 8 ? std::atof(argv[8]) : firstCellHeightForYPlus(1.0, re);
-    if (argc > 9) m.grid.outerRadius = std::atof(argv[9]);
-    if (argc > 10) m.implicitPoleLayers = m.freeSurface.localStepPoleColumns = std::atoi(argv[10]);
+    // "-" keeps an argument's default.
+    const auto given = [&](int n) { return argc > n && std::string(argv[n]) != "-"; };
+    m.grid.firstCellHeight = given(8) ? std::atof(argv[8]) : firstCellHeightForYPlus(1.0, re);
+    if (given(9)) m.grid.outerRadius = std::atof(argv[9]);
+    if (given(10)) m.implicitPoleLayers = m.freeSurface.localStepPoleColumns = std::atoi(argv[10]);
+    if (given(11)) m.maxTimeStep = std::atof(argv[11]);
     try {
         return run(m, re, fn, criterion, argc > 7 ? argv[7] : nullptr);
     } catch (const std::exception& e) {
