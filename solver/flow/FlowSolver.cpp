@@ -442,13 +442,14 @@ StepReport FlowSolver::advance(FlowState& s, double dt, const GridMotion* next) 
         }
         return weight;
     };
-    const int endLayers = model_.scheme.implicitEndLayers;
-    if (endLayers > 0)
-        implicitEndLayerTransport(mn, endLayers, nu, w, g1.volumes(),
-                                  {boundaryWeights(0), boundaryWeights(1), boundaryWeights(2)}, dt, s.velocity, uStar);
-    if (const int d = model_.scheme.implicitViscousDirection; d >= 0)
-        implicitLineTransport(mn, d, nu, w, model_.scheme.implicitConvectionFaces, endLayers, g1.volumes(),
-                              boundaryWeights(d), dt, s.velocity, uStar);
+    const int endLayers = model_.scheme.implicitEndLayers, lineDirection = model_.scheme.implicitViscousDirection;
+    std::array<std::array<std::vector<double>, 2>, 3> weight;  // each direction's, once, where needed
+    for (int d = 0; d < 3; ++d)
+        if (endLayers > 0 || d == lineDirection) weight[d] = boundaryWeights(d);
+    if (endLayers > 0) implicitEndLayerTransport(mn, endLayers, nu, w, g1.volumes(), weight, dt, s.velocity, uStar);
+    if (lineDirection >= 0)
+        implicitLineTransport(mn, lineDirection, nu, w, model_.scheme.implicitConvectionFaces, endLayers, g1.volumes(),
+                              weight[lineDirection], dt, s.velocity, uStar);
 
     // --- Face fluxes of u* on grid n+1 (momentum interpolation; boundary rules).
     std::vector<Vec3>& us = ws.us;
