@@ -45,7 +45,7 @@ struct GridLevel {
 
 // Work arrays kept between steps (no page faults on fresh memory every step).
 struct StepWorkspace {
-    std::vector<Vec3> u, us, uStar, uNew, increment, gridTransport, gradP;
+    std::vector<Vec3> u, us, uStar, uNew, increment, gridTransport, gradP, predictorBase;
     std::vector<double> p, pNew, nt, source, courant, div;
     FaceField w, nu, nuT, F;
     FaceVectorField faceU, faceQ;
@@ -446,10 +446,25 @@ StepReport FlowSolver::advance(FlowState& s, double dt, const GridMotion* next) 
     std::array<std::array<std::vector<double>, 2>, 3> weight;  // each direction's, once, where needed
     for (int d = 0; d < 3; ++d)
         if (endLayers > 0 || d == lineDirection) weight[d] = boundaryWeights(d);
-    if (endLayers > 0) implicitEndLayerTransport(mn, endLayers, nu, w, g1.volumes(), weight, dt, s.velocity, uStar);
-    if (lineDirection >= 0)
-        implicitLineTransport(mn, lineDirection, nu, w, model_.scheme.implicitConvectionFaces, endLayers, g1.volumes(),
-                              weight[lineDirection], dt, s.velocity, uStar);
+    const PressureGhostMaps& pMaps = c.pressureMaps(L1, t1, bodies1, s);
+    if (endLayers > 0 || lineDirection >= 0) {
+        // The implicit parts solve for the change of u* - dt grad P^n, the predictor with the
+        // lagged pressure gradient (the projection's cell gradient on grid n+1), and leave it out
+        // again: a steady state (u^{n+1} = u^n, P^{n+1} = P^n) then makes their increment vanish
+        // and is the explicit scheme's at any dt. Against u* alone it would balance
+        // R = grad P - dt A grad P.
+        std::vector<Vec3>& base = ws.predictorBase;
+        padded(s.pressure, ws.p, 0.0);
+        pMaps.apply(ws.p);
+        cellGradient(m1, ws.p, ws.gradP);
+        base.resize(N);
+#pragma omp parallel for schedule(static) if (parallelWorth)
+        for (std::size_t q = 0; q < N; ++q) base[q] = s.velocity[q] + dt * ws.gradP[q];
+        if (endLayers > 0) implicitEndLayerTransport(mn, endLayers, nu, w, g1.volumes(), weight, dt, base, uStar);
+        if (lineDirection >= 0)
+            implicitLineTransport(mn, lineDirection, nu, w, model_.scheme.implicitConvectionFaces, endLayers,
+                                  g1.volumes(), weight[lineDirection], dt, base, uStar);
+    }
 
     // --- Face fluxes of u* on grid n+1 (momentum interpolation; boundary rules).
     std::vector<Vec3>& us = ws.us;
@@ -525,7 +540,6 @@ StepReport FlowSolver::advance(FlowState& s, double dt, const GridMotion* next) 
     const auto tPressure = Clock::now();
     std::vector<double>& p = ws.p;
     padded(s.pressure, p, 0.0);
-    const PressureGhostMaps& pMaps = c.pressureMaps(L1, t1, bodies1, s);
     report.pressure = L1.pressure->solve(source, pMaps, *pressureSolver_, p);
     report.pressureSeconds = secondsSince(tPressure);
     const auto tProjection = Clock::now();

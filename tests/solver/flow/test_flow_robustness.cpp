@@ -308,3 +308,59 @@ TEST(FlowRobustness, ImplicitEndLayersRunBeyondTheirExplicitLimitToTheExplicitSt
     EXPECT_LT(largest, 2.0 * U);
     EXPECT_LT(change, 1e-6);
 }
+
+// The implicit parts are a deferred correction: at one time step their steady state is the
+// explicit scheme's, also where the flow has a pressure gradient. A developing channel flow (inlet,
+// outlet, no-slip walls in j) has one everywhere; the end layers in i and the wall-normal lines in
+// j are implicit. Without the lagged pressure gradient in their right-hand side their steady state
+// would satisfy R = grad P - dt A grad P instead of R = grad P.
+TEST(FlowRobustness, ImplicitPartsKeepTheExplicitSteadyStateUnderAPressureGradient) {
+    const int ni = 16, nj = 10, nk = 3;
+    const double U = 1.0, length = 2.0;
+    // j nodes clustered at both walls (tanh), the wall cells about a fifth of the mean.
+    const StructuredGrid g = mappedGrid(ni, nj, nk, [&](double a, double b, double c) {
+        const double y = 0.5 * (1.0 + std::tanh(2.0 * (2.0 * b - 1.0)) / std::tanh(2.0));
+        return Vec3(length * a + 0.03 * std::sin(kPi * b), y, 0.3 * c + 0.02 * std::sin(2 * kPi * a));
+    });
+    const auto model = [&](bool implicitParts) {
+        FlowModel m;
+        m.ni = ni, m.nj = nj, m.nk = nk;
+        m.reynolds = 40.0;
+        if (implicitParts) {
+            m.scheme.implicitEndLayers = 1;
+            m.scheme.implicitViscousDirection = 1;
+        }
+        m.patches.push_back(patch(GridSide::iMin, std::make_shared<Inflow>(Vec3(U, 0.0, 0.0))));
+        m.patches.push_back(patch(GridSide::iMax, std::make_shared<Outflow>()));
+        m.patches.push_back(patch(GridSide::jMin, std::make_shared<NoSlipWall>()));
+        m.patches.push_back(patch(GridSide::jMax, std::make_shared<NoSlipWall>()));
+        for (GridSide s : {GridSide::kMin, GridSide::kMax}) m.patches.push_back(patch(s, std::make_shared<SlipWall>()));
+        return m;
+    };
+    FlowSolver explicitFlow(model(false)), implicitFlow(model(true));
+    const auto initial = [&](const Vec3&) { return Vec3(U, 0.0, 0.0); };
+    FlowState a = makeFlowState(explicitFlow.model(), g, initial);
+    FlowState b = makeFlowState(implicitFlow.model(), g, initial);
+    const double dt = 0.8 * explicitFlow.stableTimeStep(a);
+    double change = 1.0;
+    for (int step = 0; step < 40000 && change > 1e-10; ++step) {
+        const std::vector<Vec3> beforeA = a.velocity, beforeB = b.velocity;
+        explicitFlow.step(a, dt);
+        implicitFlow.step(b, dt);
+        change = std::max(maxDifference(beforeA, a.velocity), maxDifference(beforeB, b.velocity));
+    }
+    double pressureRange = 0.0;
+    for (double p : a.pressure) pressureRange = std::max(pressureRange, std::abs(p - a.pressure.front()));
+    double pressureDifference = 0.0;
+    for (std::size_t q = 0; q < a.pressure.size(); ++q)
+        pressureDifference = std::max(pressureDifference, std::abs((a.pressure[q] - a.pressure.front()) -
+                                                                   (b.pressure[q] - b.pressure.front())));
+    const double difference = maxDifference(a.velocity, b.velocity);
+    std::printf("channel at dt %.4f, %ld steps (last change %.1e): pressure range %.3f; implicit parts against "
+                "explicit: velocity differs by %.3e, pressure by %.3e\n",
+                dt, a.step, change, pressureRange, difference, pressureDifference);
+    EXPECT_LT(change, 1e-10);
+    EXPECT_GT(pressureRange, 0.1);
+    EXPECT_LT(difference, 1e-6);
+    EXPECT_LT(pressureDifference, 1e-6);
+}
