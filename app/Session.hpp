@@ -226,6 +226,10 @@ enum class TurbulenceModel { Laminar, BaldwinLomax, Smagorinsky, Hybrid };
 // The water plane of the CFD towing tank: the free surface, or the double-body flow (z = 0 a
 // symmetry plane; Ct is then the viscous resistance, Ct / Cf_ITTC the form factor 1 + k).
 enum class WaterSurface { Free, DoubleBody };
+// The cells at the bow and stern poles of the O-O grid (the first and last i layers), whose
+// small extent along the hull's axis sets the explicit time step: explicit as the rest, or
+// implicit (TankModel::implicitPoleLayers, the surface's pole columns at a local step).
+enum class PoleLayers { Explicit, Implicit };
 
 struct GridCells {
     int cells = 45000;  // the paper's 45,000 control volumes; split into ni, nj, nk by the grid
@@ -257,6 +261,7 @@ struct NumericsSpec {
     double reynolds_number = 1.0e6;  // of the simulation; friction scaled to full size (Eq. 16)
     TurbulenceModel turbulence_model = TurbulenceModel::Hybrid;
     WaterSurface water_surface = WaterSurface::Free;
+    PoleLayers pole_layers = PoleLayers::Explicit;
     SteadyStateCriterion steady_state;
     int max_steps = 20000;
     bool operator==(const NumericsSpec&) const = default;

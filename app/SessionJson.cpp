@@ -729,6 +729,11 @@ const NameTable<WaterSurface>& waterSurfaceNames() {
     return t;
 }
 
+const NameTable<PoleLayers>& poleLayerNames() {
+    static const NameTable<PoleLayers> t = {{"explicit", PoleLayers::Explicit}, {"implicit", PoleLayers::Implicit}};
+    return t;
+}
+
 NumericsSpec readNumerics(ObjectReader& o) {
     NumericsSpec n;
     if (auto g = o.optionalObject("grid")) {
@@ -751,6 +756,7 @@ NumericsSpec readNumerics(ObjectReader& o) {
     n.turbulence_model =
         o.choice("turbulence_model", turbulenceNames(), std::optional(n.turbulence_model));
     n.water_surface = o.choice("water_surface", waterSurfaceNames(), std::optional(n.water_surface));
+    n.pole_layers = o.choice("pole_layers", poleLayerNames(), std::optional(n.pole_layers));
     if (auto s = o.optionalObject("steady_state")) {
         n.steady_state.force_tolerance =
             s->number("force_tolerance", n.steady_state.force_tolerance, positive("-", 1.0));
@@ -777,6 +783,7 @@ Json writeNumerics(const NumericsSpec& n) {
     j["reynolds_number"] = n.reynolds_number;
     j["turbulence_model"] = nameOf(n.turbulence_model, turbulenceNames());
     j["water_surface"] = nameOf(n.water_surface, waterSurfaceNames());
+    j["pole_layers"] = nameOf(n.pole_layers, poleLayerNames());
     j["steady_state"] = {{"force_tolerance", n.steady_state.force_tolerance}};
     if (n.steady_state.window_s)
         j["steady_state"]["window_s"] = *n.steady_state.window_s;

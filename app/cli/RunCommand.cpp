@@ -268,6 +268,7 @@ int runTank(const ParsedArguments& args, Streams& io, const InterruptFlag& inter
                                                   : nlohmann::ordered_json(nullptr);
     info["time_step_limit"] = last.timeStepLimit;
     info["implicit_wall_normal_convection_faces"] = tank.implicitWallNormalConvectionFaces();
+    info["pole_layers"] = model.implicitPoleLayers > 0 ? "implicit" : "explicit";
     info["wetted_area_rest_m2"] = forces.restWettedArea * scales.length_m * scales.length_m;
     info["cf_ittc1957"] = friction.cfSimulation();
     info["cf_over_ittc1957"] = forces.cf / friction.cfSimulation();

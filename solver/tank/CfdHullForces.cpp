@@ -205,17 +205,28 @@ int CfdHullForces::stepFlow(TankState& flow, const std::function<RigidBodyState(
     double done = 0.0;
     int n = 0;
     RigidBodyState previous = path(0.0);
+    // The grid's Courant limit with the body moving as at `at`.
+    const auto motionLimit = [&](const RigidBodyState& at) {
+        return motionTimeStep(flow.flow.grid, flow.flow.velocity, flowHullMotion(at, at, 0.0, scales),
+                              tank_.model().scheme.courantNumber, tank_.flowSolver());
+    };
     while (done < step) {
-        const RigidBodyMotion moving = flowHullMotion(previous, previous, 0.0, scales);
-        const double stable = std::min(tank_.stableTimeStep(flow),
-                                       motionTimeStep(flow.flow.grid, flow.flow.velocity, moving,
-                                                      tank_.model().scheme.courantNumber, tank_.flowSolver()));
         // The rest of the step in equal sub-steps, none longer than the stable step: a short
         // sub-step after a long one meets the divergence that the long one's cell-centred
         // velocity correction left in the face interpolation, divided by its own length (the
         // pressure, and the force, grow as the ratio of the two).
         const double rest = step - done;
-        const double h = rest / std::max(1.0, std::ceil(rest / stable - 1e-9));
+        double stable = std::min(tank_.stableTimeStep(flow), motionLimit(previous));
+        const auto subStep = [&] { return rest / std::max(1.0, std::ceil(rest / stable - 1e-9)); };
+        double h = subStep();
+        // The body's velocity at the sub-step's end counts as well: a body accelerating from rest
+        // would otherwise get a sub-step sized by its velocity at the start.
+        for (int pass = 0; pass < 4; ++pass) {
+            const double atEnd = motionLimit(path(std::min(1.0, (done + h) / step)));
+            if (h <= atEnd) break;
+            stable = std::min(stable, atEnd);
+            h = subStep();
+        }
         done = rest - h < 1e-9 * step ? step : done + h;
         const RigidBodyState s = path(done / step);
         lastReport_ = tank_.stepTo(flow, h, s.attitude(mass_), flowHullMotion(previous, s, h * T, scales));

@@ -8,6 +8,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <nlohmann/json.hpp>
 #include <sstream>
 #include <string>
@@ -209,6 +210,60 @@ TEST(CliTank, BadInputIsAClearError) {
     std::printf("water_surface rigid_lid: %s", r.err.c_str());
 }
 
+TEST(CliTank, ImplicitPoleLayersLiftTheTimeStepOfTheTowingRun) {
+    // numerics.pole_layers: the first and last i layers (bow and stern poles), explicit, limit
+    // the time step; implicit, a cell off the poles or the surface's nodes do.
+    const auto dir = outDir("pole-layers");
+    nlohmann::json s = nlohmann::json::parse(slurp(smallWigleySession(dir)));
+    s["numerics"]["max_steps"] = 30;
+    s["procedure"]["speed_ramp_time_s"] = 0.2;  // at speed well within the run
+    std::map<std::string, double> lastStep;
+    std::map<std::string, std::string> limit;
+    for (const std::string layers : {"explicit", "implicit"}) {
+        s["numerics"]["pole_layers"] = layers;
+        const auto session = dir / (layers + ".json");
+        std::ofstream(session) << s.dump(2);
+        const auto out = dir / layers;
+        const CliResult r = runCli("run '" + session.string() + "' --hull-forces cfd --out '" + out.string() + "'");
+        ASSERT_EQ(r.exitCode, 0) << r.err;
+        const nlohmann::json info = nlohmann::json::parse(slurp(out / "run_info.json"));
+        EXPECT_EQ(info["pole_layers"], layers);
+        limit[layers] = info["time_step_limit"].get<std::string>();
+        const auto rows = lines(out / "history.csv");
+        std::size_t header = 0;
+        while (header < rows.size() && rows[header].rfind("step,", 0) != 0) ++header;
+        ASSERT_LT(header + 2, rows.size());
+        std::vector<std::string> names, values;
+        for (auto [row, into] : {std::pair{header, &names}, std::pair{rows.size() - 1, &values}}) {
+            std::istringstream in(rows[row]);
+            for (std::string v; std::getline(in, v, ',');) into->push_back(v);
+        }
+        const auto dt = std::find(names.begin(), names.end(), "dt");
+        ASSERT_NE(dt, names.end());
+        lastStep[layers] = std::stod(values[std::size_t(dt - names.begin())]);
+        std::printf("pole layers %s: last step dt %.4g L/U, limit: %s\n", layers.c_str(), lastStep[layers],
+                    limit[layers].c_str());
+    }
+    EXPECT_GT(lastStep["implicit"], 1.5 * lastStep["explicit"]);
+    // A pole cell (i = 0 or ni - 1) or a surface node on a pole column (i = 0 or ni).
+    const auto atPole = [](const std::string& why) {
+        for (const std::string& at : {std::string("cell (0,"), "cell (" + std::to_string(kNi - 1) + ",", std::string("i = 0,"),
+                                     "i = " + std::to_string(kNi) + ","})
+            if (why.find(at) != std::string::npos) return true;
+        return false;
+    };
+    EXPECT_TRUE(atPole(limit["explicit"])) << limit["explicit"];
+    EXPECT_FALSE(atPole(limit["implicit"])) << limit["implicit"];
+    // Neither explicit nor implicit: a clear error.
+    s["numerics"]["pole_layers"] = "semi";
+    std::ofstream(dir / "semi.json") << s.dump(2);
+    const CliResult r = runCli("run '" + (dir / "semi.json").string() + "' --hull-forces cfd --out '" + dir.string() + "'");
+    EXPECT_EQ(r.exitCode, 2);
+    EXPECT_NE(r.err.find("/numerics/pole_layers"), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find("implicit"), std::string::npos) << r.err;
+    std::printf("pole_layers semi: %s", r.err.c_str());
+}
+
 TEST(CliTank, TheDoubleBodyRunReportsItsFormFactor) {
     // numerics.water_surface = double_body: the water plane z = 0 stays flat (a symmetry plane),
     // and run_info gives 1 + k = Ct / Cf_ITTC-1957 (ITTC-1978's form factor from the double body).
@@ -312,6 +367,9 @@ TEST(CliTank, AFailingCoupledRunKeepsItsLastGoodState) {
     nlohmann::json s = nlohmann::json::parse(slurp(session));
     s["procedure"]["dofs"]["roll"] = {{"mode", "forced"}, {"forced", {{"time_s", {0.0, 1.6}}, {"value_deg", {0.0, 150.0}}}}};
     s["numerics"]["max_steps"] = 25;
+    // With the pole layers implicit the flow's own limit no longer keeps the first sub-step short:
+    // the grid's limit at the sub-step's end, where the roll is fast, has to.
+    s["numerics"]["pole_layers"] = "implicit";
     const auto rolled = dir / "rolled.json";
     std::ofstream(rolled) << s.dump(2);
     const auto out = dir / "out";
