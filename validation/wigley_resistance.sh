@@ -7,8 +7,9 @@
 # docs/images/wigley-*.png.
 #   validation/wigley_resistance.sh [GRID ...]   GRID = NIxNJxNK (default 40x16x20)
 #   SAILTANK_FROUDE="0.25 0.316" SAILTANK_MAX_STEPS=3000 SAILTANK_DURATION_LU=4 SAILTANK_JOBS=2
-#   SAILTANK_DOUBLE_BODY=0 to change the sweep (DURATION_LU: stop at t U / L even if Ct is not
-#   steady yet; DOUBLE_BODY=0: no double-body run).
+#   SAILTANK_DOUBLE_BODY=0 SAILTANK_POLE_LAYERS=implicit to change the sweep (DURATION_LU: stop at
+#   t U / L even if Ct is not steady yet; DOUBLE_BODY=0: no double-body run; POLE_LAYERS: the
+#   session's numerics.pole_layers, the session's own when unset).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 scripts/build.sh >/dev/null
@@ -22,14 +23,16 @@ FROUDE=${SAILTANK_FROUDE:-"0.25 0.267 0.289 0.316 0.35 0.40"}
 MAX_STEPS=${SAILTANK_MAX_STEPS:-100000}
 DURATION_LU=${SAILTANK_DURATION_LU:-0}
 JOBS=${SAILTANK_JOBS:-2}
+POLE_LAYERS=${SAILTANK_POLE_LAYERS:-}
 run_one() {
   local grid=$1 fn=$2  # fn "double-body": the double body
   local dir=out/validation/wigley/$grid/fn$fn
   [ "$fn" = double-body ] && dir=out/validation/wigley/$grid/double-body
   mkdir -p "$dir"
-  python3 - "$grid" "$fn" "$MAX_STEPS" "$DURATION_LU" > "$dir/session.json" <<'PY'
+  python3 - "$grid" "$fn" "$MAX_STEPS" "$DURATION_LU" "$POLE_LAYERS" > "$dir/session.json" <<'PY'
 import json, math, sys
 ni, nj, nk = (int(v) for v in sys.argv[1].split("x"))
+pole_layers = sys.argv[5]
 double_body = sys.argv[2] == "double-body"
 fn, steps, duration = 0.316 if double_body else float(sys.argv[2]), int(sys.argv[3]), float(sys.argv[4])
 L = 4.0
@@ -49,6 +52,8 @@ if double_body:
 s["procedure"]["speed_ramp_time_s"] = lu if double_body else 1.5 * window
 s["numerics"]["grid"] = {"ni": ni, "nj": nj, "nk": nk}
 s["numerics"]["max_steps"] = steps
+if pole_layers:
+    s["numerics"]["pole_layers"] = pole_layers
 s["numerics"]["steady_state"] = {"force_tolerance": 0.005, "window_s": window}  # mean Ct within 0.5 % from one window to the next
 if duration > 0:
     s["procedure"]["duration_s"] = duration * lu
@@ -58,7 +63,7 @@ PY
     && echo "Fn $fn on $grid: $(tail -1 "$dir/run.log")" || echo "Fn $fn on $grid FAILED: $(tail -1 "$dir/run.log")"
 }
 export -f run_one
-export CLI MAX_STEPS DURATION_LU
+export CLI MAX_STEPS DURATION_LU POLE_LAYERS
 for grid in $GRIDS; do
   for fn in $FROUDE; do echo "$grid $fn"; done
   [ "${SAILTANK_DOUBLE_BODY:-1}" = 0 ] || echo "$grid double-body"
