@@ -454,6 +454,23 @@ FreeSurfaceHeight TowingTank::surfaceHeight(const TankState& state) const {
     return [field, L](double x, double y) { return L * (*field)(x / L, y / L); };
 }
 
+FreeSurfaceHeight TowingTank::surfaceHeightFollowingHull(const TankState& state, const Attitude& next) const {
+    // Ground x of a point at x relative to the hull at `next`: Rz(psi_now - psi_next) (x - o_next) + o_now.
+    // The headings from the hull's x axis in the horizontal (not the Euler angles, which may
+    // represent the same rotation in another way).
+    const auto heading = [](const Attitude& a) {
+        const Mat3 r = a.rotation();
+        return std::atan2(r(1, 0), r(0, 0));
+    };
+    const double turn = heading(state.attitude) - heading(next);
+    const double c = std::cos(turn), s = std::sin(turn);
+    const Eigen::Vector2d now = state.attitude.origin.head<2>(), then = next.origin.head<2>();
+    return [height = surfaceHeight(state), c, s, now, then](double x, double y) {
+        const double dx = x - then.x(), dy = y - then.y();
+        return height(now.x() + c * dx - s * dy, now.y() + s * dx + c * dy);
+    };
+}
+
 SurfaceHeightRange TowingTank::surfaceHeightRange(const TankState& state) const {
     double lowest = 0.0, highest = 0.0;
     for (const FreeSurfaceSheet* s : {&state.starboard, &state.port})
@@ -467,7 +484,7 @@ SurfaceHeightRange TowingTank::surfaceHeightRange(const TankState& state) const 
 void TowingTank::regenerateGrid(const TankState& state, double dt) { regenerateGrid(state, attitudeAt(state.time + dt)); }
 
 void TowingTank::regenerateGrid(const TankState& state, const Attitude& next) {
-    generator_->generate(next, surfaceHeight(state), next_, surfaceHeightRange(state));
+    generator_->generate(next, surfaceHeightFollowingHull(state, next), next_, surfaceHeightRange(state));
 }
 
 void TowingTank::flowStep(TankState& state, double dt, TankStepReport& report) {

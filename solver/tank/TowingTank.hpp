@@ -205,6 +205,15 @@ public:
     // The free surface as the grid generator reads it: h [m] at (x, y) [m], interpolated on the
     // sheets (0 beyond the outer rim, the nearest waterline node's height inside the waterplane).
     FreeSurfaceHeight surfaceHeight(const TankState& state) const;
+    // The same surface carried along with the hull's horizontal motion (translation and heading)
+    // from the state's attitude to `next`: h at the point that holds the same place relative to
+    // the hull now. The sheets' h follows their nodes, which travel with the hull (Eq. 9 in its
+    // moving-grid form); the grid of t + dt takes its surface this way, so that a wave system at
+    // rest relative to the hull gives the grid the heights the nodes carry. Read at the fixed
+    // ground point instead, the surface would lag the hull by one step's travel, U dt, and the
+    // steady wave resistance would depend on dt (docs/validation.md, "The surface that the grid
+    // takes").
+    FreeSurfaceHeight surfaceHeightFollowingHull(const TankState& state, const Attitude& next) const;
     // Bounds of surfaceHeight [m]: the sheets' lowest and highest node (the interpolation stays
     // between them; 0 beyond the rim), for the waterline search to skip h where it cannot matter.
     SurfaceHeightRange surfaceHeightRange(const TankState& state) const;

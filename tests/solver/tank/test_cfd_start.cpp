@@ -24,7 +24,11 @@ TEST(CfdStart, HullStartedAtSpeedMeetsTheTowedFlow) {
     TankState state = towed.initialState();
     TankStepReport last;
     while (state.time < kRamp + kHold - 1e-9) {
-        const double dt = std::min(towed.stableTimeStep(state), kRamp + kHold - state.time);
+        // The rest in equal steps, as CfdHullForces sub-steps: a last step cut short after long
+        // ones meets the divergence their velocity correction left in the face fluxes, divided by
+        // its own length, and its pressure force jumps (here by 20 % in Cp).
+        const double rest = kRamp + kHold - state.time;
+        const double dt = rest / std::max(1.0, std::ceil(rest / towed.stableTimeStep(state) - 1e-9));
         last = towed.step(state, dt);
     }
 
@@ -44,14 +48,15 @@ TEST(CfdStart, HullStartedAtSpeedMeetsTheTowedFlow) {
                 f.ct, f.force_n.z(), f.moment_nm.y(), started.flow().step);
     std::printf("resistance of the started flow's load %.4f N (towed %.4f N); body acceleration in it %.3e m/s^2\n",
                 h.frictionalResistance_n + h.residuaryResistance_n, -last.forces.force_n.x(), h.bodyAcceleration.head<3>().norm());
-    // The same hull, grid, speed and start, the flow steps chosen apart (746 against 585: the
+    // The same hull, grid, speed and start, the flow steps chosen apart (694 against 696: the
     // body's sub-steps also bounded by the hull's motion) 1.5 L / U after the ramp, when the
-    // start's waves have mostly passed: the resistance within 10 % (measured 6 %), the vertical
-    // force within 1 % (0.3 %). Half an L / U after the ramp, with the waves still sloshing, they
+    // start's waves have mostly passed: the resistance within 5 % (measured 1.1 %), the vertical
+    // force within 0.5 % (0.09 %). Half an L / U after the ramp, with the waves still sloshing, they
     // were 15-20 % and 2 % apart; the rigid body's smooth rate ramp instead of the tank's start
-    // gave 43 % and 5.6 % there.
-    EXPECT_NEAR(f.ct, last.forces.ct, 0.10 * last.forces.ct);
-    EXPECT_NEAR(f.force_n.z(), last.forces.force_n.z(), 0.01 * std::abs(last.forces.force_n.z()));
+    // gave 43 % and 5.6 % there. (Before the grid took its surface following the hull, the two
+    // agreed to 6 % and 0.3 %.)
+    EXPECT_NEAR(f.ct, last.forces.ct, 0.05 * last.forces.ct);
+    EXPECT_NEAR(f.force_n.z(), last.forces.force_n.z(), 0.005 * std::abs(last.forces.force_n.z()));
     // At speed at t = 0: the wall no longer accelerates.
     EXPECT_LT(h.bodyAcceleration.head<3>().norm(), 1e-6);
 }

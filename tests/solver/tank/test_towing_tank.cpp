@@ -258,5 +258,39 @@ TEST(TowingTank, WaterplaneHeightIsFlatNextToAnOverhangsEndPoint) {
     EXPECT_LT(stem.linear, 1e-9);
 }
 
+TEST(TowingTank, TheNextGridTakesTheSurfaceFollowingTheHull) {
+    // The sheets' h follows their nodes, which travel with the hull. The grid of the next step
+    // reads the surface where each node will be: with the hull moved by 0.37 m and turned by
+    // 0.02 rad, surfaceHeightFollowingHull at a node's new place gives the node's own h, where the
+    // surface read at that fixed ground point (surfaceHeight) is another part of the wave.
+    const TankModel model = coarseWigleyTank(wigley(), 0.316, 1.0, 24, 10, 8);
+    const TowingTank tank(model);
+    TankState state = tank.initialState();
+    const double L = model.scales.length_m;
+    double largest = 0.0;
+    for (FreeSurfaceSheet* s : {&state.starboard, &state.port})
+        for (std::size_t m = 0; m < s->nodeCount(); ++m) {
+            s->h[m] = 0.01 * std::sin(7.0 * s->x[m] + 1.0) * std::cos(5.0 * s->y[m]);
+            largest = std::max(largest, std::abs(s->h[m]));
+        }
+    Attitude next = state.attitude;
+    next.origin += Vec3(0.37, -0.05, 0.0);
+    next.heading_rad += 0.02;
+    const FreeSurfaceHeight following = tank.surfaceHeightFollowingHull(state, next), fixed = tank.surfaceHeight(state);
+    double worstFollowing = 0.0, worstFixed = 0.0;
+    for (const FreeSurfaceSheet* s : {&state.starboard, &state.port})
+        for (int b = 1; b < s->nb; ++b)  // not the pole lines, nor the outer rim (h = 0 beyond it)
+            for (int a = 0; a < s->na; ++a) {
+                const std::size_t m = s->index(a, b);
+                const Vec3 there = next.toGround(state.attitude.toHull(L * Vec3(s->x[m], s->y[m], 0.0)));
+                worstFollowing = std::max(worstFollowing, std::abs(following(there.x(), there.y()) / L - s->h[m]));
+                worstFixed = std::max(worstFixed, std::abs(fixed(there.x(), there.y()) / L - s->h[m]));
+            }
+    std::printf("largest |h| %.4f L; at the nodes' next places, following the hull: worst off the node's h %.2e L; "
+                "read at the ground point: %.2e L\n", largest, worstFollowing, worstFixed);
+    EXPECT_LT(worstFollowing, 1e-9 * largest);
+    EXPECT_GT(worstFixed, 0.1 * largest);
+}
+
 }  // namespace
 }  // namespace sailtank
