@@ -261,7 +261,7 @@ struct NumericsSpec {
     double reynolds_number = 1.0e6;  // of the simulation; friction scaled to full size (Eq. 16)
     TurbulenceModel turbulence_model = TurbulenceModel::Hybrid;
     WaterSurface water_surface = WaterSurface::Free;
-    PoleLayers pole_layers = PoleLayers::Explicit;
+    PoleLayers pole_layers = PoleLayers::Implicit;
     SteadyStateCriterion steady_state;
     int max_steps = 20000;
     bool operator==(const NumericsSpec&) const = default;

@@ -8,7 +8,7 @@
 //   bench_tank_wigley [ni nj nk [Re [Fn [maxSteps [historyCsv [firstCell/L [R/L [poleLayers [dtMax]]]]]]]]]
 //   (default 60 25 30 1e6 0.316 4000, no csv, first cell at y+ = 1, R = 3 L, the tank's
 //   defaults; poleLayers sets TankModel::implicitPoleLayers and the surface's local-step pole
-//   columns, 1 the fast path of docs/validation.md; dtMax the tank's maxTimeStep in L/U; "-"
+//   columns (1, the default, both implicit; 0 both explicit); dtMax the tank's maxTimeStep in L/U; "-"
 //   for a default)
 #include <algorithm>
 #include <chrono>

@@ -50,9 +50,9 @@ struct TankFreeSurfaceOptions {
     // ni) advance at their own step, limited to the scheme's Courant number (advanceFreeSurface's
     // local columns), and are left out of the time step: once the pole layers of the flow were
     // implicit, node (0, 9-10) on the centreline ahead of the bow set the step on the 20k and
-    // 45k Wigley grids. A steady surface is unchanged; their transient lags. Off (0) by default,
-    // with TankModel::implicitPoleLayers.
-    int localStepPoleColumns = 0;
+    // 45k Wigley grids. A steady surface is unchanged; their transient lags. On (1) by default,
+    // with TankModel::implicitPoleLayers; 0 keeps them explicit.
+    int localStepPoleColumns = 1;
     // Rate (in U / L) at which the downstream outlet brings the basin's mean level back to the
     // undisturbed one: the outlet lets out kappa A_s eta of volume per unit time, eta the mean
     // level over the surface's plan area A_s (surfaceLevel). The outlet's flux is thus set, not
@@ -100,11 +100,11 @@ struct TankModel {
     // and out of the time-step limit (SchemeOptions::implicitEndLayers, a deferred correction):
     // the stem splits the flow girthwise through cells whose girthwise width vanishes at the pole,
     // and on the 20k-cell Wigley grid their Courant limit held the step at 7.5e-4 L/U, 6.5 times
-    // below the rest of the grid. Off (0, explicit) by default: with it and localStepPoleColumns
-    // the 20k Wigley reaches its steady state 6 times sooner, but that state moved with the step
-    // (Cf +2.8 %, Cp -6.5 % at Fn 0.316), the 5.8k Wigley's Cp by up to 13 % at Fn 0.25-0.35, and
-    // its run at Fn 0.40 failed in the grid (docs/validation.md).
-    int implicitPoleLayers = 0;
+    // below the rest of the grid. On (1) by default, with localStepPoleColumns: the 20k Wigley
+    // reaches its steady state 6 times sooner, and at one time step the loads are the explicit
+    // scheme's (Cp within 0.1 %); the larger step itself moves the 5.8k Wigley's Cp by about 1 %
+    // (docs/validation.md). 0 keeps the whole grid explicit (session numerics.pole_layers).
+    int implicitPoleLayers = 1;
     // The eddy viscosity on the hull's grid lines (k from the hull), recomputed before every
     // flow step: laminar, Baldwin-Lomax, Smagorinsky or the paper's Eq. 11 hybrid (whose blend
     // follows the hull's sectional-area curve).

@@ -367,9 +367,8 @@ TEST(CliTank, AFailingCoupledRunKeepsItsLastGoodState) {
     nlohmann::json s = nlohmann::json::parse(slurp(session));
     s["procedure"]["dofs"]["roll"] = {{"mode", "forced"}, {"forced", {{"time_s", {0.0, 1.6}}, {"value_deg", {0.0, 150.0}}}}};
     s["numerics"]["max_steps"] = 25;
-    // With the pole layers implicit the flow's own limit no longer keeps the first sub-step short:
-    // the grid's limit at the sub-step's end, where the roll is fast, has to.
-    s["numerics"]["pole_layers"] = "implicit";
+    // With the pole layers implicit (the default) the flow's own limit no longer keeps the first
+    // sub-step short: the grid's limit at the sub-step's end, where the roll is fast, has to.
     const auto rolled = dir / "rolled.json";
     std::ofstream(rolled) << s.dump(2);
     const auto out = dir / "out";

@@ -632,6 +632,9 @@ private slots:
         LoadedSession loaded =
             loadSession(std::string(SAILTANK_SOURCE_DIR) + "/resources/sessions/wigley-fn0316-coarse.json");
         loaded.session.numerics.time_step = TimeStepSpec{TimeStepSpec::Kind::Cfl, 8.0};
+        // The pole layers explicit, so that the flow, not the grid under the grown waves, fails
+        // first: the flow solver's blow-up is what this test shows.
+        loaded.session.numerics.pole_layers = PoleLayers::Explicit;
         saveSession(loaded.session, path("blow-up.json").toStdString());
         MainWindow w;
         w.setSimulationFactory(sessionSimulation);
