@@ -211,8 +211,8 @@ public:
     // moving-grid form); the grid of t + dt takes its surface this way, so that a wave system at
     // rest relative to the hull gives the grid the heights the nodes carry. Read at the fixed
     // ground point instead, the surface would lag the hull by one step's travel, U dt, and the
-    // steady wave resistance would depend on dt (docs/validation.md, "The surface that the grid
-    // takes").
+    // steady wave resistance would depend on dt (docs/validation.md, "Two faults that made the
+    // steady state depend on the time step").
     FreeSurfaceHeight surfaceHeightFollowingHull(const TankState& state, const Attitude& next) const;
     // Bounds of surfaceHeight [m]: the sheets' lowest and highest node (the interpolation stays
     // between them; 0 beyond the rim), for the waterline search to skip h where it cannot matter.
