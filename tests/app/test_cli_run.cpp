@@ -21,12 +21,15 @@
 #include <thread>
 #include <vector>
 
+#include "CliHistory.hpp"
 #include "CliRunner.hpp"
 #include "app/SessionFile.hpp"
 #include "app/SessionHull.hpp"
 #include "solver/geometry/Hydrostatics.hpp"
 
 using sailtank::test::CliResult;
+using sailtank::test::History;
+using sailtank::test::readHistory;
 using sailtank::test::runCli;
 using sailtank::test::slurp;
 
@@ -40,44 +43,6 @@ std::filesystem::path outDir(const std::string& name) {
     const auto d = std::filesystem::path(SAILTANK_TEST_OUTPUT_DIR) / "app" / "run" / name;
     std::filesystem::remove_all(d);
     return d;
-}
-
-struct History {
-    std::string source;  // the first comment line
-    std::vector<std::string> columns;
-    std::vector<std::vector<double>> rows;
-    std::vector<std::string> lines;  // data lines as written
-    std::vector<double> column(const std::string& name) const {
-        const auto it = std::find(columns.begin(), columns.end(), name);
-        EXPECT_NE(it, columns.end()) << name;
-        std::vector<double> v;
-        for (const auto& r : rows) v.push_back(r.at(it - columns.begin()));
-        return v;
-    }
-};
-
-History readHistory(const std::filesystem::path& p) {
-    std::ifstream in(p);
-    History h;
-    std::string line;
-    while (std::getline(in, line)) {
-        if (line.starts_with("#")) {
-            if (h.source.empty()) h.source = line;
-            continue;
-        }
-        std::stringstream ss(line);
-        std::string cell;
-        if (h.columns.empty()) {
-            while (std::getline(ss, cell, ',')) h.columns.push_back(cell);
-            continue;
-        }
-        h.lines.push_back(line);
-        std::vector<double> row;
-        while (std::getline(ss, cell, ','))
-            row.push_back(cell.front() == '"' ? 0.0 : std::stod(cell));
-        h.rows.push_back(row);
-    }
-    return h;
 }
 
 nlohmann::json readJson(const std::filesystem::path& p) { return nlohmann::json::parse(slurp(p)); }

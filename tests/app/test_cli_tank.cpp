@@ -23,9 +23,11 @@
 #include <vtkXMLPolyDataReader.h>
 #include <vtkXMLStructuredGridReader.h>
 
+#include "CliHistory.hpp"
 #include "CliRunner.hpp"
 
 using sailtank::test::CliResult;
+using sailtank::test::readHistory;
 using sailtank::test::runCli;
 using sailtank::test::slurp;
 
@@ -229,18 +231,9 @@ TEST(CliTank, ImplicitPoleLayersLiftTheTimeStepOfTheTowingRun) {
         const nlohmann::json info = nlohmann::json::parse(slurp(out / "run_info.json"));
         EXPECT_EQ(info["pole_layers"], layers);
         limit[layers] = info["time_step_limit"].get<std::string>();
-        const auto rows = lines(out / "history.csv");
-        std::size_t header = 0;
-        while (header < rows.size() && rows[header].rfind("step,", 0) != 0) ++header;
-        ASSERT_LT(header + 2, rows.size());
-        std::vector<std::string> names, values;
-        for (auto [row, into] : {std::pair{header, &names}, std::pair{rows.size() - 1, &values}}) {
-            std::istringstream in(rows[row]);
-            for (std::string v; std::getline(in, v, ',');) into->push_back(v);
-        }
-        const auto dt = std::find(names.begin(), names.end(), "dt");
-        ASSERT_NE(dt, names.end());
-        lastStep[layers] = std::stod(values[std::size_t(dt - names.begin())]);
+        const std::vector<double> dt = readHistory(out / "history.csv").column("dt");
+        ASSERT_GE(dt.size(), 2u);
+        lastStep[layers] = dt.back();
         std::printf("pole layers %s: last step dt %.4g L/U, limit: %s\n", layers.c_str(), lastStep[layers],
                     limit[layers].c_str());
     }
