@@ -5,11 +5,12 @@
 // shares of their cells' flux by face direction, and, with the pole layers explicit, the limit
 // without the cells next to the bow and stern pole lines (docs/validation.md, "What sets dt on
 // the finer grids").
-//   bench_tank_wigley [ni nj nk [Re [Fn [maxSteps [historyCsv [firstCell/L [R/L [poleLayers [dtMax]]]]]]]]]
+//   bench_tank_wigley [ni nj nk [Re [Fn [maxSteps [historyCsv [firstCell/L [R/L [poleLayers [dtMax [reuse]]]]]]]]]]
 //   (default 60 25 30 1e6 0.316 4000, no csv, first cell at y+ = 1, R = 3 L, the tank's
 //   defaults; poleLayers sets TankModel::implicitPoleLayers and the surface's local-step pole
-//   columns (1, the default, both implicit; 0 both explicit); dtMax the tank's maxTimeStep in L/U; "-"
-//   for a default)
+//   columns (1, the default, both implicit; 0 both explicit); dtMax the tank's maxTimeStep in L/U;
+//   reuse the steps an AMG hierarchy serves (SchemeOptions::pressurePreconditionerReuse, 0: one
+//   per step); "-" for a default)
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -54,6 +55,7 @@ int main(int argc, char** argv) {
     if (given(9)) m.grid.outerRadius = std::atof(argv[9]);
     if (given(10)) m.implicitPoleLayers = m.freeSurface.localStepPoleColumns = std::atoi(argv[10]);
     if (given(11)) m.maxTimeStep = std::atof(argv[11]);
+    if (given(12)) m.scheme.pressurePreconditionerReuse = std::atoi(argv[12]);
     try {
         return run(m, re, fn, criterion, argc > 7 ? argv[7] : nullptr);
     } catch (const std::exception& e) {

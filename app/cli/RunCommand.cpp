@@ -221,7 +221,11 @@ int runTank(const ParsedArguments& args, Streams& io, const InterruptFlag& inter
             if (screenshotEvery && s.step % *screenshotEvery == 0) writeFrame(out, s.step, io);
         };
     }
-    cb.stopRequested = [&] { return interrupt.raised() || (stopAfter && state.step >= *stopAfter); };
+    // A stop waits for the next restart point (at most 9 steps with the default scheme), so that
+    // the resumed run repeats the uninterrupted one bit for bit.
+    cb.stopRequested = [&] {
+        return (interrupt.raised() || (stopAfter && state.step >= *stopAfter)) && tank.restartPoint(state);
+    };
     TowingRunResult result;
     try {
         result = runTowingTank(tank, state, criterion, cb);

@@ -75,8 +75,10 @@ struct SchemeOptions {
     int pressureMaxIterations = 500;
     // hypre: how many new pressure matrices (one per step on a moving grid) may keep the AMG
     // hierarchy built on an earlier one (HyprePressureSolver). Saves the set-up that dominates a
-    // moving-grid step; a resumed run then agrees with an uninterrupted one to the pressure
-    // tolerance, not bit for bit (the hierarchy is not part of the state). 0: rebuilt every step.
+    // moving-grid step. The hierarchy is not part of the state: FlowSolver renews it at every
+    // K-th step (FlowSolver::restartPoint), so that a run resumed from such a step repeats the
+    // uninterrupted one bit for bit, and from any other agrees to the pressure tolerance.
+    // 0: rebuilt every step.
     int pressurePreconditionerReuse = 0;
 };
 

@@ -148,7 +148,9 @@ struct FlowSolver::Cache {
         return patchAt(d, *side, idx[(d + 1) % 3], idx[(d + 2) % 3], tangentialCount(g, d, 0)).condition->fluxRule();
     }
 
-    GridLevel makeLevel(const StructuredGrid& g, const FlowState& state, PressureSolver& solver) const {
+    // renew: the pressure matrix gets a new preconditioner (PressureSolver::renewPreconditioner).
+    GridLevel makeLevel(const StructuredGrid& g, const FlowState& state, PressureSolver& solver,
+                        bool renew = false) const {
         GridLevel level;
         level.grid = std::make_unique<StructuredGrid>(g);
         level.metrics = std::make_unique<FiniteVolumeMetrics>(*level.grid, periodic);
@@ -168,6 +170,7 @@ struct FlowSolver::Cache {
                                                               [](int, int, int, int) { return 0.0; });
         level.pressure =
             std::make_unique<PressureEquation>(*level.metrics, level.pressureGhosts, std::move(mask), !prescribedPressure);
+        if (renew) solver.renewPreconditioner();
         solver.setMatrix(level.pressure->matrix(), level.pressure->symmetric());
         return level;
     }
@@ -324,7 +327,10 @@ StepReport FlowSolver::advance(FlowState& s, double dt, const GridMotion* next) 
     };
     if (!c.current.grid || !sameNodes(*c.current.grid, s.grid)) c.current = c.makeLevel(s.grid, s, *pressureSolver_);
     GridLevel nextLevel;
-    if (next) nextLevel = c.makeLevel(next->grid, s, *pressureSolver_);
+    if (next) {
+        nextLevel = c.makeLevel(next->grid, s, *pressureSolver_, renewPreconditioner_ || restartPoint(s));
+        renewPreconditioner_ = false;
+    }
     GridLevel& L1 = next ? nextLevel : c.current;
     const FiniteVolumeMetrics& mn = *c.current.metrics;
     const FiniteVolumeMetrics& m1 = *L1.metrics;

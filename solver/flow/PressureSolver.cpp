@@ -52,7 +52,7 @@ struct HyprePressureSolver::Impl {
     int n = 0;
     int matricesKept = 0;         // matrices since the hierarchy was built
     int setupIterations = -1;     // iterations of the first solve on a new hierarchy
-    bool rebuildNext = false;     // a kept hierarchy has become too weak
+    bool rebuildNext = false;     // a kept hierarchy has become too weak, or renewPreconditioner()
     int hierarchies = 0;          // built so far
 
     void destroyKrylov() {
@@ -169,6 +169,8 @@ HyprePressureSolver::HyprePressureSolver(double tolerance, int maxIterations, in
 HyprePressureSolver::~HyprePressureSolver() { impl_->release(); }
 
 int HyprePressureSolver::hierarchiesBuilt() const { return impl_->hierarchies; }
+
+void HyprePressureSolver::renewPreconditioner() { impl_->rebuildNext = true; }
 
 void HyprePressureSolver::setMatrix(const SparseRowMatrix& M, bool symmetric) {
     Impl& s = *impl_;

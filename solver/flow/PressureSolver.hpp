@@ -25,6 +25,9 @@ public:
     virtual void setMatrix(const SparseRowMatrix& A, bool symmetric) = 0;
     // Solve A x = b from the initial guess in x.
     virtual PressureSolveReport solve(const Eigen::VectorXd& b, Eigen::VectorXd& x) = 0;
+    // The next setMatrix builds its preconditioner anew, whatever a reuse policy would keep (for
+    // solvers that keep one across matrices; the others build one per matrix anyway).
+    virtual void renewPreconditioner() {}
 };
 
 // MPI is initialised once per process, idempotently (a serial program needs no mpirun).
@@ -44,6 +47,7 @@ public:
     int hierarchiesBuilt() const;  // AMG set-ups so far
     void setMatrix(const SparseRowMatrix& A, bool symmetric) override;
     PressureSolveReport solve(const Eigen::VectorXd& b, Eigen::VectorXd& x) override;
+    void renewPreconditioner() override;
 
 private:
     struct Impl;

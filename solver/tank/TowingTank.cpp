@@ -624,9 +624,12 @@ TankStepReport TowingTank::step(TankState& state, double dt) {
     return report;
 }
 
+bool TowingTank::restartPoint(const TankState& state) const { return solver_->restartPoint(state.flow); }
+
 TankStepReport TowingTank::stepTo(TankState& state, double dt, const Attitude& next, const RigidBodyMotion& motion) {
     if (!(dt > 0.0)) throw std::invalid_argument("TowingTank::stepTo: the time step must be > 0, got " + std::to_string(dt));
     TankStepReport report;
+    solver_->renewPressurePreconditioner();
     advance(state, dt, next, motion, report);
     return report;
 }

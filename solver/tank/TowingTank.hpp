@@ -81,7 +81,14 @@ struct TankModel {
         o.waterline.endStationSpacing = 0.02;
         return o;
     }();
-    SchemeOptions scheme;
+    // The grid moves every step, and with it the pressure matrix: its AMG hierarchy is renewed
+    // every 10th step (SchemeOptions::pressurePreconditionerReuse; the set-up was a quarter of a
+    // 45k-cell Wigley step), which makes every 10th step a restart point (restartPoint).
+    SchemeOptions scheme = [] {
+        SchemeOptions s;
+        s.pressurePreconditionerReuse = 10;
+        return s;
+    }();
     // The wall-normal (k) part of the viscous term implicit (SchemeOptions::implicitViscousDirection):
     // the first cell at y+ ~ 1 would otherwise limit the step, not the flow.
     bool implicitWallNormalViscosity = true;
@@ -193,8 +200,14 @@ public:
     TankStepReport step(TankState& state, double dt = 0.0);
     // One time step of dt > 0 to the hull's attitude `next` [m] and its motion (Eq. 4, non-
     // dimensional) at t + dt given from outside instead of the model's towed attitude: the
-    // rigid body's trial state of the coupled step (paper Fig. 2).
+    // rigid body's trial state of the coupled step (paper Fig. 2). Its caller steps copies of one
+    // state (trial steps, added-mass probes): each such step renews the pressure preconditioner,
+    // so that every state it leaves is a restart point.
     TankStepReport stepTo(TankState& state, double dt, const Attitude& next, const RigidBodyMotion& motion);
+    // Whether a run resumed from `state` repeats the uninterrupted run bit for bit
+    // (FlowSolver::restartPoint: every 10th step with the default scheme); from any other state
+    // it agrees to the pressure solver's tolerance.
+    bool restartPoint(const TankState& state) const;
 
     // The phases of step(), in order.
     void regenerateGrid(const TankState& state, double dt);

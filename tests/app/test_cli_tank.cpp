@@ -169,9 +169,14 @@ TEST(CliTank, StoppedAndResumedRunMatchesTheUninterruptedOne) {
     const std::string base = "run '" + session.string() + "' --hull-forces cfd --out '";
     CliResult r = runCli(base + (dir / "whole").string() + "'");
     ASSERT_EQ(r.exitCode, 0) << r.err;
-    r = runCli(base + (dir / "parts").string() + "' --stop-after-steps 10");
+    // Asked to stop after step 7, the run goes on to the next restart point, step 10 (the AMG
+    // hierarchy is renewed every 10th step: TowingTank::restartPoint), so that the resumed run
+    // repeats the whole one bit for bit.
+    r = runCli(base + (dir / "parts").string() + "' --stop-after-steps 7");
     ASSERT_EQ(r.exitCode, 130) << r.err;
     EXPECT_NE(r.err.find("--resume"), std::string::npos) << r.err;
+    const nlohmann::json restart = nlohmann::json::parse(slurp(dir / "parts" / "restart.json"));
+    EXPECT_EQ(restart["restart"]["step"].get<long>(), 10) << restart["restart"].dump();
     r = runCli(base + (dir / "parts").string() + "' --resume '" + (dir / "parts" / "restart.json").string() + "'");
     ASSERT_EQ(r.exitCode, 0) << r.err;
     const auto whole = lines(dir / "whole" / "history.csv"), parts = lines(dir / "parts" / "history.csv");

@@ -1,6 +1,8 @@
 // Properties of the flow solver: moving rigid walls (Eqs. 4, 5, 8), thread-count independence,
 // blow-up detection with the last good state kept, exact restart, and clear errors for
 // incomplete boundary conditions.
+#include <map>
+
 #include <gtest/gtest.h>
 #include <omp.h>
 
@@ -27,6 +29,12 @@ StructuredGrid distortedCube(int n, const Vec3& shift = Vec3::Zero()) {
 double maxDifference(const std::vector<Vec3>& a, const std::vector<Vec3>& b) {
     double d = 0.0;
     for (std::size_t c = 0; c < a.size(); ++c) d = std::max(d, (a[c] - b[c]).cwiseAbs().maxCoeff());
+    return d;
+}
+
+double maxDifference(const std::vector<double>& a, const std::vector<double>& b) {
+    double d = 0.0;
+    for (std::size_t c = 0; c < a.size(); ++c) d = std::max(d, std::abs(a[c] - b[c]));
     return d;
 }
 
@@ -202,25 +210,33 @@ TEST(FlowRobustness, MissingBoundaryConditionIsAClearError) {
     EXPECT_THROW(FlowSolver{bad}, std::invalid_argument);
 }
 
+// A grid regenerated every step (the interior breathes, walls fixed): the pressure matrix
+// changes every step.
+StructuredGrid breathingGrid(int n, double t) {
+    return mappedGrid(n, n, n, [&](double a, double b, double c) {
+        const double bump = 0.04 * std::sin(4.0 * t) * std::sin(kPi * a) * std::sin(kPi * b) * std::sin(kPi * c);
+        return Vec3(distortedUnitCube(a, b, c) + Vec3(bump, -bump, 0.5 * bump));
+    });
+}
+
+FlowModel breathingBox(int n, int reuse) {
+    FlowModel model = closedBox(n, 200.0, -1);
+    model.patches[5] = patch(GridSide::kMax, std::make_shared<PrescribedPressure>(0.0));
+    model.scheme.pressureTolerance = 1e-10;
+    model.scheme.pressurePreconditionerReuse = reuse;
+    return model;
+}
+
 TEST(FlowRobustness, KeptPressurePreconditionerOnMovingGridMatchesRebuiltOne) {
-    // A grid regenerated every step (the interior breathes, walls fixed) changes the pressure
-    // matrix every step. Keeping the AMG hierarchy of an earlier matrix (SchemeOptions::
-    // pressurePreconditionerReuse) must give the flow of a hierarchy rebuilt every step to the
-    // pressure tolerance, in about as many iterations, with far fewer set-ups.
+    // Keeping the AMG hierarchy of an earlier matrix (SchemeOptions::pressurePreconditionerReuse)
+    // must give the flow of a hierarchy rebuilt every step to the pressure tolerance, in about as
+    // many iterations, with far fewer set-ups.
     const int n = 16, steps = 12;
-    auto gridAt = [&](double t) {
-        return mappedGrid(n, n, n, [&](double a, double b, double c) {
-            const double bump = 0.04 * std::sin(4.0 * t) * std::sin(kPi * a) * std::sin(kPi * b) * std::sin(kPi * c);
-            return Vec3(distortedUnitCube(a, b, c) + Vec3(bump, -bump, 0.5 * bump));
-        });
-    };
+    const auto gridAt = [&](double t) { return breathingGrid(n, t); };
     std::vector<std::vector<Vec3>> velocity;
     std::vector<int> setups, iterations, worstIterations;
     for (const int reuse : {0, 8}) {
-        FlowModel model = closedBox(n, 200.0, -1);
-        model.patches[5] = patch(GridSide::kMax, std::make_shared<PrescribedPressure>(0.0));
-        model.scheme.pressureTolerance = 1e-10;
-        model.scheme.pressurePreconditionerReuse = reuse;
+        const FlowModel model = breathingBox(n, reuse);
         FlowSolver solver(model);
         FlowState state = makeFlowState(model, gridAt(0.0), swirl);
         int total = 0, worst = 0;
@@ -243,6 +259,41 @@ TEST(FlowRobustness, KeptPressurePreconditionerOnMovingGridMatchesRebuiltOne) {
     EXPECT_EQ(setups[0], steps + 1);  // one for the first grid, one per new grid
     EXPECT_LE(setups[1], 3);
     EXPECT_LE(iterations[1], iterations[0] + iterations[0] / 4);
+}
+
+TEST(FlowRobustness, RunResumedFromARestartPointOfTheKeptPreconditionerIsBitwiseIdentical) {
+    // With the hierarchy kept for 4 steps, the steps from step 4 on follow from the state at step
+    // 4 alone (FlowSolver::restartPoint): a new solver resumed from a copy of it ends bit for bit
+    // where the uninterrupted run does. Resumed from step 6, its first step builds a hierarchy
+    // on step 7's matrix where the uninterrupted run kept step 5's: the same flow to the pressure
+    // tolerance, not the same bits.
+    const int n = 12, steps = 10, reuse = 4;
+    const FlowModel model = breathingBox(n, reuse);
+    const auto run = [&](FlowSolver& solver, FlowState& state, int until, std::map<int, FlowState>* kept) {
+        while (state.step < until) {
+            solver.step(state, 0.01, GridMotion{breathingGrid(n, state.time + 0.01), {}});
+            if (kept) (*kept)[int(state.step)] = state;
+        }
+    };
+    FlowSolver whole(model);
+    FlowState reference = makeFlowState(model, breathingGrid(n, 0.0), swirl);
+    std::map<int, FlowState> states;
+    run(whole, reference, steps, &states);
+    EXPECT_TRUE(whole.restartPoint(states.at(4)));
+    EXPECT_FALSE(whole.restartPoint(states.at(6)));
+    std::map<int, double> difference;
+    for (const int from : {4, 6}) {
+        FlowSolver resumed(model);
+        FlowState state = states.at(from);
+        run(resumed, state, steps, nullptr);
+        difference[from] = std::max(maxDifference(state.velocity, reference.velocity),
+                                    maxDifference(state.pressure, reference.pressure));
+        std::printf("resumed from step %d: max |u, P - the uninterrupted run's| at step %d = %.3e\n", from, steps,
+                    difference[from]);
+    }
+    EXPECT_EQ(difference[4], 0.0);
+    EXPECT_GT(difference[6], 0.0);
+    EXPECT_LT(difference[6], 1e-7);
 }
 
 // The implicit end layers (SchemeOptions::implicitEndLayers): a stream along i through a box
