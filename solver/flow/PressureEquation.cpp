@@ -106,57 +106,63 @@ PressureEquation::PressureEquation(const FiniteVolumeMetrics& m, const PressureG
             for (int i = 0; i < g.ni(); ++i) cellOf[L(i, j, k)] = int(g.cellIndex(i, j, k));
     const std::vector<int> linkOf = ghosts.linkIndex(L.count());
 
-    // Two passes (count, fill) so that rows are built in parallel without a triplet list, into
-    // the compressed arrays of the matrix itself (no copy: the grid may change every step).
+    // One pass: each thread builds its rows, a contiguous range in the static schedule (row r =
+    // cellIndex(i, j, k) runs with i fastest, as the loops do), into its own buffer, merging a
+    // row's repeated columns through a dense marker of where each column sits in the row; then
+    // the row offsets, and the buffers copied into the compressed arrays of the matrix itself
+    // (no triplet list, no copy of the matrix: the grid may change every step). Rows are sorted.
     matrix_.resize(n, n);
     int* outer = matrix_.outerIndexPtr();  // n + 1 entries, zero
-    int* inner = nullptr;
-    double* values = nullptr;
-    for (int pass = 0; pass < 2; ++pass) {
-        if (pass == 1) {
+#pragma omp parallel if (parallelWorth)
+    {
+        std::vector<int> cols;
+        std::vector<double> vals;
+        std::vector<int> at(std::size_t(n), -1);  // position of column c in the row being built
+        std::vector<std::pair<int, double>> row;
+        int firstRow = -1;
+#pragma omp for collapse(2) schedule(static)
+        for (int k = 0; k < g.nk(); ++k)
+            for (int j = 0; j < g.nj(); ++j)
+                for (int i = 0; i < g.ni(); ++i) {
+                    const int r = int(g.cellIndex(i, j, k));
+                    if (firstRow < 0) firstRow = r;
+                    row.clear();
+                    if (pinned_ && r == 0) {
+                        row.emplace_back(0, 1.0);
+                    } else {
+                        visitRow(m, inMatrix_, i, j, k, [&](std::size_t cell, double c) {
+                            expandTerm(ghosts, linkOf, cellOf, cell, -c, [&](int col, double v) {
+                                if (pinned_ && col == 0) return;
+                                int& q = at[std::size_t(col)];
+                                if (q < 0) {
+                                    q = int(row.size());
+                                    row.emplace_back(col, v);
+                                } else {
+                                    row[std::size_t(q)].second += v;
+                                }
+                            });
+                        });
+                        for (const auto& e : row) at[std::size_t(e.first)] = -1;
+                        std::sort(row.begin(), row.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+                    }
+                    outer[r + 1] = int(row.size());
+                    for (const auto& [col, v] : row) {
+                        cols.push_back(col);
+                        vals.push_back(v);
+                    }
+                }
+#pragma omp single
+        {
             for (int r = 0; r < n; ++r) outer[r + 1] += outer[r];
             matrix_.resizeNonZeros(outer[n]);
-            inner = matrix_.innerIndexPtr();
-            values = matrix_.valuePtr();
         }
-#pragma omp parallel if (parallelWorth)
-        {
-            std::vector<std::pair<int, double>> row;
-#pragma omp for collapse(2) schedule(static)
-            for (int k = 0; k < g.nk(); ++k)
-                for (int j = 0; j < g.nj(); ++j)
-                    for (int i = 0; i < g.ni(); ++i) {
-                        const int r = int(g.cellIndex(i, j, k));
-                        row.clear();
-                        if (pinned_ && r == 0) {
-                            row.emplace_back(0, 1.0);
-                        } else {
-                            visitRow(m, inMatrix_, i, j, k, [&](std::size_t cell, double c) {
-                                expandTerm(ghosts, linkOf, cellOf, cell, -c, [&](int col, double v) {
-                                    if (!(pinned_ && col == 0)) row.emplace_back(col, v);
-                                });
-                            });
-                            std::sort(row.begin(), row.end(),
-                                      [](const auto& a, const auto& b) { return a.first < b.first; });
-                            std::size_t w = 0;
-                            for (std::size_t q = 0; q < row.size(); ++q) {
-                                if (w > 0 && row[w - 1].first == row[q].first) row[w - 1].second += row[q].second;
-                                else row[w++] = row[q];
-                            }
-                            row.resize(w);
-                        }
-                        if (pass == 0) {
-                            outer[r + 1] = int(row.size());
-                        } else {
-                            int at = outer[r];
-                            for (const auto& [col, v] : row) {
-                                inner[at] = col;
-                                values[at++] = v;
-                            }
-                        }
-                    }
+        if (firstRow >= 0) {
+            std::copy(cols.begin(), cols.end(), matrix_.innerIndexPtr() + outer[firstRow]);
+            std::copy(vals.begin(), vals.end(), matrix_.valuePtr() + outer[firstRow]);
         }
     }
+    const int* inner = matrix_.innerIndexPtr();
+    const double* values = matrix_.valuePtr();
     // Symmetric when every a_rc matches a_cr (zero where absent) to 1e-12 of the largest entry:
     // looked up in the sorted row c, without forming the transpose.
     const double scale = matrix_.coeffs().cwiseAbs().maxCoeff();
