@@ -94,17 +94,26 @@ SessionTowingTank::SessionTowingTank(const Session& session, const std::filesyst
       file_(file),
       tank_(sessionTankModel(session, file)),
       criterion_(sessionTowingCriterion(session, tank_.model())),
-      state_(tank_.initialState()) {}
+      state_(tank_.initialState()),
+      restartPoint_(state_) {}
 
 void SessionTowingTank::resume(const std::filesystem::path& restartFile, std::vector<std::string>& warnings) {
     const nlohmann::ordered_json section = sessionRestartSection(
         restartFile, session_, file_, "tank_state", "the tank state file of an interrupted CFD run", warnings);
     state_ = restartTankState(section, restartFile, tank_.model());
+    restartPoint_ = state_;
+    const long reached = restartStep(section).value_or(state_.step);
+    while (state_.step < reached && stepOnce()) {
+    }
 }
 
 nlohmann::ordered_json SessionTowingTank::restartSection(const std::filesystem::path& restartFile) const {
     const std::filesystem::path stateFile = restartTankStateFile(restartFile);
-    writeTankState(stateFile, state_);
+    // restartPoint_ is the last restart point if none lies after it, up to the step reached (not
+    // so where the steps went past stepOnce: the CLI's run, which stops at restart points).
+    bool latest = true;
+    for (long s = restartPoint_.step + 1; s <= state_.step && latest; ++s) latest = !tank_.restartPoint(s);
+    writeTankState(stateFile, latest ? restartPoint_ : state_);
     return {{"hull_forces", hullForceSourceName(HullForceSource::Cfd)},
             {"tank_state", stateFile.filename().string()},
             {"step", state_.step}};
@@ -116,6 +125,7 @@ bool SessionTowingTank::stepOnce(const TowingRunCallbacks& callbacks) {
     const auto stop = callbacks.stopRequested;
     once.stopRequested = [this, before, stop] { return state_.step > before || (stop && stop()); };
     const TowingRunResult r = runTowingTank(tank_, state_, criterion_, once);
+    if (tank_.restartPoint(state_.step)) restartPoint_ = state_;
     // Interrupted after its one step: the criterion was not met, the run goes on.
     const bool more = r.interrupted && state_.step > before;
     if (!more) result_ = r;

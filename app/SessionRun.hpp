@@ -58,7 +58,8 @@ class SessionTowingTank {
 public:
     SessionTowingTank(const Session& session, const std::filesystem::path& sessionFile);
 
-    // The state of the interrupted run of `restartFile` (its /restart/tank_state file).
+    // The state of the interrupted run of `restartFile` (its /restart/tank_state file), stepped
+    // on to the section's step where the file holds the restart point before it.
     void resume(const std::filesystem::path& restartFile, std::vector<std::string>& warnings);
 
     const TankModel& model() const { return tank_.model(); }
@@ -69,7 +70,10 @@ public:
     TowingRunCriterion& criterion() { return criterion_; }
 
     // The restart section of the run as it stands between two steps, for a session saved as
-    // `restartFile` (what resume() reads back); writes the flow to restartTankStateFile.
+    // `restartFile` (what resume() reads back); writes the flow to restartTankStateFile. Between
+    // two restart points (TowingTank::restartPoint) that stepOnce() stepped through, the flow
+    // written is the one at the last restart point, and the section's step the one reached:
+    // resume() repeats the steps between, so that the resumed run goes on bit for bit.
     nlohmann::ordered_json restartSection(const std::filesystem::path& restartFile) const;
 
     // One step of runTowingTank (so that the steady-state window lives in the state as ever);
@@ -85,6 +89,7 @@ private:
     TowingTank tank_;
     TowingRunCriterion criterion_;
     TankState state_;
+    TankState restartPoint_;  // the state at the last restart point stepOnce() or resume() reached
     TowingRunResult result_;
 };
 

@@ -224,7 +224,7 @@ int runTank(const ParsedArguments& args, Streams& io, const InterruptFlag& inter
     // A stop waits for the next restart point (at most 9 steps with the default scheme), so that
     // the resumed run repeats the uninterrupted one bit for bit.
     cb.stopRequested = [&] {
-        return (interrupt.raised() || (stopAfter && state.step >= *stopAfter)) && tank.restartPoint(state);
+        return (interrupt.raised() || (stopAfter && state.step >= *stopAfter)) && tank.restartPoint(state.step);
     };
     TowingRunResult result;
     try {

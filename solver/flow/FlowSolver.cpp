@@ -328,7 +328,7 @@ StepReport FlowSolver::advance(FlowState& s, double dt, const GridMotion* next) 
     if (!c.current.grid || !sameNodes(*c.current.grid, s.grid)) c.current = c.makeLevel(s.grid, s, *pressureSolver_);
     GridLevel nextLevel;
     if (next) {
-        nextLevel = c.makeLevel(next->grid, s, *pressureSolver_, renewPreconditioner_ || restartPoint(s));
+        nextLevel = c.makeLevel(next->grid, s, *pressureSolver_, renewPreconditioner_ || restartPoint(s.step));
         renewPreconditioner_ = false;
     }
     GridLevel& L1 = next ? nextLevel : c.current;

@@ -624,7 +624,7 @@ TankStepReport TowingTank::step(TankState& state, double dt) {
     return report;
 }
 
-bool TowingTank::restartPoint(const TankState& state) const { return solver_->restartPoint(state.flow); }
+bool TowingTank::restartPoint(long step) const { return solver_->restartPoint(step); }
 
 TankStepReport TowingTank::stepTo(TankState& state, double dt, const Attitude& next, const RigidBodyMotion& motion) {
     if (!(dt > 0.0)) throw std::invalid_argument("TowingTank::stepTo: the time step must be > 0, got " + std::to_string(dt));

@@ -204,10 +204,10 @@ public:
     // state (trial steps, added-mass probes): each such step renews the pressure preconditioner,
     // so that every state it leaves is a restart point.
     TankStepReport stepTo(TankState& state, double dt, const Attitude& next, const RigidBodyMotion& motion);
-    // Whether a run resumed from `state` repeats the uninterrupted run bit for bit
+    // Whether a run resumed from the state at `step` repeats the uninterrupted run bit for bit
     // (FlowSolver::restartPoint: every 10th step with the default scheme); from any other state
     // it agrees to the pressure solver's tolerance.
-    bool restartPoint(const TankState& state) const;
+    bool restartPoint(long step) const;
 
     // The phases of step(), in order.
     void regenerateGrid(const TankState& state, double dt);

@@ -279,8 +279,8 @@ TEST(FlowRobustness, RunResumedFromARestartPointOfTheKeptPreconditionerIsBitwise
     FlowState reference = makeFlowState(model, breathingGrid(n, 0.0), swirl);
     std::map<int, FlowState> states;
     run(whole, reference, steps, &states);
-    EXPECT_TRUE(whole.restartPoint(states.at(4)));
-    EXPECT_FALSE(whole.restartPoint(states.at(6)));
+    EXPECT_TRUE(whole.restartPoint(states.at(4).step));
+    EXPECT_FALSE(whole.restartPoint(states.at(6).step));
     std::map<int, double> difference;
     for (const int from : {4, 6}) {
         FlowSolver resumed(model);
