@@ -228,7 +228,8 @@ enum class TurbulenceModel { Laminar, BaldwinLomax, Smagorinsky, Hybrid };
 enum class WaterSurface { Free, DoubleBody };
 // The cells at the bow and stern poles of the O-O grid (the first and last i layers), whose
 // small extent along the hull's axis sets the explicit time step: explicit as the rest, or
-// implicit (TankModel::implicitPoleLayers, the surface's pole columns at a local step).
+// implicit (TankModel::implicitPoleLayers, the surface's two node columns of those cells at a
+// local step).
 enum class PoleLayers { Explicit, Implicit };
 
 struct GridCells {

@@ -45,7 +45,9 @@ TankModel sessionFlowModel(const Session& s, const std::filesystem::path& file) 
     if (s.numerics.time_step.kind == TimeStepSpec::Kind::Cfl)
         m.scheme.courantNumber = s.numerics.time_step.value;
     m.turbulence.model = tankTurbulenceModel(s.numerics.turbulence_model);
-    m.implicitPoleLayers = m.freeSurface.localStepPoleColumns = s.numerics.pole_layers == PoleLayers::Implicit ? 1 : 0;
+    const bool implicitPoles = s.numerics.pole_layers == PoleLayers::Implicit;
+    m.implicitPoleLayers = implicitPoles ? 1 : 0;
+    m.freeSurface.localStepPoleColumns = implicitPoles ? 2 : 0;  // the nodes of the pole layer's cells
     return m;
 }
 

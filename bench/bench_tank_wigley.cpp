@@ -7,8 +7,8 @@
 // the finer grids").
 //   bench_tank_wigley [ni nj nk [Re [Fn [maxSteps [historyCsv [firstCell/L [R/L [poleLayers [dtMax [reuse]]]]]]]]]]
 //   (default 60 25 30 1e6 0.316 4000, no csv, first cell at y+ = 1, R = 3 L, the tank's
-//   defaults; poleLayers "N" sets TankModel::implicitPoleLayers and the surface's local-step pole
-//   columns to N (1, the default; 0 both explicit), "N/M" the first to N, the second to M; dtMax the tank's maxTimeStep in L/U;
+//   defaults; poleLayers "N" sets TankModel::implicitPoleLayers to N and the surface's local-step
+//   pole columns to N + 1 (1, the default; 0 both explicit), "N/M" the first to N, the second to M; dtMax the tank's maxTimeStep in L/U;
 //   reuse the steps an AMG hierarchy serves (SchemeOptions::pressurePreconditionerReuse, 0: one
 //   per step); "-" for a default)
 #include <algorithm>
@@ -54,11 +54,14 @@ int main(int argc, char** argv) {
     m.grid.firstCellHeight = given(8) ? std::atof(argv[8]) : firstCellHeightForYPlus(1.0, re);
     if (given(9)) m.grid.outerRadius = std::atof(argv[9]);
     if (given(10)) {
-        // "N": both N; "N/M": N implicit pole layers, M local-step columns.
+        // "N": N implicit pole layers and their cells' N + 1 node columns (none for 0); "N/M": N
+        // implicit pole layers, M local-step columns.
         const std::string p = argv[10];
         const std::size_t slash = p.find('/');
         m.implicitPoleLayers = std::atoi(p.substr(0, slash).c_str());
-        m.freeSurface.localStepPoleColumns = slash == std::string::npos ? m.implicitPoleLayers : std::atoi(p.c_str() + slash + 1);
+        m.freeSurface.localStepPoleColumns = slash != std::string::npos ? std::atoi(p.c_str() + slash + 1)
+                                             : m.implicitPoleLayers > 0 ? m.implicitPoleLayers + 1
+                                                                        : 0;
     }
     if (given(11)) m.maxTimeStep = std::atof(argv[11]);
     if (given(12)) m.scheme.pressurePreconditionerReuse = std::atoi(argv[12]);

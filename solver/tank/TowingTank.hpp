@@ -46,13 +46,16 @@ struct TankFreeSurfaceOptions {
     // The hull's wall layer on the sheets (wallLayerRows), / L: h there is taken from the first
     // row outside it instead of Eq. 9.
     double wallLayer = 0.002;
-    // The sheets' node columns on the pole lines ahead of the stem and behind the stern (i = 0,
-    // ni) advance at their own step, limited to the scheme's Courant number (advanceFreeSurface's
-    // local columns), and are left out of the time step: once the pole layers of the flow were
-    // implicit, node (0, 9-10) on the centreline ahead of the bow set the step on the 20k and
-    // 45k Wigley grids. A steady surface is unchanged; their transient lags. On (1) by default,
-    // with TankModel::implicitPoleLayers; 0 keeps them explicit.
-    int localStepPoleColumns = 1;
+    // The sheets' first and last node columns, on and next to the pole lines ahead of the stem
+    // and behind the stern (i = 0, 1 and ni - 1, ni), advance at their own step, limited to the
+    // scheme's Courant number (advanceFreeSurface's local columns), and are left out of the time
+    // step. They are the nodes of the implicit pole layers' cells (TankModel::implicitPoleLayers
+    // + 1 columns), whose girthwise width vanishes at the pole line: with the pole layers
+    // implicit, node (0, 9-10) on the centreline ahead of the bow set the step on the 20k and 45k
+    // Wigley grids, and with that column local, node (1, 10) set it on 45k at 2.5e-3 L/U, under the
+    // flow's 3.7e-3. A steady surface is unchanged (the 45k bench's Ct, Cf and Cp within 0.6 % of
+    // one local column's), and their transient lags. 0 keeps them explicit.
+    int localStepPoleColumns = 2;
     // Rate (in U / L) at which the downstream outlet brings the basin's mean level back to the
     // undisturbed one: the outlet lets out kappa A_s eta of volume per unit time, eta the mean
     // level over the surface's plan area A_s (surfaceLevel). The outlet's flux is thus set, not
