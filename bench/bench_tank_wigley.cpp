@@ -5,12 +5,13 @@
 // shares of their cells' flux by face direction, and, with the pole layers explicit, the limit
 // without the cells next to the bow and stern pole lines (docs/validation.md, "What sets dt on
 // the finer grids").
-//   bench_tank_wigley [ni nj nk [Re [Fn [maxSteps [historyCsv [firstCell/L [R/L [poleLayers [dtMax [reuse]]]]]]]]]]
+//   bench_tank_wigley [ni nj nk [Re [Fn [maxSteps [historyCsv [firstCell/L [R/L [poleLayers [dtMax [reuse [turbulence]]]]]]]]]]]
 //   (default 60 25 30 1e6 0.316 4000, no csv, first cell at y+ = 1, R = 3 L, the tank's
 //   defaults; poleLayers "N" sets TankModel::implicitPoleLayers to N and the surface's local-step
 //   pole columns to N + 1 (1, the default; 0 both explicit), "N/M" the first to N, the second to M; dtMax the tank's maxTimeStep in L/U;
 //   reuse the steps an AMG hierarchy serves (SchemeOptions::pressurePreconditionerReuse, 0: one
-//   per step); "-" for a default)
+//   per step); turbulence laminar (the tank's default), baldwin_lomax, smagorinsky or hybrid (the
+//   validation runs' Eq. 11 blend); "-" for a default)
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -65,6 +66,19 @@ int main(int argc, char** argv) {
     }
     if (given(11)) m.maxTimeStep = std::atof(argv[11]);
     if (given(12)) m.scheme.pressurePreconditionerReuse = std::atoi(argv[12]);
+    if (given(13)) {
+        const std::string t = argv[13];
+        using turbulence::TurbulenceModel;
+        if (t == "laminar") m.turbulence.model = TurbulenceModel::Laminar;
+        else if (t == "baldwin_lomax") m.turbulence.model = TurbulenceModel::BaldwinLomax;
+        else if (t == "smagorinsky") m.turbulence.model = TurbulenceModel::Smagorinsky;
+        else if (t == "hybrid") m.turbulence.model = TurbulenceModel::Hybrid;
+        else {
+            std::fprintf(stderr, "bench_tank_wigley: turbulence (argument 13) must be laminar, baldwin_lomax, "
+                                 "smagorinsky or hybrid, got %s\n", t.c_str());
+            return 2;
+        }
+    }
     try {
         return run(m, re, fn, criterion, argc > 7 ? argv[7] : nullptr);
     } catch (const std::exception& e) {
@@ -83,8 +97,10 @@ int run(const TankModel& m, double re, double fn, const TowingRunCriterion& crit
         csv << towingHistoryHeader() << "\n";
     }
     const long print = std::max(1L, criterion.maxSteps / 40);
-    std::printf("Wigley Fn %.3f Re %.3g, grid %dx%dx%d = %d cells, %d threads\n", fn, re, m.grid.ni, m.grid.nj,
-                m.grid.nk, m.grid.ni * m.grid.nj * m.grid.nk, omp_get_max_threads());
+    const char* turbulenceNames[] = {"laminar", "baldwin_lomax", "smagorinsky", "hybrid"};
+    std::printf("Wigley Fn %.3f Re %.3g, grid %dx%dx%d = %d cells, %s, %d threads\n", fn, re, m.grid.ni, m.grid.nj,
+                m.grid.nk, m.grid.ni * m.grid.nj * m.grid.nk, turbulenceNames[int(m.turbulence.model)],
+                omp_get_max_threads());
     std::printf("%6s %8s %10s %10s %10s %8s %10s %10s\n", "step", "t U/L", "Ct", "Cf", "Cp", "Courant", "max|h|/L",
                 "s/step");
     TowingRunCallbacks cb;
