@@ -77,9 +77,9 @@ public:
     // sum_f F_f / V per cell of the state (the continuity residual).
     std::vector<double> divergence(const FlowState& state) const;
     // With SchemeOptions::pressurePreconditionerReuse = K > 0, the step from a state whose step
-    // count is a multiple of K (a restart point: restartPoint(state.step)) builds a new preconditioner on the next grid's
-    // pressure matrix and the K - 1 steps after it keep it (or renew it sooner, as their solves
-    // say). What they do thus follows from the state at the restart point: a run resumed from one
+    // count is a multiple of K (a restart point: restartPoint(state.step)) builds a new
+    // preconditioner on the next grid's pressure matrix, and the K - 1 steps after it keep it (or
+    // renew it sooner, as their solves say). What they do thus follows from the state at the restart point: a run resumed from one
     // repeats the uninterrupted run bit for bit; resumed from another state, it agrees to the
     // pressure tolerance. Every state is a restart point with K = 0.
     bool restartPoint(long step) const {
