@@ -9,9 +9,10 @@
 //   (default 60 25 30 1e6 0.316 4000, no csv, first cell at y+ = 1, R = 3 L, the tank's
 //   defaults; poleLayers "N" sets TankModel::implicitPoleLayers to N and the surface's local-step
 //   pole columns to N + 1 (1, the default; 0 both explicit), "N/M" the first to N, the second to
-//   M; dtMax the tank's maxTimeStep in L/U; reuse the steps an AMG hierarchy serves (SchemeOptions::pressurePreconditionerReuse, 0: one
-//   per step); turbulence laminar (the tank's default), baldwin_lomax, smagorinsky or hybrid (the
-//   validation runs' Eq. 11 blend); "-" for a default)
+//   M; dtMax the tank's maxTimeStep in L/U; reuse the steps an AMG hierarchy serves
+//   (SchemeOptions::pressurePreconditionerReuse, 0: one per step); turbulence laminar (the tank's
+//   default), baldwin_lomax, smagorinsky or hybrid (the validation runs' Eq. 11 blend); "-" for a
+//   default)
 #include <algorithm>
 #include <chrono>
 #include <cmath>
