@@ -55,6 +55,14 @@ struct SchemeOptions {
     // grid's artefact: implicit everywhere, the first-order operator damps a heaving hull's flow
     // (an amplitude ratio of 22 per period).
     int implicitConvectionFaces = 0;
+    // A second grid direction whose orthogonal viscous term is implicit (viscous only), solved
+    // after implicitViscousDirection's lines in the same delta form: a sequential splitting of the
+    // two backward-Euler factors, first order in time and with the explicit scheme's steady state.
+    // For cells thin in two directions, such as those under a free surface whose girthwise (j)
+    // spacing is graded towards the surface away from the wall-normal (k) wall: on the 180k-cell
+    // Wigley grid one in the wake, 1.7e-3 L high under the surface with an eddy viscosity of
+    // 1000 nu, held the step at 9.9e-4 L/U, where the flow's Courant limit is 1.7e-3. -1: none.
+    int secondImplicitViscousDirection = -1;
     // The cells of the first and last implicitEndLayers layers of grid direction 0 (i <
     // implicitEndLayers, i >= ni - implicitEndLayers): their convection relative to the grid
     // (first-order upwind) and their orthogonal viscous terms of every direction implicit, in the

@@ -67,18 +67,19 @@ void viscousFluxes(const FiniteVolumeMetrics& m, const std::vector<Vec3>& u, con
 void implicitLineTransport(const FiniteVolumeMetrics& m, int d, const FaceField& nu, const FaceField& relativeFlux,
                            int convectionFaces, int endLayers,
                            const std::vector<double>& newVolume,
-                           const std::array<std::vector<double>, 2>& boundaryWeight, double dt,
+                           const std::array<std::vector<Vec3>, 2>& boundaryWeight, double dt,
                            const std::vector<Vec3>& un, std::vector<Vec3>& u) {
     const auto& g = m.grid();
     const int e1 = (d + 1) % 3, e2 = (d + 2) % 3;
     const int n = m.n(d), na = m.n(e1), nb = m.n(e2);
     const bool parallelWorth = g.cellCount() >= kParallelMinimum;
+    using Array3 = Eigen::Array3d;
 #pragma omp parallel if (parallelWorth)
     {
         // Per line: coupling coefficients c_f = nu alpha_d and relative fluxes flux_f (along +d) of
-        // its n + 1 faces, the matrix (lower, diagonal, upper) and the right-hand side.
-        std::vector<double> c(n + 1), flux(n + 1, 0.0), lower(n), diag(n), upper(n);
-        std::vector<Vec3> rhs(n), change(n);
+        // its n + 1 faces, the matrix (lower, diagonal per component, upper) and the right-hand side.
+        std::vector<double> c(n + 1), flux(n + 1, 0.0), lower(n), upper(n);
+        std::vector<Array3> diag(n), rhs(n);
         std::vector<std::size_t> cell(n);
 #pragma omp for collapse(2) schedule(static)
         for (int b = 0; b < nb; ++b)
@@ -97,35 +98,35 @@ void implicitLineTransport(const FiniteVolumeMetrics& m, int d, const FaceField&
                 const std::size_t t = std::size_t(a) + std::size_t(na) * b;
                 // (A x)_q = c_{q+1} (x_{q+1} - x_q) - c_q (x_q - x_{q-1})
                 //         - [f_{q+1}^+ x_q + f_{q+1}^- x_{q+1}] + [f_q^+ x_{q-1} + f_q^- x_q],
-                // f^+ = max(flux, 0), f^- = min(flux, 0) (upwind); x_{-1} = w0 x_0, x_n = w1 x_{n-1}.
-                const double w0 = boundaryWeight[0][t], w1 = boundaryWeight[1][t];
+                // f^+ = max(flux, 0), f^- = min(flux, 0) (upwind); x_{-1} = w0 x_0, x_n = w1 x_{n-1},
+                // the weights per component.
+                const Array3 w0 = boundaryWeight[0][t].array(), w1 = boundaryWeight[1][t].array();
                 for (int q = 0; q < n; ++q) {
                     const double inLow = std::max(flux[q], 0.0), outLow = std::min(flux[q], 0.0);
                     const double outHigh = std::max(flux[q + 1], 0.0), inHigh = std::min(flux[q + 1], 0.0);
                     const double low = c[q] + inLow, high = c[q + 1] - inHigh;  // >= 0
                     double offLow = q > 0 ? low : 0.0, offHigh = q + 1 < n ? high : 0.0;
-                    double centre = -(c[q] + c[q + 1]) - outHigh + outLow;
+                    Array3 centre = Array3::Constant(-(c[q] + c[q + 1]) - outHigh + outLow);
                     if (q == 0) centre += w0 * low;
                     if (q + 1 == n) centre += w1 * high;
-                    const Vec3 x = u[cell[q]] - un[cell[q]];
-                    Vec3 Ax = centre * x;
-                    if (q > 0) Ax += offLow * (u[cell[q - 1]] - un[cell[q - 1]]);
-                    if (q + 1 < n) Ax += offHigh * (u[cell[q + 1]] - un[cell[q + 1]]);
+                    Array3 Ax = centre * (u[cell[q]] - un[cell[q]]).array();
+                    if (q > 0) Ax += offLow * (u[cell[q - 1]] - un[cell[q - 1]]).array();
+                    if (q + 1 < n) Ax += offHigh * (u[cell[q + 1]] - un[cell[q + 1]]).array();
                     rhs[q] = dt * Ax;
                     lower[q] = -dt * offLow;
                     upper[q] = -dt * offHigh;
                     diag[q] = newVolume[cell[q]] - dt * centre;
                 }
-                // Thomas algorithm: the matrix is diagonally dominant without convection (c >= 0,
-                // |w| <= 1); the upwind convection keeps its off-diagonals <= 0.
+                // Thomas algorithm, per component: the matrix is diagonally dominant without
+                // convection (c >= 0, |w| <= 1); the upwind convection keeps its off-diagonals <= 0.
                 for (int q = 1; q < n; ++q) {
-                    const double r = lower[q] / diag[q - 1];
+                    const Array3 r = lower[q] / diag[q - 1];
                     diag[q] -= r * upper[q - 1];
                     rhs[q] -= r * rhs[q - 1];
                 }
-                change[n - 1] = rhs[n - 1] / diag[n - 1];
-                for (int q = n - 2; q >= 0; --q) change[q] = (rhs[q] - upper[q] * change[q + 1]) / diag[q];
-                for (int q = 0; q < n; ++q) u[cell[q]] += change[q];
+                rhs[n - 1] /= diag[n - 1];
+                for (int q = n - 2; q >= 0; --q) rhs[q] = (rhs[q] - upper[q] * rhs[q + 1]) / diag[q];
+                for (int q = 0; q < n; ++q) u[cell[q]] += rhs[q].matrix();
             }
     }
 }

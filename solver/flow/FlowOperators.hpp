@@ -34,15 +34,18 @@ void viscousFluxes(const FiniteVolumeMetrics& m, const std::vector<Vec3>& u, con
 // nu_f alpha_f[d] (u_{+} - u_{-}) of the viscous flux that couples a cell to its two neighbours
 // along d and the first-order upwind convection by relativeFlux (the flux relative to the grid,
 // (u - v).S, per face) through the first convectionFaces faces of each line; at the ends of a line the
-// dummy cell is w u_c, w the boundary condition's weight (-1 at a no-slip wall), given per side as
-// boundaryWeight[side][a + na b] over the side's tangential indices. A steady state (u = un) is
+// dummy cell is w u_c per component, w the diagonal of the boundary condition's weight (-1 at a
+// no-slip wall; at a slip wall on a coordinate plane +1 along it and -1 across), given per side as
+// boundaryWeight[side][a + na b] over the side's tangential indices. A stiff cell whose implicit
+// weight differed from the explicit ghost would stay frozen: there the implicit part undoes what
+// the explicit step changed. A steady state (u = un) is
 // left unchanged; the explicit viscous (and on those faces the convective) time-step limit of
 // cells thin along d is lifted. Not for a periodic direction d. With endLayers > 0 (d != 0) the
 // lines in the end layers of direction 0 are left alone: implicitEndLayerTransport treats them.
 void implicitLineTransport(const FiniteVolumeMetrics& m, int d, const FaceField& nu, const FaceField& relativeFlux,
                            int convectionFaces, int endLayers,
                            const std::vector<double>& newVolume,
-                           const std::array<std::vector<double>, 2>& boundaryWeight, double dt,
+                           const std::array<std::vector<Vec3>, 2>& boundaryWeight, double dt,
                            const std::vector<Vec3>& un, std::vector<Vec3>& u);
 
 // The convection by relativeFlux, first-order upwind through every face, and the orthogonal

@@ -192,10 +192,15 @@ FlowSolver::FlowSolver(FlowModel model)
     if (d < -1 || d > 2 || (d >= 0 && c.periodic[d]))
         throw std::invalid_argument("FlowModel: scheme.implicitViscousDirection must be -1 (none) or a "
                                     "non-periodic grid direction 0, 1 or 2, got " + std::to_string(d));
+    const int d2 = model_.scheme.secondImplicitViscousDirection;
+    if (d2 < -1 || d2 > 2 || (d2 >= 0 && (c.periodic[d2] || d2 == d)))
+        throw std::invalid_argument("FlowModel: scheme.secondImplicitViscousDirection must be -1 (none) or a "
+                                    "non-periodic grid direction 0, 1 or 2 other than implicitViscousDirection, got " +
+                                    std::to_string(d2));
     const int layers = model_.scheme.implicitEndLayers;
-    if (layers < 0 || (layers > 0 && (d == 0 || c.periodic[0])))
+    if (layers < 0 || (layers > 0 && (d == 0 || d2 == 0 || c.periodic[0])))
         throw std::invalid_argument("FlowModel: scheme.implicitEndLayers must be >= 0, and with end layers grid "
-                                    "direction 0 must be non-periodic and not the implicitViscousDirection, got " +
+                                    "direction 0 must be non-periodic and not an implicit viscous direction, got " +
                                     std::to_string(layers));
 }
 
@@ -258,8 +263,9 @@ TimeStepLimit FlowSolver::timeStepLimit(const FlowState& s) const {
                         const std::size_t fi = g.faceIndex(d, f[0], f[1], f[2]);
                         if (explicitConvection(d, f[d]))
                             flux += std::abs(s.faceFlux[d][fi] - (s.gridFlux[d].empty() ? 0.0 : s.gridFlux[d][fi]));
-                        // The implicit direction has no viscous limit.
-                        if (d != model_.scheme.implicitViscousDirection) area2 += g.faceAreas(d)[fi].squaredNorm();
+                        // The implicit directions have no viscous limit.
+                        if (d != model_.scheme.implicitViscousDirection && d != model_.scheme.secondImplicitViscousDirection)
+                            area2 += g.faceAreas(d)[fi].squaredNorm();
                     }
                 const double V = g.volumes()[c];
                 const double nu = 1.0 / model_.reynolds + s.eddyViscosity[c];
@@ -431,10 +437,10 @@ StepReport FlowSolver::advance(FlowState& s, double dt, const GridMotion* next) 
         if (next) R += gridTransport[q];
         uStar[q] = (gn.volumes()[q] * s.velocity[q] + dt * R) / g1.volumes()[q];
     }
-    // The dummy weight of each boundary face of direction d (a scalar: the mean of the diagonal of
-    // the condition's weight; -1 at a no-slip wall, +1 at an outlet), for the implicit parts.
+    // The dummy weight of each boundary face of direction d (the diagonal of the condition's
+    // weight: -1 at a no-slip wall, +1 at an outlet), for the implicit parts.
     const auto boundaryWeights = [&](int d) {
-        std::array<std::vector<double>, 2> weight;
+        std::array<std::vector<Vec3>, 2> weight;
         if (c.periodic[d]) return weight;
         const int na = tangentialCount(g1, d, 0), nb = tangentialCount(g1, d, 1);
         for (int side = 0; side < 2; ++side) {
@@ -443,17 +449,18 @@ StepReport FlowSolver::advance(FlowState& s, double dt, const GridMotion* next) 
                 for (int a = 0; a < na; ++a) {
                     const BoundaryFace bf = c.face(g1, d, side, a, b, t1, bodies1, s);
                     const VelocityGhost vg = c.patchAt(d, side, a, b, na).condition->velocityGhost(bf);
-                    weight[side][std::size_t(a) + std::size_t(na) * b] = vg.weight.trace() / 3.0;
+                    weight[side][std::size_t(a) + std::size_t(na) * b] = vg.weight.diagonal();
                 }
         }
         return weight;
     };
-    const int endLayers = model_.scheme.implicitEndLayers, lineDirection = model_.scheme.implicitViscousDirection;
-    std::array<std::array<std::vector<double>, 2>, 3> weight;  // each direction's, once, where needed
+    const int endLayers = model_.scheme.implicitEndLayers, lineDirection = model_.scheme.implicitViscousDirection,
+              secondLineDirection = model_.scheme.secondImplicitViscousDirection;
+    std::array<std::array<std::vector<Vec3>, 2>, 3> weight;  // each direction's, once, where needed
     for (int d = 0; d < 3; ++d)
-        if (endLayers > 0 || d == lineDirection) weight[d] = boundaryWeights(d);
+        if (endLayers > 0 || d == lineDirection || d == secondLineDirection) weight[d] = boundaryWeights(d);
     const PressureGhostMaps& pMaps = c.pressureMaps(L1, t1, bodies1, s);
-    if (endLayers > 0 || lineDirection >= 0) {
+    if (endLayers > 0 || lineDirection >= 0 || secondLineDirection >= 0) {
         // The implicit parts solve for the change of u* - dt grad P^n, the predictor with the
         // lagged pressure gradient (the projection's cell gradient on grid n+1), and leave it out
         // again: a steady state (u^{n+1} = u^n, P^{n+1} = P^n) then makes their increment vanish
@@ -466,10 +473,20 @@ StepReport FlowSolver::advance(FlowState& s, double dt, const GridMotion* next) 
         base.resize(N);
 #pragma omp parallel for schedule(static) if (parallelWorth)
         for (std::size_t q = 0; q < N; ++q) base[q] = s.velocity[q] + dt * ws.gradP[q];
-        if (endLayers > 0) implicitEndLayerTransport(mn, endLayers, nu, w, g1.volumes(), weight, dt, base, uStar);
+        if (endLayers > 0) {
+            // One LU for the three components: a scalar weight, the mean of the diagonal.
+            std::array<std::array<std::vector<double>, 2>, 3> meanWeight;
+            for (int d = 0; d < 3; ++d)
+                for (int side = 0; side < 2; ++side)
+                    for (const Vec3& wd : weight[d][side]) meanWeight[d][side].push_back(wd.sum() / 3.0);
+            implicitEndLayerTransport(mn, endLayers, nu, w, g1.volumes(), meanWeight, dt, base, uStar);
+        }
         if (lineDirection >= 0)
             implicitLineTransport(mn, lineDirection, nu, w, model_.scheme.implicitConvectionFaces, endLayers,
                                   g1.volumes(), weight[lineDirection], dt, base, uStar);
+        if (secondLineDirection >= 0)
+            implicitLineTransport(mn, secondLineDirection, nu, w, 0, endLayers, g1.volumes(), weight[secondLineDirection],
+                                  dt, base, uStar);
     }
 
     // --- Face fluxes of u* on grid n+1 (momentum interpolation; boundary rules).

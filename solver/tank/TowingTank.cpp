@@ -311,6 +311,7 @@ TowingTank::TowingTank(TankModel model) : model_(std::move(model)) {
         flow.scheme.implicitViscousDirection = 2;
         flow.scheme.implicitConvectionFaces = implicitConvectionFaces_;
     }
+    if (model_.implicitGirthwiseViscosity) flow.scheme.secondImplicitViscousDirection = 1;
     auto pole = std::make_shared<SlipWall>();  // the pole faces have zero area: no flux, no force
     flow.patches.push_back({GridSide::iMin, pole});
     flow.patches.push_back({GridSide::iMax, pole});

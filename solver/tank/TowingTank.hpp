@@ -95,6 +95,11 @@ struct TankModel {
     // The wall-normal (k) part of the viscous term implicit (SchemeOptions::implicitViscousDirection):
     // the first cell at y+ ~ 1 would otherwise limit the step, not the flow.
     bool implicitWallNormalViscosity = true;
+    // The girthwise (j) part implicit too (SchemeOptions::secondImplicitViscousDirection): the
+    // girth lines crowd towards the waterline, and under the surface of the wake the eddy
+    // viscosity would otherwise set the step (9.9e-4 L/U on the 180k-cell Wigley grid, against
+    // the flow's Courant limit of 1.7e-3).
+    bool implicitGirthwiseViscosity = true;
     // With it, the wall-normal convection relative to the grid implicit and first-order upwind
     // through the k-faces inside the inner layer of the boundary layer, nominal wall distance
     // y+ < implicitConvectionYPlus (ITTC-1957 friction velocity, wallNormalNodeDistances on a

@@ -301,3 +301,77 @@ TEST(FlowCases, StokesFirstProblemWithImplicitWallNormalViscosity) {
     EXPECT_LT(finest, 1.5e-3);
     EXPECT_GT(coarseOrder, 0.8);
 }
+
+TEST(FlowCases, TwoImplicitViscousDirectionsDiffuseAProductSolution) {
+    // u = erf(y / (2 sqrt(nu t))) (1 + A exp(-nu k^2 t) cos(k z)), a product of two solutions of
+    // the diffusion equation: a no-slip wall at rest at y = 0 and a slip wall at z = 0 (k = 2 pi,
+    // slip at z = 1 too), started from the exact field at t0 = 0.25 and compared at t0 + 1. Both
+    // directions are graded to a first cell of 1e-4 at their low wall (the y+ ~ 1 wall spacing, and
+    // the girth lines crowding to the waterline under a free surface), and both viscous terms are
+    // implicit (implicitViscousDirection, then secondImplicitViscousDirection: a sequential
+    // splitting): the step is 10^4 to 10^5 times the explicit limit left by either direction alone.
+    // The change from halving dt falls at first order (the splitting's error included), and the
+    // finest step is within the grid's own error of the exact solution.
+    const double Re = 100.0, t0 = 0.25, duration = 1.0, h1 = 1e-4, A = 0.5, kz = 2.0 * M_PI;
+    const int nx = 4, n = 40;
+    auto graded = [&](double b) {  // tanh stretching from h1 at 0 to 1
+        double lo = 0.0, hi = 20.0;
+        for (int it = 0; it < 200; ++it) {
+            const double B = 0.5 * (lo + hi);
+            (1.0 + std::tanh(B * (1.0 / n - 1.0)) / std::tanh(B) > h1 ? lo : hi) = B;
+        }
+        return 1.0 + std::tanh(lo * (b - 1.0)) / std::tanh(lo);
+    };
+    const auto exact = [&](const Vec3& x, double t) {
+        return std::erf(x.y() / (2.0 * std::sqrt(t / Re))) * (1.0 + A * std::exp(-kz * kz * t / Re) * std::cos(kz * x.z()));
+    };
+    std::printf("%10s %14s %14s %16s %16s %8s\n", "dt", "dt / limit y", "dt / limit z", "max |u - exact|",
+                "max |u - u(2dt)|", "order");
+    std::vector<Vec3> coarser;
+    double previousChange = 0.0, lastChange = 0.0, lowestOrder = 10.0, finestError = 1.0;
+    for (const double dt : {0.04, 0.02, 0.01, 0.005}) {
+        FlowModel model;
+        model.ni = nx, model.nj = n, model.nk = n;
+        model.reynolds = Re;
+        model.scheme.implicitViscousDirection = 1;
+        model.scheme.secondImplicitViscousDirection = 2;
+        model.patches.push_back(patch(GridSide::iMin, std::make_shared<PeriodicBoundary>()));
+        model.patches.push_back(patch(GridSide::iMax, std::make_shared<PeriodicBoundary>()));
+        model.patches.push_back(patch(GridSide::jMin, std::make_shared<NoSlipWall>(0)));
+        model.patches.push_back(patch(GridSide::jMax, std::make_shared<SlipWall>()));
+        model.patches.push_back(patch(GridSide::kMin, std::make_shared<SlipWall>()));
+        model.patches.push_back(patch(GridSide::kMax, std::make_shared<SlipWall>()));
+        FlowSolver solver(model);
+        FlowState state = makeFlowState(
+            model, mappedGrid(nx, n, n, [&](double a, double b, double c) { return Vec3(0.1 * a, graded(b), graded(c)); }),
+            [&](const Vec3& x) { return Vec3(exact(x, t0), 0.0, 0.0); });
+        state.bodies = {RigidBodyMotion{}};  // the wall at rest
+        // The limits with only one of the two directions implicit.
+        FlowModel yOnly = model, zOnly = model;
+        yOnly.scheme.secondImplicitViscousDirection = -1;
+        zOnly.scheme.implicitViscousDirection = 2;
+        zOnly.scheme.secondImplicitViscousDirection = -1;
+        const double limitY = FlowSolver(zOnly).stableTimeStep(state), limitZ = FlowSolver(yOnly).stableTimeStep(state);
+        const int steps = int(std::lround(duration / dt));
+        for (int s = 0; s < steps; ++s) solver.step(state, dt);
+        double error = 0.0, change = 0.0;
+        for (std::size_t c = 0; c < state.velocity.size(); ++c) {
+            error = std::max(error, std::abs(state.velocity[c].x() - exact(state.grid.centres()[c], t0 + duration)));
+            if (!coarser.empty()) change = std::max(change, (state.velocity[c] - coarser[c]).norm());
+        }
+        const double order = previousChange > 0.0 ? observedOrder(previousChange, change) : 0.0;
+        if (previousChange > 0.0) lowestOrder = std::min(lowestOrder, order);
+        std::printf("%10.4f %14.0f %14.0f %16.3e %16s %8s\n", dt, dt / limitY, dt / limitZ, error,
+                    coarser.empty() ? "-" : std::to_string(change).substr(0, 8).c_str(),
+                    previousChange > 0.0 ? std::to_string(order).substr(0, 5).c_str() : "-");
+        EXPECT_GT(dt / limitY, 1e4);
+        EXPECT_GT(dt / limitZ, 1e4);
+        coarser = state.velocity;
+        previousChange = change;
+        lastChange = change;
+        finestError = error;
+    }
+    EXPECT_GT(lowestOrder, 0.8);
+    EXPECT_LT(lastChange, 1e-2);
+    EXPECT_LT(finestError, 1e-2);
+}

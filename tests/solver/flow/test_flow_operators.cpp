@@ -126,7 +126,8 @@ TEST(FlowOperators, ImplicitLineConvectionIsBackwardEulerUpwind) {
     std::mt19937 rng(7);
     std::uniform_real_distribution<double> sample(-1.0, 1.0);
     for (double& f : flux[2]) f = 0.2 * sample(rng);  // either sign: inflow and outflow both ways
-    std::array<std::vector<double>, 2> weight{std::vector<double>(4, -1.0), std::vector<double>(4, 1.0)};
+    std::array<std::vector<Vec3>, 2> weight{std::vector<Vec3>(4, Vec3::Constant(-1.0)),
+                                            std::vector<Vec3>(4, Vec3::Constant(1.0))};
     std::vector<Vec3> un(g.cellCount());
     for (Vec3& v : un) v = Vec3(sample(rng), sample(rng), sample(rng));
     const double dt = 1e-3;
@@ -141,10 +142,10 @@ TEST(FlowOperators, ImplicitLineConvectionIsBackwardEulerUpwind) {
                     const double low = q < faces ? flux[2][g.faceIndex(2, a, b, q)] : 0.0;
                     const double high = q + 1 < faces ? flux[2][g.faceIndex(2, a, b, q + 1)] : 0.0;
                     // inflow through the low face from q - 1 (the dummy w0 u_0 at the wall)
-                    if (low > 0.0) (q > 0 ? C(q, q - 1) : C(q, q)) += low * (q > 0 ? 1.0 : weight[0][0]);
+                    if (low > 0.0) (q > 0 ? C(q, q - 1) : C(q, q)) += low * (q > 0 ? 1.0 : weight[0][0].x());
                     else C(q, q) += low;
                     if (high > 0.0) C(q, q) -= high;
-                    else (q + 1 < n ? C(q, q + 1) : C(q, q)) -= high * (q + 1 < n ? 1.0 : weight[1][0]);
+                    else (q + 1 < n ? C(q, q + 1) : C(q, q)) -= high * (q + 1 < n ? 1.0 : weight[1][0].x());
                     const double V = g.volumes()[g.cellIndex(a, b, q)];
                     largestCourant = std::max(largestCourant, dt * (std::abs(low) + std::abs(high)) / V);
                 }
