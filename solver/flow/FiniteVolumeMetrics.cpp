@@ -79,32 +79,4 @@ FiniteVolumeMetrics::FiniteVolumeMetrics(const StructuredGrid& grid, const std::
             }
 }
 
-FiniteVolumeMetrics::FaceCells FiniteVolumeMetrics::faceCells(int d, int i, int j, int k) const {
-    FaceCells fc;
-    fc.right = layout_(i, j, k);
-    fc.left = fc.right - layout_.stride(d);
-    for (int t = 0; t < 2; ++t) {
-        const std::size_t se = layout_.stride((d + 1 + t) % 3);
-        fc.tangential[t] = {fc.right + se, fc.right - se, fc.left + se, fc.left - se};
-    }
-    return fc;
-}
-
-std::array<StencilTerm, 10> FiniteVolumeMetrics::faceStencil(int d, int i, int j, int k) const {
-    const auto fc = faceCells(d, i, j, k);
-    const Vec3& a = faceAlpha_[d][grid_->faceIndex(d, i, j, k)];
-    std::array<StencilTerm, 10> s;
-    s[0] = {fc.right, a[d]};
-    s[1] = {fc.left, -a[d]};
-    for (int t = 0; t < 2; ++t) {
-        const double c = 0.25 * a[(d + 1 + t) % 3];
-        const auto& q = fc.tangential[t];
-        s[2 + 4 * t] = {q[0], c};
-        s[3 + 4 * t] = {q[1], -c};
-        s[4 + 4 * t] = {q[2], c};
-        s[5 + 4 * t] = {q[3], -c};
-    }
-    return s;
-}
-
 }  // namespace sailtank

@@ -29,12 +29,6 @@ std::size_t StructuredGrid::faceCount(int d) const {
     return count;
 }
 
-std::size_t StructuredGrid::faceIndex(int d, int i, int j, int k) const {
-    const int n0 = d == 0 ? ni_ + 1 : ni_;
-    const int n1 = d == 1 ? nj_ + 1 : nj_;
-    return std::size_t(i) + std::size_t(n0) * (std::size_t(j) + std::size_t(n1) * k);
-}
-
 std::array<Vec3, 4> StructuredGrid::faceNodes(int d, int i, int j, int k) const {
     std::array<Vec3, 4> out;
     const int order[4][2] = {{0, 0}, {1, 0}, {1, 1}, {0, 1}};

@@ -49,7 +49,11 @@ public:
     }
     // Number of faces of direction d (0: i, 1: j, 2: k) and the index of face (i, j, k) of it.
     std::size_t faceCount(int d) const;
-    std::size_t faceIndex(int d, int i, int j, int k) const;
+    std::size_t faceIndex(int d, int i, int j, int k) const {
+        const int n0 = d == 0 ? ni_ + 1 : ni_;
+        const int n1 = d == 1 ? nj_ + 1 : nj_;
+        return std::size_t(i) + std::size_t(n0) * (std::size_t(j) + std::size_t(n1) * k);
+    }
 
     Vec3& node(int i, int j, int k) { return nodes_[nodeIndex(i, j, k)]; }
     const Vec3& node(int i, int j, int k) const { return nodes_[nodeIndex(i, j, k)]; }
