@@ -133,7 +133,7 @@ void implicitLineTransport(const FiniteVolumeMetrics& m, int d, const FaceField&
 
 void implicitEndLayerTransport(const FiniteVolumeMetrics& m, int layers, const FaceField& nu,
                                const FaceField& relativeFlux, const std::vector<double>& newVolume,
-                               const std::array<std::array<std::vector<double>, 2>, 3>& boundaryWeight, double dt,
+                               const std::array<std::array<std::vector<Vec3>, 2>, 3>& boundaryWeight, double dt,
                                const std::vector<Vec3>& un, std::vector<Vec3>& u) {
     const auto& g = m.grid();
     const int n[3] = {g.ni(), g.nj(), g.nk()};
@@ -151,9 +151,11 @@ void implicitEndLayerTransport(const FiniteVolumeMetrics& m, int layers, const F
                 }
     const Eigen::Index N = Eigen::Index(cells.size());
     if (N == 0) return;
-    // A as triplets: row r, column of the neighbour (or r itself), coefficient.
+    // A as triplets (row r, column of the neighbour or r itself, coefficient), less the dummies'
+    // part of the diagonal, which depends on the velocity component: boundaryDiagonal.
     std::vector<Eigen::Triplet<double>> A;
     A.reserve(std::size_t(N) * 7);
+    Eigen::MatrixXd boundaryDiagonal = Eigen::MatrixXd::Zero(N, 3);
     for (Eigen::Index r = 0; r < N; ++r) {
         const auto& c = cells[std::size_t(r)];
         for (int d = 0; d < 3; ++d)
@@ -173,8 +175,8 @@ void implicitEndLayerTransport(const FiniteVolumeMetrics& m, int layers, const F
                         nb[d] = (nb[d] + n[d]) % n[d];
                     } else {  // the dummy w x_c
                         const int a = c[(d + 1) % 3], b = c[(d + 2) % 3];
-                        const double w = boundaryWeight[d][e][std::size_t(a) + std::size_t(n[(d + 1) % 3]) * b];
-                        A.emplace_back(int(r), int(r), w * in);
+                        const Vec3& w = boundaryWeight[d][e][std::size_t(a) + std::size_t(n[(d + 1) % 3]) * b];
+                        boundaryDiagonal.row(r) += in * w.transpose();
                         continue;
                     }
                 }
@@ -186,15 +188,28 @@ void implicitEndLayerTransport(const FiniteVolumeMetrics& m, int layers, const F
     op.setFromTriplets(A.begin(), A.end());
     Eigen::MatrixXd x(N, 3);
     for (Eigen::Index r = 0; r < N; ++r) x.row(r) = (u[cellOf[std::size_t(r)]] - un[cellOf[std::size_t(r)]]).transpose();
-    const Eigen::MatrixXd rhs = dt * (op * x);
-    Eigen::SparseMatrix<double> system = -dt * op;
-    for (Eigen::Index r = 0; r < N; ++r) system.coeffRef(r, r) += newVolume[cellOf[std::size_t(r)]];
-    system.makeCompressed();
-    Eigen::SparseLU<Eigen::SparseMatrix<double>> lu;
-    lu.compute(system);
-    if (lu.info() != Eigen::Success)
-        throw std::runtime_error("implicitEndLayerTransport: the end-layer matrix is singular");
-    const Eigen::MatrixXd delta = lu.solve(rhs);
+    const Eigen::MatrixXd rhs = dt * (op * x + boundaryDiagonal.cwiseProduct(x));
+    // One LU per distinct boundary diagonal: one for all three components where every dummy
+    // weight is a multiple of the identity (walls, inflow, outlet, the free surface), two at a
+    // slip wall on a coordinate plane (the double body's surface: +1 along it, -1 across).
+    Eigen::MatrixXd delta(N, 3);
+    std::array<bool, 3> solved{};
+    for (int q = 0; q < 3; ++q) {
+        if (solved[q]) continue;
+        Eigen::SparseMatrix<double> system = -dt * op;
+        for (Eigen::Index r = 0; r < N; ++r)
+            system.coeffRef(r, r) += newVolume[cellOf[std::size_t(r)]] - dt * boundaryDiagonal(r, q);
+        system.makeCompressed();
+        Eigen::SparseLU<Eigen::SparseMatrix<double>> lu;
+        lu.compute(system);
+        if (lu.info() != Eigen::Success)
+            throw std::runtime_error("implicitEndLayerTransport: the end-layer matrix is singular");
+        for (int p = q; p < 3; ++p)
+            if (!solved[p] && boundaryDiagonal.col(p) == boundaryDiagonal.col(q)) {
+                delta.col(p) = lu.solve(rhs.col(p));
+                solved[p] = true;
+            }
+    }
     for (Eigen::Index r = 0; r < N; ++r) u[cellOf[std::size_t(r)]] += delta.row(r).transpose();
 }
 

@@ -54,14 +54,15 @@ void implicitLineTransport(const FiniteVolumeMetrics& m, int d, const FaceField&
 // solves (V1 - dt A) delta = dt A (u - un) over those cells by one sparse LU and adds delta to u.
 // A couples the end-layer cells among themselves; a face to a cell outside them counts on the
 // diagonal only (outflow, viscous coupling), the outside cell's part staying explicit; at a
-// boundary face of direction e the dummy is w u_c, w = boundaryWeight[e][side][a + na b] over the
-// side's tangential indices. After an explicit step of A it gives the backward-Euler step of A in
+// boundary face of direction e the dummy is w u_c per component, w = boundaryWeight[e][side][a + na b]
+// over the side's tangential indices (the diagonal of the condition's weight, as in
+// implicitLineTransport). After an explicit step of A it gives the backward-Euler step of A in
 // those cells; after the scheme's own explicit step, a deferred correction whose steady state is
 // the explicit one. A steady state (u = un) and the cells outside are left unchanged. Direction 0
 // not periodic.
 void implicitEndLayerTransport(const FiniteVolumeMetrics& m, int layers, const FaceField& nu,
                                const FaceField& relativeFlux, const std::vector<double>& newVolume,
-                               const std::array<std::array<std::vector<double>, 2>, 3>& boundaryWeight, double dt,
+                               const std::array<std::array<std::vector<Vec3>, 2>, 3>& boundaryWeight, double dt,
                                const std::vector<Vec3>& un, std::vector<Vec3>& u);
 
 // Cell-centred gradient J^-T (centred differences), exact for linear fields.

@@ -473,14 +473,7 @@ StepReport FlowSolver::advance(FlowState& s, double dt, const GridMotion* next) 
         base.resize(N);
 #pragma omp parallel for schedule(static) if (parallelWorth)
         for (std::size_t q = 0; q < N; ++q) base[q] = s.velocity[q] + dt * ws.gradP[q];
-        if (endLayers > 0) {
-            // One LU for the three components: a scalar weight, the mean of the diagonal.
-            std::array<std::array<std::vector<double>, 2>, 3> meanWeight;
-            for (int d = 0; d < 3; ++d)
-                for (int side = 0; side < 2; ++side)
-                    for (const Vec3& wd : weight[d][side]) meanWeight[d][side].push_back(wd.sum() / 3.0);
-            implicitEndLayerTransport(mn, endLayers, nu, w, g1.volumes(), meanWeight, dt, base, uStar);
-        }
+        if (endLayers > 0) implicitEndLayerTransport(mn, endLayers, nu, w, g1.volumes(), weight, dt, base, uStar);
         if (lineDirection >= 0)
             implicitLineTransport(mn, lineDirection, nu, w, model_.scheme.implicitConvectionFaces, endLayers,
                                   g1.volumes(), weight[lineDirection], dt, base, uStar);

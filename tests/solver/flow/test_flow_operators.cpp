@@ -187,9 +187,10 @@ TEST(FlowOperators, ImplicitLineConvectionIsBackwardEulerUpwind) {
 // the end-layer cells, exactly the backward-Euler step of that operator with the cells outside
 // explicit, (V - dt C_ee) u_e = V un_e + dt C_eo un_o, and leave the cells outside at the explicit
 // step. The reference operator C is assembled densely face by face (the code works cell by cell),
-// on a distorted grid with random fluxes of either sign, random viscosities and dummy weights,
-// end cells ten times thinner along i than the rest, Courant numbers up to ~100; with one and two
-// end layers, and a periodic j direction. A steady state (u = un) must come back unchanged.
+// on a distorted grid with random fluxes of either sign, random viscosities and dummy weights
+// (one per velocity component, so that each component has its own operator), end cells ten times
+// thinner along i than the rest, Courant numbers up to ~100; with one and two end layers, and a
+// periodic j direction. A steady state (u = un) must come back unchanged.
 TEST(FlowOperators, ImplicitEndLayersAreBackwardEulerUpwind) {
     const int ni = 7, nj = 5, nk = 4;
     // i nodes at 0, 0.02, 0.04 then evenly to 1 - 0.04, 1 - 0.02, 1: thin cells at both ends.
@@ -221,15 +222,17 @@ TEST(FlowOperators, ImplicitEndLayersAreBackwardEulerUpwind) {
                     for (int i = 0; i < ni; ++i)
                         flux[1][g.faceIndex(1, i, nj, k)] = flux[1][g.faceIndex(1, i, 0, k)],
                         nu[1][g.faceIndex(1, i, nj, k)] = nu[1][g.faceIndex(1, i, 0, k)];
-            std::array<std::array<std::vector<double>, 2>, 3> weight;
+            std::array<std::array<std::vector<Vec3>, 2>, 3> weight;
             for (int d = 0; d < 3; ++d)
                 for (auto& side : weight[d]) {
                     side.resize(std::size_t(n[(d + 1) % 3]) * n[(d + 2) % 3]);
-                    for (double& w : side) w = sample(rng);
+                    for (Vec3& w : side) w = Vec3(sample(rng), sample(rng), sample(rng));
                 }
-            // C face by face: the face between cells L and R (a dummy w x beyond a boundary).
+            // C of each component face by face: the face between cells L and R (a dummy w x beyond
+            // a boundary, w the component's weight).
             const Eigen::Index N = Eigen::Index(g.cellCount());
-            Eigen::MatrixXd C = Eigen::MatrixXd::Zero(N, N);
+            std::array<Eigen::MatrixXd, 3> C;
+            for (auto& Cq : C) Cq = Eigen::MatrixXd::Zero(N, N);
             for (int d = 0; d < 3; ++d)
                 for (int k = 0; k <= nk - (d != 2); ++k)
                     for (int j = 0; j <= nj - (d != 1); ++j)
@@ -242,20 +245,23 @@ TEST(FlowOperators, ImplicitEndLayersAreBackwardEulerUpwind) {
                             if (periodic[d] && left[d] < 0) left[d] += n[d];
                             const bool hasLeft = left[d] >= 0, hasRight = at[d] < n[d];
                             const int a = at[(d + 1) % 3], b = at[(d + 2) % 3];
-                            if (hasLeft && hasRight) {
-                                const Eigen::Index L = Eigen::Index(g.cellIndex(left[0], left[1], left[2]));
-                                const Eigen::Index R = Eigen::Index(g.cellIndex(i, j, k));
-                                const Eigen::Index up = phi >= 0.0 ? L : R;
-                                C(L, up) -= phi, C(R, up) += phi;
-                                C(L, R) += c, C(L, L) -= c, C(R, L) += c, C(R, R) -= c;
-                            } else if (hasRight) {  // low boundary: the dummy is below
-                                const double w = weight[d][0][std::size_t(a) + std::size_t(n[(d + 1) % 3]) * b];
-                                const Eigen::Index R = Eigen::Index(g.cellIndex(i, j, k));
-                                C(R, R) += phi * (phi >= 0.0 ? w : 1.0) - c * (1.0 - w);
-                            } else {  // high boundary
-                                const double w = weight[d][1][std::size_t(a) + std::size_t(n[(d + 1) % 3]) * b];
-                                const Eigen::Index L = Eigen::Index(g.cellIndex(left[0], left[1], left[2]));
-                                C(L, L) -= phi * (phi >= 0.0 ? 1.0 : w) + c * (1.0 - w);
+                            for (int q = 0; q < 3; ++q) {
+                                Eigen::MatrixXd& Cq = C[std::size_t(q)];
+                                if (hasLeft && hasRight) {
+                                    const Eigen::Index L = Eigen::Index(g.cellIndex(left[0], left[1], left[2]));
+                                    const Eigen::Index R = Eigen::Index(g.cellIndex(i, j, k));
+                                    const Eigen::Index up = phi >= 0.0 ? L : R;
+                                    Cq(L, up) -= phi, Cq(R, up) += phi;
+                                    Cq(L, R) += c, Cq(L, L) -= c, Cq(R, L) += c, Cq(R, R) -= c;
+                                } else if (hasRight) {  // low boundary: the dummy is below
+                                    const double w = weight[d][0][std::size_t(a) + std::size_t(n[(d + 1) % 3]) * b][q];
+                                    const Eigen::Index R = Eigen::Index(g.cellIndex(i, j, k));
+                                    Cq(R, R) += phi * (phi >= 0.0 ? w : 1.0) - c * (1.0 - w);
+                                } else {  // high boundary
+                                    const double w = weight[d][1][std::size_t(a) + std::size_t(n[(d + 1) % 3]) * b][q];
+                                    const Eigen::Index L = Eigen::Index(g.cellIndex(left[0], left[1], left[2]));
+                                    Cq(L, L) -= phi * (phi >= 0.0 ? 1.0 : w) + c * (1.0 - w);
+                                }
                             }
                         }
             const double dt = 0.05;
@@ -265,18 +271,29 @@ TEST(FlowOperators, ImplicitEndLayersAreBackwardEulerUpwind) {
                 V[q] = g.volumes()[std::size_t(q)];
                 un.row(q) = Eigen::RowVector3d(sample(rng), sample(rng), sample(rng));
             }
-            const Eigen::MatrixXd explicitStep = un + dt * V.cwiseInverse().asDiagonal() * (C * un);
+            Eigen::MatrixXd explicitStep(N, 3);
+            for (int q = 0; q < 3; ++q)
+                explicitStep.col(q) = un.col(q) + dt * V.cwiseInverse().asDiagonal() * (C[std::size_t(q)] * un.col(q));
             // The expected step: backward Euler in the end cells, explicit outside.
             std::vector<Eigen::Index> ends, outside;
             for (Eigen::Index q = 0; q < N; ++q) (inEndLayer(int(q % ni), ni, layers) ? ends : outside).push_back(q);
             const Eigen::Index ne = Eigen::Index(ends.size());
-            Eigen::MatrixXd M(ne, ne), rhs(ne, 3);
+            Eigen::MatrixXd expected = explicitStep;
+            for (int p = 0; p < 3; ++p) {
+                const Eigen::MatrixXd& Cp = C[std::size_t(p)];
+                Eigen::MatrixXd M(ne, ne);
+                Eigen::VectorXd rhs(ne);
+                for (Eigen::Index r = 0; r < ne; ++r) {
+                    for (Eigen::Index q = 0; q < ne; ++q) M(r, q) = -dt * Cp(ends[r], ends[q]);
+                    M(r, r) += V[ends[r]];
+                    rhs[r] = V[ends[r]] * un(ends[r], p);
+                    for (const Eigen::Index o : outside) rhs[r] += dt * Cp(ends[r], o) * un(o, p);
+                }
+                const Eigen::VectorXd backwardEuler = M.fullPivLu().solve(rhs);
+                for (Eigen::Index r = 0; r < ne; ++r) expected(ends[r], p) = backwardEuler[r];
+            }
             for (Eigen::Index r = 0; r < ne; ++r) {
                 double courant = 0.0;
-                for (Eigen::Index q = 0; q < ne; ++q) M(r, q) = -dt * C(ends[r], ends[q]);
-                M(r, r) += V[ends[r]];
-                rhs.row(r) = V[ends[r]] * un.row(ends[r]);
-                for (const Eigen::Index o : outside) rhs.row(r) += dt * C(ends[r], o) * un.row(o);
                 const std::array<int, 3> c{int(ends[r] % ni), int(ends[r] / ni % nj), int(ends[r] / (ni * nj))};
                 for (int d = 0; d < 3; ++d)
                     for (int e = 0; e < 2; ++e) {
@@ -286,9 +303,6 @@ TEST(FlowOperators, ImplicitEndLayersAreBackwardEulerUpwind) {
                     }
                 largestCourant = std::max(largestCourant, dt * courant / (2.0 * V[ends[r]]));
             }
-            const Eigen::MatrixXd backwardEuler = M.fullPivLu().solve(rhs);
-            Eigen::MatrixXd expected = explicitStep;
-            for (Eigen::Index r = 0; r < ne; ++r) expected.row(ends[r]) = backwardEuler.row(r);
 
             std::vector<Vec3> u(static_cast<std::size_t>(N)), uOld(static_cast<std::size_t>(N));
             for (Eigen::Index q = 0; q < N; ++q) {
@@ -340,7 +354,9 @@ TEST(FlowOperators, ImplicitEndLayersLeaveTheTimeStepLimit) {
                     limit.cell.i, limit.cell.j, limit.cell.k, expected);
         EXPECT_NEAR(limit.timeStep, expected, 1e-12 * expected);
         EXPECT_FALSE(limit.viscous);
-        if (layers > 0) EXPECT_FALSE(inEndLayer(limit.cell.i, n, layers));
+        if (layers > 0) {
+            EXPECT_FALSE(inEndLayer(limit.cell.i, n, layers));
+        }
     }
 }
 
