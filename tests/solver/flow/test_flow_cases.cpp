@@ -328,7 +328,7 @@ TEST(FlowCases, TwoImplicitViscousDirectionsDiffuseAProductSolution) {
     std::printf("%10s %14s %14s %16s %16s %8s\n", "dt", "dt / limit y", "dt / limit z", "max |u - exact|",
                 "max |u - u(2dt)|", "order");
     std::vector<Vec3> coarser;
-    double previousChange = 0.0, lastChange = 0.0, lowestOrder = 10.0, finestError = 1.0;
+    double previousChange = 0.0, lowestOrder = 10.0, finestError = 1.0;
     for (const double dt : {0.04, 0.02, 0.01, 0.005}) {
         FlowModel model;
         model.ni = nx, model.nj = n, model.nk = n;
@@ -368,10 +368,9 @@ TEST(FlowCases, TwoImplicitViscousDirectionsDiffuseAProductSolution) {
         EXPECT_GT(dt / limitZ, 1e4);
         coarser = state.velocity;
         previousChange = change;
-        lastChange = change;
         finestError = error;
     }
     EXPECT_GT(lowestOrder, 0.8);
-    EXPECT_LT(lastChange, 1e-2);
+    EXPECT_LT(previousChange, 1e-2);  // the finest step's change
     EXPECT_LT(finestError, 1e-2);
 }

@@ -113,7 +113,8 @@ TEST(FlowOperators, FreeStreamPreservedOnMovingDeformingGrid) {
 // viscosity): applied after an explicit first-order upwind step of the same fluxes, its delta form
 // must give exactly the backward-Euler upwind step (V - dt C) u = V un, here at Courant numbers
 // of 0.3 to 40 along lines of cells 1e-5 to 0.1 thick (a y+ ~ 1 wall layer), solved densely for
-// comparison; a steady state (u = un) must come back unchanged; only the first faces are implicit.
+// comparison, each velocity component with its own dummy weights; a steady state (u = un) must
+// come back unchanged; only the first faces are implicit.
 TEST(FlowOperators, ImplicitLineConvectionIsBackwardEulerUpwind) {
     const int n = 8;
     // Thin cells near k = 0, stretched geometrically away from it.
@@ -126,44 +127,46 @@ TEST(FlowOperators, ImplicitLineConvectionIsBackwardEulerUpwind) {
     std::mt19937 rng(7);
     std::uniform_real_distribution<double> sample(-1.0, 1.0);
     for (double& f : flux[2]) f = 0.2 * sample(rng);  // either sign: inflow and outflow both ways
-    std::array<std::vector<Vec3>, 2> weight{std::vector<Vec3>(4, Vec3::Constant(-1.0)),
-                                            std::vector<Vec3>(4, Vec3::Constant(1.0))};
+    std::array<std::vector<Vec3>, 2> weight{std::vector<Vec3>(4, Vec3(-1.0, 0.5, 1.0)),
+                                            std::vector<Vec3>(4, Vec3(1.0, -0.5, 0.2))};
     std::vector<Vec3> un(g.cellCount());
     for (Vec3& v : un) v = Vec3(sample(rng), sample(rng), sample(rng));
     const double dt = 1e-3;
     double worst = 0.0, largestCourant = 0.0;
     for (int faces : {n + 1, 3}) {
-        // The upwind operator C of the implicit faces, densely, per line (a, b), and the explicit step.
+        // The upwind operator C of the implicit faces, densely, per line (a, b) and component q,
+        // and the explicit step.
         std::vector<Vec3> u = un, expected(g.cellCount());
         for (int b = 0; b < 2; ++b)
-            for (int a = 0; a < 2; ++a) {
-                Eigen::MatrixXd C = Eigen::MatrixXd::Zero(n, n);
-                for (int q = 0; q < n; ++q) {
-                    const double low = q < faces ? flux[2][g.faceIndex(2, a, b, q)] : 0.0;
-                    const double high = q + 1 < faces ? flux[2][g.faceIndex(2, a, b, q + 1)] : 0.0;
-                    // inflow through the low face from q - 1 (the dummy w0 u_0 at the wall)
-                    if (low > 0.0) (q > 0 ? C(q, q - 1) : C(q, q)) += low * (q > 0 ? 1.0 : weight[0][0].x());
-                    else C(q, q) += low;
-                    if (high > 0.0) C(q, q) -= high;
-                    else (q + 1 < n ? C(q, q + 1) : C(q, q)) -= high * (q + 1 < n ? 1.0 : weight[1][0].x());
-                    const double V = g.volumes()[g.cellIndex(a, b, q)];
-                    largestCourant = std::max(largestCourant, dt * (std::abs(low) + std::abs(high)) / V);
+            for (int a = 0; a < 2; ++a)
+                for (int q3 = 0; q3 < 3; ++q3) {
+                    Eigen::MatrixXd C = Eigen::MatrixXd::Zero(n, n);
+                    for (int q = 0; q < n; ++q) {
+                        const double low = q < faces ? flux[2][g.faceIndex(2, a, b, q)] : 0.0;
+                        const double high = q + 1 < faces ? flux[2][g.faceIndex(2, a, b, q + 1)] : 0.0;
+                        // inflow through the low face from q - 1 (the dummy w0 u_0 at the wall)
+                        if (low > 0.0) (q > 0 ? C(q, q - 1) : C(q, q)) += low * (q > 0 ? 1.0 : weight[0][0][q3]);
+                        else C(q, q) += low;
+                        if (high > 0.0) C(q, q) -= high;
+                        else (q + 1 < n ? C(q, q + 1) : C(q, q)) -= high * (q + 1 < n ? 1.0 : weight[1][0][q3]);
+                        const double V = g.volumes()[g.cellIndex(a, b, q)];
+                        largestCourant = std::max(largestCourant, dt * (std::abs(low) + std::abs(high)) / V);
+                    }
+                    Eigen::MatrixXd M = -dt * C;
+                    Eigen::VectorXd U(n);
+                    for (int q = 0; q < n; ++q) {
+                        M(q, q) += g.volumes()[g.cellIndex(a, b, q)];
+                        U[q] = un[g.cellIndex(a, b, q)][q3];
+                    }
+                    Eigen::MatrixXd V = Eigen::MatrixXd::Zero(n, n);
+                    for (int q = 0; q < n; ++q) V(q, q) = g.volumes()[g.cellIndex(a, b, q)];
+                    const Eigen::VectorXd explicitStep = U + dt * V.inverse() * C * U;
+                    const Eigen::VectorXd backwardEuler = M.fullPivLu().solve(V * U);
+                    for (int q = 0; q < n; ++q) {
+                        u[g.cellIndex(a, b, q)][q3] = explicitStep[q];
+                        expected[g.cellIndex(a, b, q)][q3] = backwardEuler[q];
+                    }
                 }
-                Eigen::MatrixXd M = -dt * C;
-                Eigen::MatrixXd U(n, 3);
-                for (int q = 0; q < n; ++q) {
-                    M(q, q) += g.volumes()[g.cellIndex(a, b, q)];
-                    U.row(q) = un[g.cellIndex(a, b, q)].transpose();
-                }
-                Eigen::MatrixXd V = Eigen::MatrixXd::Zero(n, n);
-                for (int q = 0; q < n; ++q) V(q, q) = g.volumes()[g.cellIndex(a, b, q)];
-                const Eigen::MatrixXd explicitStep = U + dt * V.inverse() * C * U;
-                const Eigen::MatrixXd backwardEuler = M.fullPivLu().solve(V * U);
-                for (int q = 0; q < n; ++q) {
-                    u[g.cellIndex(a, b, q)] = explicitStep.row(q).transpose();
-                    expected[g.cellIndex(a, b, q)] = backwardEuler.row(q).transpose();
-                }
-            }
         implicitLineTransport(m, 2, nu, flux, faces, 0, g.volumes(), weight, dt, un, u);
         double error = 0.0, scale = 0.0;
         for (std::size_t c = 0; c < u.size(); ++c)
